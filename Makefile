@@ -1,0 +1,50 @@
+# domain-infer: the two commands of the README, and the pieces they are made of.
+#   make demo   install missing Debian packages, build Release, run the main job on shipped data
+#   make test   same set-up, then the whole suite: Release tests, ASan+UBSan unit tests, parser fuzzing
+SHELL := /bin/bash
+JOBS ?= $(shell nproc)
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 30
+
+.PHONY: all deps build demo test test-release test-asan test-fuzz bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	./$(BUILD)/domain-infer plan data/pddl/blocksworld/domain.pddl data/pddl/blocksworld/p5.pddl
+	./$(BUILD)/domain-infer validate data/pddl/hanoi/domain.pddl data/pddl/hanoi/p3.pddl \
+	  <(./$(BUILD)/domain-infer plan data/pddl/hanoi/domain.pddl data/pddl/hanoi/p3.pddl --search astar)
+
+test: test-release test-asan test-fuzz
+
+test-release: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 900
+
+# The unit suite again under AddressSanitizer and UBSan (no benchmarks, no fuzzing).
+test-asan: deps
+	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_SANITIZE=ON -DDI_BENCH=OFF
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L unit -LE slow --timeout 900
+
+# libFuzzer on the PDDL parser for a fixed time (clang build of core + pddl only).
+test-fuzz: deps
+	CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_FUZZ=ON \
+	  -DDI_FUZZ_SECONDS=$(FUZZ_SECONDS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	ctest --test-dir $(FUZZ_BUILD) --output-on-failure
+
+bench: build
+	./$(BUILD)/domain-infer bench planner
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

@@ -1,0 +1,4 @@
+# Google Benchmark micro-benchmarks (figures, not tests): build/planner_micro_bench
+add_executable(planner_micro_bench planner_bench.cpp)
+target_link_libraries(planner_micro_bench PRIVATE di_planner benchmark::benchmark)
+set_target_properties(planner_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,10 @@
+; Three discs (d1 smallest) from peg1 to peg3: the optimal plan has 7 moves.
+(define (problem hanoi-3)
+  (:domain hanoi)
+  (:objects peg1 peg2 peg3 - peg d1 d2 d3 - disc)
+  (:init (on d3 peg1) (on d2 d3) (on d1 d2) (clear d1) (clear peg2) (clear peg3)
+         (smaller d1 peg1) (smaller d1 peg2) (smaller d1 peg3)
+         (smaller d2 peg1) (smaller d2 peg2) (smaller d2 peg3)
+         (smaller d3 peg1) (smaller d3 peg2) (smaller d3 peg3)
+         (smaller d1 d2) (smaller d1 d3) (smaller d2 d3))
+  (:goal (and (on d3 peg3) (on d2 d3) (on d1 d2))))

@@ -1,0 +1,88 @@
+// domain-infer bench SCENARIO: measured figures (not tests) for the README and for regressions.
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "cli/command.h"
+#include "core/json.h"
+#include "planner/benchmarks.h"
+
+#ifndef DI_SHARED_IPC_DIR
+#define DI_SHARED_IPC_DIR ""
+#endif
+
+namespace di::cli {
+
+namespace {
+
+struct PlannerBenchFlags {
+  bool json = false;
+  std::string ipc_dir = DI_SHARED_IPC_DIR;
+  std::string filter;
+  double time_limit = 30;
+  double budget = 0.5;
+};
+
+int run_planner_bench(const PlannerBenchFlags& flags) {
+  std::optional<std::string> ipc;
+  if (!flags.ipc_dir.empty()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(flags.ipc_dir, ec))
+      ipc = flags.ipc_dir;
+    else
+      fmt::print(stderr,
+                 "bench planner: no IPC instances at {}, running the generated suite only\n",
+                 flags.ipc_dir);
+  }
+  Json cases = Json::array();
+  int failures = 0;
+  if (!flags.json)
+    fmt::print("{:<34} {:>8} {:>6} {:>10} {:>11} {:>5}\n", "case", "solved", "length", "expanded",
+               "median_ms", "reps");
+  for (const auto& c : planner::planner_benchmark_cases(ipc)) {
+    if (!flags.filter.empty() && c.name.find(flags.filter) == std::string::npos)
+      continue;
+    auto r = planner::run_benchmark_case(c, flags.time_limit, flags.budget, 3, 201);
+    if (!r.valid)
+      ++failures;
+    cases.push_back({{"name", r.name},
+                     {"solved", r.solved},
+                     {"valid", r.valid},
+                     {"status", r.status},
+                     {"length", r.length},
+                     {"expanded", r.expanded},
+                     {"median_ms", r.median_ms},
+                     {"min_ms", r.min_ms},
+                     {"repetitions", r.repetitions}});
+    if (flags.json) {
+      fmt::print(stderr, "{} {:.3f} ms\n", r.name, r.median_ms);
+    } else {
+      fmt::print("{:<34} {:>8} {:>6} {:>10} {:>11.3f} {:>5}\n", r.name, r.valid ? "yes" : r.status,
+                 r.length, r.expanded, r.median_ms, r.repetitions);
+    }
+  }
+  if (flags.json)
+    fmt::print("{}\n", Json{{"cases", cases}}.dump());
+  return failures == 0 ? kExitSuccess : kExitNegative;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: measured figures, not tests");
+  bench->require_subcommand(1);
+
+  auto flags = std::make_shared<PlannerBenchFlags>();
+  CLI::App* planner_cmd = bench->add_subcommand(
+      "planner", "Median in-process parse + ground + search time on generated and IPC problems");
+  planner_cmd->add_flag("--json", flags->json, "Print one JSON object {\"cases\": [...]}");
+  planner_cmd->add_option("--ipc", flags->ipc_dir,
+                          "Directory of IPC domains (DOMAIN/domain.pddl + problems)");
+  planner_cmd->add_option("--filter", flags->filter, "Only cases whose name contains this");
+  planner_cmd->add_option("--time-limit", flags->time_limit, "Seconds per planner call");
+  planner_cmd->add_option("--budget", flags->budget, "Seconds of repetitions per case");
+  planner_cmd->callback(
+      [flags, &exit_code] { exit_code = guarded([&] { return run_planner_bench(*flags); }); });
+}
+
+}  // namespace di::cli

@@ -1,0 +1,24 @@
+// Shared plumbing of the domain-infer subcommands: each subcommand lives in its own file, registers
+// itself on the CLI11 app, and reports its exit status through `exit_code` (DESIGN.md: 0 success,
+// 1 a negative answer, 2 bad input or usage, 3 a limit hit).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace di::cli {
+
+inline constexpr int kExitSuccess = 0;
+inline constexpr int kExitNegative = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitLimit = 3;
+
+// Runs a subcommand body; bad input (di::InputError) prints "error: ..." on stderr and gives 2,
+// any other exception prints "internal error: ..." and gives 2 too, never a crash.
+int guarded(const std::function<int()>& body);
+
+void add_plan_command(CLI::App& app, int& exit_code);
+void add_validate_command(CLI::App& app, int& exit_code);
+void add_bench_command(CLI::App& app, int& exit_code);
+
+}  // namespace di::cli

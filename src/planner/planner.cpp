@@ -1,0 +1,76 @@
+#include "planner/planner.h"
+
+#include "core/error.h"
+#include "core/timer.h"
+#include "planner/search.h"
+#include "planner/task.h"
+
+namespace di::planner {
+
+Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Options& options) {
+  Result result;
+  Deadline deadline = Deadline::after_seconds(options.limits.time_s);
+  Stopwatch clock;
+  GroundTask task;
+  try {
+    task = ground(domain, problem, deadline);
+  } catch (const GroundingTimeout&) {
+    result.status = Status::kTimeLimit;
+    result.stats.grounding_s = clock.seconds();
+    return result;
+  }
+  result.stats.grounding_s = clock.seconds();
+  result.stats.facts = task.fact_count();
+  result.stats.operators = task.operator_count();
+  if (task.goal_unreachable) {
+    result.status = Status::kUnsolvable;
+    return result;
+  }
+
+  clock.restart();
+  SearchLimits limits{deadline, options.limits.memory_mb * 1024 * 1024,
+                      options.limits.max_expansions};
+  SearchResult found;
+  try {
+    found = options.search == SearchKind::kAstar
+                ? astar_search(task, options.admissible, limits, result.stats)
+                : greedy_best_first_search(task, limits, result.stats);
+  } catch (const std::bad_alloc&) {
+    found.status = Status::kMemoryLimit;
+  }
+  result.stats.search_s = clock.seconds();
+  result.status = found.status;
+  for (OperatorId op : found.plan)
+    result.plan.push_back(task.operators[static_cast<std::size_t>(op)]);
+  return result;
+}
+
+std::string to_string(Status status) {
+  switch (status) {
+    case Status::kSolved:
+      return "solved";
+    case Status::kUnsolvable:
+      return "unsolvable";
+    case Status::kTimeLimit:
+      return "time limit";
+    case Status::kMemoryLimit:
+      return "memory limit";
+    case Status::kExpansionLimit:
+      return "expansion limit";
+  }
+  return "unknown";
+}
+
+std::string to_string(SearchKind search) {
+  return search == SearchKind::kAstar ? "astar" : "gbfs-ff";
+}
+
+SearchKind parse_search_kind(const std::string& name) {
+  if (name == "gbfs-ff")
+    return SearchKind::kGbfsFF;
+  if (name == "astar")
+    return SearchKind::kAstar;
+  throw InputError("unknown search '" + name + "': expected gbfs-ff or astar");
+}
+
+}  // namespace di::planner

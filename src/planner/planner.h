@@ -1,0 +1,66 @@
+// The in-process task planner: planner::solve(domain, problem, options) grounds the problem and
+// searches for a plan. It keeps no state between calls and costs nothing beyond the work itself, so
+// the domain search can call it thousands of times.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "pddl/model.h"
+
+namespace di::planner {
+
+enum class SearchKind {
+  kGbfsFF,  // greedy best-first search, FF heuristic, preferred operators (the default: fast)
+  kAstar,   // A* with an admissible heuristic: shortest plans
+};
+
+enum class AdmissibleHeuristic { kLmCut, kHmax };
+
+struct Limits {
+  double time_s = 30.0;              // wall time for grounding and search
+  std::size_t memory_mb = 4096;      // states, open lists and search bookkeeping
+  std::int64_t max_expansions = -1;  // -1: no limit
+};
+
+struct Options {
+  SearchKind search = SearchKind::kGbfsFF;
+  AdmissibleHeuristic admissible = AdmissibleHeuristic::kLmCut;  // used by A*
+  Limits limits;
+};
+
+enum class Status {
+  kSolved,
+  kUnsolvable,  // proven: the reachable state space holds no goal state
+  kTimeLimit,
+  kMemoryLimit,
+  kExpansionLimit,
+};
+
+struct Statistics {
+  int facts = 0;      // ground fluent facts
+  int operators = 0;  // ground operators
+  std::int64_t expanded = 0;
+  std::int64_t evaluated = 0;  // heuristic evaluations
+  std::int64_t generated = 0;
+  std::int64_t states = 0;  // distinct states seen
+  double grounding_s = 0;
+  double search_s = 0;
+};
+
+struct Result {
+  Status status = Status::kUnsolvable;
+  pddl::Plan plan;
+  Statistics stats;
+  bool solved() const { return status == Status::kSolved; }
+};
+
+Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Options& options = {});
+
+std::string to_string(Status status);
+std::string to_string(SearchKind search);
+// Parses "gbfs-ff" or "astar"; throws InputError otherwise.
+SearchKind parse_search_kind(const std::string& name);
+
+}  // namespace di::planner

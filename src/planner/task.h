@@ -1,0 +1,65 @@
+// The grounded STRIPS task the searches work on: facts and operators as compact integer ids in flat
+// arrays (Fast Downward style), derived from a PDDL domain and problem by relaxed reachability.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/timer.h"
+#include "pddl/model.h"
+
+namespace di::planner {
+
+using FactId = int;
+using OperatorId = int;
+
+// A sequence of id lists stored back to back: list i is [begin[i], begin[i+1]).
+class FlatLists {
+ public:
+  FlatLists() : begin_{0} {}
+  void add(std::span<const int> items) {
+    items_.insert(items_.end(), items.begin(), items.end());
+    begin_.push_back(static_cast<int>(items_.size()));
+  }
+  std::span<const int> operator[](std::size_t i) const {
+    return {items_.data() + begin_[i], static_cast<std::size_t>(begin_[i + 1] - begin_[i])};
+  }
+  std::size_t size() const { return begin_.size() - 1; }
+  std::size_t total() const { return items_.size(); }
+
+ private:
+  std::vector<int> items_;
+  std::vector<int> begin_;
+};
+
+struct GroundTask {
+  // Fluent facts only: atoms that some operator may change. Static atoms were decided at grounding.
+  std::vector<pddl::GroundAtom> facts;
+  // Operators: the ground action each one is, and its preconditions and effects over fact ids.
+  std::vector<pddl::PlanStep> operators;
+  FlatLists pre_true;   // facts that must hold
+  FlatLists pre_false;  // facts that must not hold (negative preconditions)
+  FlatLists add;
+  FlatLists del;                // never contains a fact of the same operator's add list
+  std::vector<FactId> initial;  // facts true in the initial state
+  std::vector<FactId> goal_true;
+  std::vector<FactId> goal_false;
+  // True when grounding already proved the goal unreachable (a goal atom that no operator can make
+  // true, or a static goal atom that is false).
+  bool goal_unreachable = false;
+
+  int fact_count() const { return static_cast<int>(facts.size()); }
+  int operator_count() const { return static_cast<int>(operators.size()); }
+};
+
+// Thrown by ground() when the deadline passes during grounding.
+struct GroundingTimeout {};
+
+// Grounds the problem: every ground action whose positive preconditions are reachable in the delete
+// relaxation, with static preconditions, equality and parameter types checked exactly. Assumes a
+// domain and problem that passed the parser's checks.
+GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem,
+                  const Deadline& deadline = Deadline::never());
+
+}  // namespace di::planner

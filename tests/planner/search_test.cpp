@@ -1,0 +1,218 @@
+#include "planner/search.h"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <filesystem>
+#include <unordered_map>
+
+#include "planner/state_registry.h"
+#include "planner/successor_generator.h"
+#include "test_support.h"
+
+namespace di::planner {
+namespace {
+
+using testing::parse;
+using testing::search_options;
+using testing::solve_and_validate;
+
+// Length of a shortest plan by blind breadth-first search: an oracle independent of heuristics.
+int shortest_plan_length(const testing::Instance& i) {
+  GroundTask task = ground(i.domain, i.problem);
+  if (task.goal_unreachable)
+    return -1;
+  StateRegistry registry(task.fact_count());
+  SuccessorGenerator successors(task);
+  std::vector<std::uint64_t> s(registry.words(), 0);
+  for (FactId f : task.initial)
+    s[static_cast<std::size_t>(f) / 64] |= 1ull << (f % 64);
+  auto is_goal = [&](StateView v) {
+    for (FactId f : task.goal_true)
+      if (!holds(v, f))
+        return false;
+    for (FactId f : task.goal_false)
+      if (holds(v, f))
+        return false;
+    return true;
+  };
+  std::vector<int> depth{0};
+  std::deque<StateId> queue{registry.insert(s).first};
+  std::vector<OperatorId> ops;
+  while (!queue.empty()) {
+    StateId id = queue.front();
+    queue.pop_front();
+    if (is_goal(registry.get(id)))
+      return depth[static_cast<std::size_t>(id)];
+    successors.applicable(registry.get(id), ops);
+    for (OperatorId op : ops) {
+      auto v = registry.get(id);
+      std::vector<std::uint64_t> t(v.begin(), v.end());
+      for (FactId f : task.del[static_cast<std::size_t>(op)])
+        t[static_cast<std::size_t>(f) / 64] &= ~(1ull << (f % 64));
+      for (FactId f : task.add[static_cast<std::size_t>(op)])
+        t[static_cast<std::size_t>(f) / 64] |= 1ull << (f % 64);
+      auto [tid, fresh] = registry.insert(t);
+      if (!fresh)
+        continue;
+      depth.push_back(depth[static_cast<std::size_t>(id)] + 1);
+      queue.push_back(tid);
+    }
+  }
+  return -1;
+}
+
+TEST(Search, BothSearchesSolveShippedProblemsWithValidPlans) {
+  for (const char* name : {"blocksworld/p5", "hanoi/p3", "switches/p4"}) {
+    std::string dir =
+        data_dir() + "/pddl/" + std::string(name).substr(0, std::string(name).find('/'));
+    auto i =
+        parse(read_file(dir + "/domain.pddl"), read_file(data_dir() + "/pddl/" + name + ".pddl"));
+    for (auto kind : {SearchKind::kGbfsFF, SearchKind::kAstar}) {
+      Result r = solve_and_validate(i, search_options(kind));
+      EXPECT_TRUE(r.solved()) << name << " " << to_string(kind);
+      EXPECT_GT(r.stats.facts, 0);
+      EXPECT_GT(r.stats.operators, 0);
+      EXPECT_GT(r.stats.evaluated, 0);
+    }
+  }
+}
+
+TEST(Search, AstarFindsKnownOptima) {
+  for (int discs = 1; discs <= 5; ++discs) {
+    auto i = parse(shipped_domain("hanoi"), hanoi_problem(discs));
+    for (auto h : {AdmissibleHeuristic::kLmCut, AdmissibleHeuristic::kHmax}) {
+      Result r = solve_and_validate(i, search_options(SearchKind::kAstar, h));
+      ASSERT_TRUE(r.solved());
+      EXPECT_EQ(static_cast<int>(r.plan.size()), (1 << discs) - 1) << discs << " discs";
+    }
+  }
+  for (int balls = 1; balls <= 6; ++balls) {
+    auto i = parse(shipped_domain("gripper"), gripper_problem(balls));
+    Result r = solve_and_validate(i, search_options(SearchKind::kAstar));
+    ASSERT_TRUE(r.solved());
+    EXPECT_EQ(static_cast<int>(r.plan.size()), gripper_optimal_length(balls)) << balls << " balls";
+  }
+}
+
+TEST(Search, AstarMatchesBreadthFirstOptimumOnRandomBlocksworld) {
+  for (int blocks = 3; blocks <= 6; ++blocks) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      auto i = parse(shipped_domain("blocksworld"), blocksworld_problem(blocks, seed));
+      int optimum = shortest_plan_length(i);
+      for (auto h : {AdmissibleHeuristic::kLmCut, AdmissibleHeuristic::kHmax}) {
+        Result r = solve_and_validate(i, search_options(SearchKind::kAstar, h));
+        ASSERT_TRUE(r.solved());
+        EXPECT_EQ(static_cast<int>(r.plan.size()), optimum) << blocks << " blocks, seed " << seed;
+      }
+      Result g = solve_and_validate(i, search_options(SearchKind::kGbfsFF));
+      ASSERT_TRUE(g.solved());
+      EXPECT_GE(static_cast<int>(g.plan.size()), optimum);
+    }
+  }
+}
+
+TEST(Search, GeneratedProblemsOfGrowingSizeGiveValidPlans) {
+  for (int n : {2, 5, 10, 20, 30}) {
+    auto i = parse(shipped_domain("blocksworld"), blocksworld_problem(n, 11));
+    EXPECT_TRUE(solve_and_validate(i, search_options(SearchKind::kGbfsFF)).solved()) << n;
+  }
+  for (int n : {2, 4, 6, 8}) {
+    auto i = parse(shipped_domain("hanoi"), hanoi_problem(n));
+    EXPECT_TRUE(solve_and_validate(i, search_options(SearchKind::kGbfsFF)).solved()) << n;
+  }
+  for (int n : {2, 8, 16}) {
+    auto i = parse(shipped_domain("gripper"), gripper_problem(n));
+    EXPECT_TRUE(solve_and_validate(i, search_options(SearchKind::kGbfsFF)).solved()) << n;
+  }
+  for (auto [c, p] : {std::pair{1, 2}, std::pair{3, 5}, std::pair{5, 10}}) {
+    auto i = parse(shipped_domain("logistics"), logistics_problem(c, p, 3));
+    EXPECT_TRUE(solve_and_validate(i, search_options(SearchKind::kGbfsFF)).solved())
+        << c << "," << p;
+    if (c <= 3) {
+      EXPECT_TRUE(solve_and_validate(i, search_options(SearchKind::kAstar)).solved());
+    }
+  }
+}
+
+TEST(Search, UnsolvableProblemsAreProvenUnsolvableByBothSearches) {
+  // A block on itself: reachable in the delete relaxation, so only exhaustive search can tell.
+  auto blocks = parse(shipped_domain("blocksworld"), R"(
+(define (problem self) (:domain blocksworld) (:objects a b c - block)
+  (:init (handempty) (ontable a) (ontable b) (on c b) (clear a) (clear c))
+  (:goal (on a a))))");
+  // Switches: the goal cell is blocked, and the way round does not exist.
+  auto switches = parse(read_file(data_dir() + "/pddl/switches/domain.pddl"), R"(
+(define (problem walled) (:domain switches) (:objects c1 c2 - cell)
+  (:init (at hall) (adjacent hall c1) (adjacent c1 hall) (adjacent c1 c2) (blocked c2))
+  (:goal (at c2))))");
+  for (auto* i : {&blocks, &switches}) {
+    for (auto kind : {SearchKind::kGbfsFF, SearchKind::kAstar}) {
+      Result r = solve(i->domain, i->problem, search_options(kind));
+      EXPECT_EQ(r.status, Status::kUnsolvable) << i->problem.name << " " << to_string(kind);
+      EXPECT_TRUE(r.plan.empty());
+    }
+  }
+}
+
+TEST(Search, NegativeGoalsAndPreconditionsAreRespected) {
+  auto i = parse(read_file(data_dir() + "/pddl/switches/domain.pddl"),
+                 read_file(data_dir() + "/pddl/switches/p4.pddl"));
+  for (auto kind : {SearchKind::kGbfsFF, SearchKind::kAstar}) {
+    Result r = solve_and_validate(i, search_options(kind));
+    ASSERT_TRUE(r.solved());
+    if (kind == SearchKind::kAstar) {
+      EXPECT_EQ(r.plan.size(), 9u);
+    }
+  }
+}
+
+TEST(Search, LimitsStopTheSearchWithTheirStatus) {
+  auto i = parse(shipped_domain("hanoi"), hanoi_problem(9));
+  Options expansions = search_options(SearchKind::kAstar);
+  expansions.limits.max_expansions = 50;
+  Result r = solve(i.domain, i.problem, expansions);
+  EXPECT_EQ(r.status, Status::kExpansionLimit);
+  EXPECT_LE(r.stats.expanded, 51);
+
+  Options time = search_options(SearchKind::kAstar);
+  time.limits.time_s = 0.02;
+  EXPECT_EQ(solve(i.domain, i.problem, time).status, Status::kTimeLimit);
+
+  Options memory = search_options(SearchKind::kAstar);
+  memory.limits.memory_mb = 1;
+  EXPECT_EQ(solve(i.domain, i.problem, memory).status, Status::kMemoryLimit);
+}
+
+TEST(Search, IpcInstancesSolveWithValidPlans) {
+  if (!testing::have_ipc())
+    GTEST_SKIP() << "../shared/benchmarks/ipc absent: IPC instances not tested";
+  namespace fs = std::filesystem;
+  int solved = 0;
+  for (const auto& c : planner_benchmark_cases(testing::ipc_dir())) {
+    if (c.source == "generated")
+      continue;
+    auto i = parse(c.domain_text, c.problem_text);
+    Result r = solve_and_validate(i, search_options(SearchKind::kGbfsFF));
+    EXPECT_TRUE(r.solved()) << c.name << ": " << to_string(r.status);
+    solved += r.solved();
+  }
+  EXPECT_GT(solved, 20);
+}
+
+TEST(Search, AstarSolvesSmallIpcInstancesOptimally) {
+  if (!testing::have_ipc())
+    GTEST_SKIP() << "../shared/benchmarks/ipc absent: IPC instances not tested";
+  for (const char* name : {"blocks/probBLOCKS-4-0", "blocks/probBLOCKS-5-1", "gripper/prob01",
+                           "logistics00/probLOGISTICS-4-0"}) {
+    std::string path = testing::ipc_dir() + "/" + name + ".pddl";
+    std::string dir = path.substr(0, path.rfind('/'));
+    auto i = parse(read_file(dir + "/domain.pddl"), read_file(path));
+    Result r = solve_and_validate(i, search_options(SearchKind::kAstar));
+    ASSERT_TRUE(r.solved()) << name;
+    EXPECT_EQ(static_cast<int>(r.plan.size()), shortest_plan_length(i)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace di::planner
