@@ -37,7 +37,9 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 if(DI_FUZZ)
-  # A clang build of the parser and its fuzz driver only (see Makefile: make fuzz).
+  # A clang build of the parser and its fuzz driver only (see Makefile: make test-fuzz).
+  set(DI_FUZZ_SECONDS 30 CACHE STRING "Seconds the fuzz test runs the parser fuzzer")
+  enable_testing()
   add_subdirectory(src/core)
   add_subdirectory(src/pddl)
   add_subdirectory(tests/fuzz)

@@ -15,7 +15,7 @@ function(di_add_test name)
 endfunction()
 
 foreach(layer core pddl planner world motion cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND (TARGET di_${layer} OR layer STREQUAL "cli"))
     add_subdirectory(${layer})
   endif()
 endforeach()

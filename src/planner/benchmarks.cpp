@@ -184,6 +184,7 @@ std::vector<BenchmarkCase> planner_benchmark_cases(const std::optional<std::stri
 
 }  // namespace di::planner
 
+#include "core/error.h"
 #include "core/timer.h"
 #include "pddl/parser.h"
 #include "pddl/validator.h"
@@ -202,8 +203,15 @@ BenchmarkResult run_benchmark_case(const BenchmarkCase& c, double time_limit_s, 
   while (static_cast<int>(times.size()) < max_repetitions &&
          (static_cast<int>(times.size()) < min_repetitions || total.seconds() < budget_s)) {
     Stopwatch one;
-    pddl::Domain domain = pddl::parse_domain(c.domain_text, c.name + "/domain");
-    pddl::Problem problem = pddl::parse_problem(c.problem_text, domain, c.name);
+    pddl::Domain domain;
+    pddl::Problem problem;
+    try {
+      domain = pddl::parse_domain(c.domain_text, c.name + "/domain");
+      problem = pddl::parse_problem(c.problem_text, domain, c.name);
+    } catch (const InputError& e) {
+      r.status = std::string("bad input: ") + e.what();
+      break;
+    }
     Result result = solve(domain, problem, options);
     times.push_back(one.milliseconds());
     if (times.size() == 1) {
@@ -217,6 +225,8 @@ BenchmarkResult run_benchmark_case(const BenchmarkCase& c, double time_limit_s, 
     }
   }
   r.repetitions = static_cast<int>(times.size());
+  if (times.empty())
+    return r;
   std::sort(times.begin(), times.end());
   r.min_ms = times.front();
   r.median_ms = times.size() % 2 == 1 ? times[times.size() / 2]

@@ -1,0 +1,5 @@
+(define (problem blocks-3)
+  (:domain blocks)
+  (:objects a b c - block)
+  (:init (on a table) (on b table) (on c a) (clear b) (clear c) (clear table) (empty))
+  (:goal (and (on a b) (on b c) (not (holding a)))))

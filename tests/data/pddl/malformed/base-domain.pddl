@@ -1,0 +1,5 @@
+(define (domain g)
+ (:types room ball)
+ (:predicates (at ?b - ball ?r - room) (robby ?r - room))
+ (:action move :parameters (?from ?to - room)
+  :precondition (robby ?from) :effect (and (robby ?to) (not (robby ?from)))))

@@ -1,0 +1,3 @@
+(define (domain d) (:predicates (p))
+ (:action pick :effect (p))
+ (:action pick :effect (p)))

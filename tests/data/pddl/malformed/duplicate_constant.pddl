@@ -1,0 +1,1 @@
+(define (domain d) (:constants k1 k2 k1))

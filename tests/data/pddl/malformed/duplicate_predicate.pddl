@@ -1,0 +1,1 @@
+(define (domain d) (:predicates (p) (q ?x) (p ?y)))

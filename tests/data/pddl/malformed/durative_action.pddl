@@ -1,0 +1,2 @@
+(define (domain d)
+  (:durative-action a :duration (= ?duration 1)))

@@ -1,0 +1,2 @@
+(define (problem p) (:domain g)
+  (:objects a b - ball a - room))

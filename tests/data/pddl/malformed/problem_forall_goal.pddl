@@ -1,0 +1,2 @@
+(define (problem p) (:domain g)
+ (:goal (forall (?b - ball) (at ?b r))))

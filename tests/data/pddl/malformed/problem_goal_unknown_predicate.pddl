@@ -1,0 +1,2 @@
+(define (problem p) (:domain g)
+  (:goal (not (holding a))))

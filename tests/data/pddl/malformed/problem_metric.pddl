@@ -1,0 +1,2 @@
+(define (problem p) (:domain g)
+  (:metric minimize (total-cost)))

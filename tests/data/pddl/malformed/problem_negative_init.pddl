@@ -1,0 +1,2 @@
+(define (problem p) (:domain g) (:objects r - room)
+  (:init (not (robby r))))

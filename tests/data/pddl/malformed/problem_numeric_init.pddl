@@ -1,0 +1,2 @@
+(define (problem p) (:domain g)
+  (:init (= (total-cost) 0)))

@@ -1,0 +1,2 @@
+(define (domain d) (:constants k) (:predicates (p ?x))
+ (:action a :effect (p kk)))

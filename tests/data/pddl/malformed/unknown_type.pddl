@@ -1,0 +1,4 @@
+(define (domain d)
+  (:types block)
+  (:predicates (on ?x - blok))
+)

@@ -1,0 +1,5 @@
+(define (problem rooms-1)
+  (:domain rooms)
+  (:objects r1 r2 - room c1 - corridor b1 - ball x1 - box)
+  (:init (at-robby r1) (at b1 r1) (at x1 r2) (locked c1))
+  (:goal (and (at b1 r2) (not (carrying x1)))))

@@ -1,0 +1,5 @@
+(define (problem fuzz-2) (:domain FUZZ)
+  (:requirements :strips :typing)
+  (:objects r1 r2 r3 - room b1 - ball right - gripper left - gripper)
+  (:init (at-robby r1) (at b1 r1) (free left) (free right))
+  (:goal (and (at b1 r3) (not (= r1 r2)) (carry b1 right))))
