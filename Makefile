@@ -23,6 +23,7 @@ demo: build
 	./$(BUILD)/domain-infer plan data/pddl/blocksworld/domain.pddl data/pddl/blocksworld/p5.pddl
 	./$(BUILD)/domain-infer validate data/pddl/hanoi/domain.pddl data/pddl/hanoi/p3.pddl \
 	  <(./$(BUILD)/domain-infer plan data/pddl/hanoi/domain.pddl data/pddl/hanoi/p3.pddl --search astar)
+	./$(BUILD)/domain-infer render data/scenes/tabletop.json -o $(BUILD)/tabletop.png
 
 test: test-release test-asan test-fuzz
 
@@ -45,6 +46,7 @@ test-fuzz: deps
 
 bench: build
 	./$(BUILD)/domain-infer bench planner
+	./$(BUILD)/domain-infer bench motion
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

@@ -2,3 +2,7 @@
 add_executable(planner_micro_bench planner_bench.cpp)
 target_link_libraries(planner_micro_bench PRIVATE di_planner benchmark::benchmark)
 set_target_properties(planner_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(motion_micro_bench motion_bench.cpp)
+target_link_libraries(motion_micro_bench PRIVATE di_motion di_world benchmark::benchmark)
+set_target_properties(motion_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

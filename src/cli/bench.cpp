@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "cli/bench_motion.h"
 #include "cli/command.h"
 #include "core/json.h"
 #include "planner/benchmarks.h"
@@ -83,6 +84,15 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   planner_cmd->add_option("--budget", flags->budget, "Seconds of repetitions per case");
   planner_cmd->callback(
       [flags, &exit_code] { exit_code = guarded([&] { return run_planner_bench(*flags); }); });
+
+  auto motion_json = std::make_shared<bool>(false);
+  CLI::App* motion_cmd = bench->add_subcommand(
+      "motion", "Collision checks/s, pick/place request times and success rate (Panda, tabletop)");
+  motion_cmd->add_flag("--json", *motion_json,
+                       "Print one JSON object {\"collision_checks_per_s\": ..., ...}");
+  motion_cmd->callback([motion_json, &exit_code] {
+    exit_code = guarded([&] { return run_motion_bench(*motion_json); });
+  });
 }
 
 }  // namespace di::cli

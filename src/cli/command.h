@@ -20,5 +20,6 @@ int guarded(const std::function<int()>& body);
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
+void add_render_command(CLI::App& app, int& exit_code);
 
 }  // namespace di::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   di::cli::add_plan_command(app, exit_code);
   di::cli::add_validate_command(app, exit_code);
   di::cli::add_bench_command(app, exit_code);
+  di::cli::add_render_command(app, exit_code);
 
   app.parse_complete_callback([&] { di::setup_logging(verbosity); });
   try {

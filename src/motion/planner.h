@@ -1,0 +1,88 @@
+// Motion planning in the arm's 7-D joint space: the straight line first, then OMPL's RRT-Connect,
+// shortcut simplification and a dense re-check of the returned path. Every call to
+// MotionPlanner::plan is one motion-planner query, the unit of cost the experiments count; the
+// planner keeps a record of each (time, outcome) for its caller to read.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/rng.h"
+#include "world/collision.h"
+
+namespace di::motion {
+
+using world::JointVector;
+using Path = std::vector<JointVector>;
+
+enum class QueryOutcome { Solved, InvalidStart, InvalidGoal, NoPath };
+std::string_view to_string(QueryOutcome outcome);
+
+struct QueryRecord {
+  double milliseconds = 0.0;
+  QueryOutcome outcome = QueryOutcome::NoPath;
+  bool straight_line = false;  // solved by the direct connection, without sampling
+};
+
+struct QueryStats {
+  long long queries = 0;
+  long long solved = 0;
+  long long straight_line = 0;
+  double total_ms = 0.0;
+  std::vector<QueryRecord> records;
+
+  void add(const QueryRecord& r);
+};
+
+struct PlannerOptions {
+  double time_limit = 1.0;  // seconds per query
+  // Largest motion of any point of the robot (or the grasped body) between two checked states of
+  // a returned path, metres.
+  double check_step = 0.01;
+  // The same bound while RRT-Connect explores; the path it finds is re-checked at check_step.
+  double planning_step = 0.02;
+  int shortcut_attempts = 60;
+};
+
+struct MotionResult {
+  QueryOutcome outcome = QueryOutcome::NoPath;
+  Path path;  // start ... goal, waypoints joined by straight joint-space segments
+  double milliseconds = 0.0;
+  std::string detail;  // why it failed, for people
+  bool ok() const { return outcome == QueryOutcome::Solved; }
+};
+
+class MotionPlanner {
+ public:
+  explicit MotionPlanner(PlannerOptions options = {});
+
+  // One query: a collision-free path from start to goal under `checker` (its scene, gripper and
+  // grasped body). Deterministic for the rng's state unless the time limit cuts the search short.
+  MotionResult plan(const world::CollisionChecker& checker, const JointVector& start,
+                    const JointVector& goal, Rng& rng);
+
+  const QueryStats& stats() const { return stats_; }
+  void reset_stats() { stats_ = {}; }
+  const PlannerOptions& options() const { return options_; }
+
+ private:
+  PlannerOptions options_;
+  QueryStats stats_;
+};
+
+// Number of pieces the segment a-b is cut into so that no point of the robot or a grasped body
+// moves more than `step` metres between consecutive states (a bound from Robot::sweep_radii).
+int segment_steps(const world::CollisionChecker& checker, const JointVector& a,
+                  const JointVector& b, double step);
+// True when every state on the straight segment from a to b (ends included), at that resolution,
+// is valid. Interior states are visited coarse to fine so that collisions show up early.
+bool check_segment(const world::CollisionChecker& checker, const JointVector& a,
+                   const JointVector& b, double step);
+// Index of the first segment of `path` that fails check_segment, -1 when the whole path is valid.
+int check_path(const world::CollisionChecker& checker, const Path& path, double step);
+// The path with intermediate states inserted at that resolution (for execution and pictures).
+Path densify(const world::CollisionChecker& checker, const Path& path, double step);
+
+}  // namespace di::motion

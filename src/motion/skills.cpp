@@ -1,0 +1,701 @@
+#include "motion/skills.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "world/state.h"
+
+namespace di::motion {
+
+using world::Body;
+using world::Pose;
+using world::Scene;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double angle_diff(double a, double b) {
+  return std::abs(std::remainder(a - b, 2 * kPi));
+}
+
+Pose raised(Pose p, double dz) {
+  p.translation().z() += dz;
+  return p;
+}
+
+// Gripper pointing straight down, its x axis at `yaw`; the fingers close along its y axis.
+Pose top_grasp_pose(const Eigen::Vector3d& position, double yaw) {
+  Pose p = Pose::Identity();
+  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d z(0.0, 0.0, -1.0);
+  p.linear().col(0) = x;
+  p.linear().col(1) = z.cross(x);
+  p.linear().col(2) = z;
+  p.translation() = position;
+  return p;
+}
+
+struct Grasp {
+  Pose tcp;  // world
+  double width;
+};
+
+// The lift that makes a grasped body (inflated by the margin) clear the surface it rested on.
+double lift_offset(const SkillContext& c) {
+  return c.options().collision.margin + 0.001;
+}
+
+// Yaw of the tool that the arm reaches most comfortably at a given spot: home's, turned to face it.
+double natural_yaw(const SkillContext& c, const Scene& s, const Eigen::Vector3d& at) {
+  const Pose home = world::tcp_world(s, c.robot(), c.robot().home());
+  const Eigen::Vector3d rel = s.robot.base.inverse() * at;
+  return world::yaw_of(home) + std::atan2(rel.y(), rel.x());
+}
+
+std::vector<Grasp> top_grasps(const Scene& s, int index, SkillContext& c) {
+  const Body& b = s.bodies[static_cast<std::size_t>(index)];
+  const double max_width = c.robot().max_gripper_width() - 2 * c.options().finger_clearance;
+  const double natural = natural_yaw(c, s, b.pose.translation());
+  const double body_yaw = world::yaw_of(b.pose);
+  std::vector<std::pair<double, double>> options;  // (tool yaw, width across the fingers)
+  if (b.kind == Body::Kind::Box) {
+    for (int k = 0; k < 4; ++k) {
+      // k even: fingers across the body's y extent; odd: across its x extent.
+      const double width = k % 2 == 0 ? b.extents.y() : b.extents.x();
+      options.emplace_back(body_yaw + k * kPi / 2, width);
+    }
+  } else {
+    const int n = std::max(1, c.options().grasp_candidates);
+    for (int k = 0; k < n; ++k) {
+      const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2 ...
+      options.emplace_back(natural + step * kPi / 4, b.extents.x());
+    }
+  }
+  std::stable_sort(options.begin(), options.end(), [&](const auto& a, const auto& o) {
+    return angle_diff(a.first, natural) < angle_diff(o.first, natural);
+  });
+  const double depth = std::min(b.height() / 2.0, 0.03);
+  // The finger tips reach 1 cm beyond the tcp and must keep the margin from the support.
+  const double lowest = world::bottom_z(b) + 0.01 + c.options().collision.margin + 0.003;
+  Eigen::Vector3d at = b.pose.translation();
+  at.z() = std::max(world::top_z(b) - depth, lowest);
+  std::vector<Grasp> out;
+  for (const auto& [yaw, width] : options) {
+    if (width <= max_width && static_cast<int>(out.size()) < c.options().grasp_candidates) {
+      out.push_back({top_grasp_pose(at, yaw), width});
+    }
+  }
+  return out;
+}
+
+// A body (not `moving`, not held) that overlaps `at` in footprint and height.
+int occupant(const Scene& s, int moving, const Body& at) {
+  for (std::size_t j = 0; j < s.bodies.size(); ++j) {
+    const int i = static_cast<int>(j);
+    if (i == moving || s.holding(i)) {
+      continue;
+    }
+    const Body& o = s.bodies[j];
+    if (world::footprint(o).overlaps(world::footprint(at)) &&
+        world::bottom_z(o) < world::top_z(at) - 1e-4 &&
+        world::top_z(o) > world::bottom_z(at) + 1e-4) {
+      return i;
+    }
+  }
+  return -1;
+}
+
+// IK for a world tcp pose, accepting only valid configurations (and, with `near`, ones close to it
+// so that the straight joint motion between them stays short).
+std::optional<JointVector> solve_ik(SkillContext& c, world::CollisionChecker& checker,
+                                    const Scene& s, const Pose& tcp, const JointVector& seed,
+                                    const JointVector* near, int restarts) {
+  world::IkOptions ik = c.options().ik;
+  ik.restarts = restarts;
+  return c.robot().ik_filtered(
+      s.robot.base.inverse() * tcp, seed, c.rng(),
+      [&](const JointVector& q) {
+        return (near == nullptr || (q - *near).cwiseAbs().maxCoeff() < 1.0) && checker.valid(q);
+      },
+      ik);
+}
+
+// Puts the held body at one of `targets` (final resting poses), trying them in order.
+struct Placement {
+  Pose final_pose;    // where the body comes to rest
+  double drop = 0.0;  // released this high above it (over a container's walls) and falls
+};
+
+SkillResult place_at(const Scene& scene, const std::vector<Placement>& targets, SkillContext& c,
+                     const std::string& what) {
+  SkillBuilder b(scene, c);
+  if (!scene.robot.attached) {
+    return b.fail(Failure::NotHolding, fmt::format("cannot place {}: the gripper is empty", what));
+  }
+  const int index = scene.robot.attached->body;
+  const Body& held = scene.bodies[static_cast<std::size_t>(index)];
+  const Pose tcp_to_body = scene.robot.attached->tcp_to_body;
+  const double held_width = scene.robot.gripper;
+  const double open = std::min(c.robot().max_gripper_width(), held_width + 0.02);
+  Failure failure = Failure::NoIk;
+  std::string reason = fmt::format("no collision-free configuration puts {} {}", held.name, what);
+  int occupied = 0;
+  for (const Placement& placement : targets) {
+    const Pose& target = placement.final_pose;
+    Body at = held;
+    at.pose = target;
+    if (const int o = occupant(scene, index, at); o >= 0) {
+      ++occupied;
+      reason = fmt::format("the target {} is occupied by {}", what,
+                           scene.bodies[static_cast<std::size_t>(o)].name);
+      continue;
+    }
+    const Pose tcp = raised(target, lift_offset(c) + placement.drop) * tcp_to_body.inverse();
+    const Pose pre = raised(tcp, c.options().approach_height);
+    world::CollisionChecker& checker = c.checker_for(scene);
+    const auto q_pre =
+        solve_ik(c, checker, scene, pre, scene.robot.joints, nullptr, c.options().ik.restarts);
+    if (!q_pre) {
+      continue;
+    }
+    const auto q_place = solve_ik(c, checker, scene, tcp, *q_pre, &*q_pre, 4);
+    if (!q_place) {
+      continue;
+    }
+    SkillBuilder attempt(b);
+    if (!attempt.move_to(*q_pre, "transfer")) {
+      failure = Failure::NoPath;
+      reason = fmt::format("no path to above the target {}: {}", what, attempt.last_problem());
+      continue;
+    }
+    if (!attempt.move_straight(*q_place, "lower")) {
+      failure = Failure::NoPath;
+      reason = fmt::format("cannot lower {} {}: {}", held.name, what, attempt.last_problem());
+      continue;
+    }
+    attempt.release(target, open);
+    const int ignored[] = {index};
+    if (!attempt.move_straight(*q_pre, "retreat", ignored)) {
+      failure = Failure::NoPath;
+      reason =
+          fmt::format("cannot retreat after placing {}: {}", held.name, attempt.last_problem());
+      continue;
+    }
+    return attempt.succeed();
+  }
+  if (occupied == static_cast<int>(targets.size()) && occupied > 0) {
+    failure = Failure::TargetOccupied;
+  }
+  return b.fail(failure, reason);
+}
+
+// Upright resting pose of a body with its centre above (x, y) and its bottom at height z.
+Pose resting_pose(const Body& b, double x, double y, double bottom, double yaw) {
+  return world::make_pose(x, y, bottom + b.height() / 2, yaw);
+}
+
+// Yaws under which a body looks the same (boxes: half turns, quarter turns when square; round
+// bodies: any, so a few).
+std::vector<double> yaw_variants(const Body& b, double yaw, bool quarter_turns) {
+  std::vector<double> out;
+  if (b.kind == Body::Kind::Box) {
+    const bool square = std::abs(b.extents.x() - b.extents.y()) < 1e-6;
+    const int n = quarter_turns || square ? 4 : 2;
+    for (int k = 0; k < n; ++k) {
+      out.push_back(yaw + k * 2 * kPi / n);
+    }
+  } else {
+    for (int k = 0; k < 8; ++k) {
+      const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);
+      out.push_back(yaw + step * kPi / 4);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string_view to_string(Failure f) {
+  switch (f) {
+    case Failure::None:
+      return "none";
+    case Failure::BadRequest:
+      return "bad request";
+    case Failure::NotHolding:
+      return "not holding";
+    case Failure::AlreadyHolding:
+      return "already holding";
+    case Failure::Covered:
+      return "covered";
+    case Failure::NoGrasp:
+      return "no grasp";
+    case Failure::NoIk:
+      return "no ik";
+    case Failure::NoPath:
+      return "no path";
+    case Failure::TargetOccupied:
+      return "target occupied";
+  }
+  return "?";
+}
+
+void Trajectory::append(const Trajectory& other) {
+  segments.insert(segments.end(), other.segments.begin(), other.segments.end());
+}
+
+std::size_t Trajectory::waypoint_count() const {
+  std::size_t n = 0;
+  for (const auto& s : segments) {
+    n += s.path.size();
+  }
+  return n;
+}
+
+SkillContext::SkillContext(const world::Robot& robot, MotionPlanner& planner, Rng& rng,
+                           SkillOptions options)
+    : robot_(robot), planner_(planner), rng_(rng), options_(options) {}
+
+world::CollisionChecker& SkillContext::checker_for(const Scene& scene) {
+  if (!checker_) {
+    checker_.emplace(robot_, scene, options_.collision);
+  } else {
+    checker_->set_scene(scene);
+  }
+  return *checker_;
+}
+
+SkillBuilder::SkillBuilder(const Scene& start, SkillContext& context)
+    : start_(start),
+      scene_(start),
+      context_(context),
+      queries_at_start_(context.planner().stats().queries) {}
+
+bool SkillBuilder::move_to(const JointVector& goal, std::string label) {
+  world::CollisionChecker& checker = context_.checker_for(scene_);
+  MotionResult r = context_.planner().plan(checker, scene_.robot.joints, goal, context_.rng());
+  if (!r.ok()) {
+    problem_ = r.detail;
+    return false;
+  }
+  TrajectorySegment seg;
+  seg.kind = TrajectorySegment::Kind::Move;
+  seg.label = std::move(label);
+  seg.path = std::move(r.path);
+  seg.gripper = scene_.robot.gripper;
+  seg.body = scene_.robot.attached ? scene_.robot.attached->body : -1;
+  trajectory_.segments.push_back(std::move(seg));
+  world::set_joints(scene_, context_.robot(), goal);
+  return true;
+}
+
+bool SkillBuilder::move_straight(const JointVector& goal, std::string label,
+                                 std::span<const int> ignored) {
+  world::CollisionChecker& checker = context_.checker_for(scene_);
+  for (int i : ignored) {
+    checker.set_ignored(i, true);
+  }
+  const bool ok =
+      check_segment(checker, scene_.robot.joints, goal, context_.planner().options().check_step);
+  if (!ok) {
+    const int n =
+        segment_steps(checker, scene_.robot.joints, goal, context_.planner().options().check_step);
+    // Name what is hit, for the reason.
+    for (int k = 0; k <= n; ++k) {
+      const JointVector q =
+          scene_.robot.joints + (static_cast<double>(k) / n) * (goal - scene_.robot.joints);
+      if (auto c = checker.first_contact(q)) {
+        problem_ = fmt::format("{} collides with {}", c->first, c->second);
+        break;
+      }
+    }
+    return false;
+  }
+  TrajectorySegment seg;
+  seg.kind = TrajectorySegment::Kind::Move;
+  seg.label = std::move(label);
+  seg.path = {scene_.robot.joints, goal};
+  seg.ignored.assign(ignored.begin(), ignored.end());
+  seg.gripper = scene_.robot.gripper;
+  seg.body = scene_.robot.attached ? scene_.robot.attached->body : -1;
+  trajectory_.segments.push_back(std::move(seg));
+  world::set_joints(scene_, context_.robot(), goal);
+  return true;
+}
+
+void SkillBuilder::grasp(int body, double width, double lift) {
+  scene_.robot.gripper = width;
+  Body& b = scene_.bodies.at(static_cast<std::size_t>(body));
+  b.pose = raised(b.pose, lift);
+  world::attach(scene_, context_.robot(), body);
+  TrajectorySegment seg;
+  seg.kind = TrajectorySegment::Kind::Grasp;
+  seg.label = "grasp";
+  seg.gripper = width;
+  seg.body = body;
+  seg.body_pose = b.pose;
+  trajectory_.segments.push_back(std::move(seg));
+}
+
+void SkillBuilder::release(const Pose& final_pose, double width) {
+  TrajectorySegment seg;
+  seg.kind = TrajectorySegment::Kind::Release;
+  seg.label = "release";
+  seg.gripper = width;
+  seg.body = scene_.robot.attached ? scene_.robot.attached->body : -1;
+  seg.body_pose = final_pose;
+  if (seg.body >= 0) {
+    scene_.bodies[static_cast<std::size_t>(seg.body)].pose = final_pose;
+  }
+  world::detach(scene_);
+  scene_.robot.gripper = width;
+  trajectory_.segments.push_back(std::move(seg));
+}
+
+void SkillBuilder::set_gripper(double width, std::string label) {
+  scene_.robot.gripper = width;
+  TrajectorySegment seg;
+  seg.kind = TrajectorySegment::Kind::Release;
+  seg.label = std::move(label);
+  seg.gripper = width;
+  seg.body = -1;
+  trajectory_.segments.push_back(std::move(seg));
+}
+
+void SkillBuilder::set_property(int body, const std::string& name, double value,
+                                std::string label) {
+  scene_.bodies.at(static_cast<std::size_t>(body)).properties[name] = value;
+  TrajectorySegment seg;
+  seg.kind = TrajectorySegment::Kind::Effect;
+  seg.label = std::move(label);
+  seg.gripper = scene_.robot.gripper;
+  seg.body = body;
+  seg.property = name;
+  seg.value = value;
+  trajectory_.segments.push_back(std::move(seg));
+}
+
+SkillResult SkillBuilder::succeed() {
+  SkillResult r;
+  r.trajectory = trajectory_;
+  r.scene = scene_;
+  r.queries = context_.planner().stats().queries - queries_at_start_;
+  r.milliseconds = clock_.milliseconds();
+  return r;
+}
+
+SkillResult SkillBuilder::fail(Failure failure, std::string reason) {
+  SkillResult r;
+  r.failure = failure;
+  r.reason = std::move(reason);
+  r.scene = start_;
+  r.queries = context_.planner().stats().queries - queries_at_start_;
+  r.milliseconds = clock_.milliseconds();
+  return r;
+}
+
+SkillResult pick(const Scene& scene, std::string_view name, SkillContext& c) {
+  SkillBuilder b(scene, c);
+  if (scene.robot.attached) {
+    return b.fail(
+        Failure::AlreadyHolding,
+        fmt::format("cannot pick {}: already holding {}", name,
+                    scene.bodies[static_cast<std::size_t>(scene.robot.attached->body)].name));
+  }
+  const int index = scene.find_body(name);
+  if (index < 0) {
+    return b.fail(Failure::BadRequest, fmt::format("cannot pick {}: no such body", name));
+  }
+  if (const auto on = world::bodies_on(scene, index); !on.empty()) {
+    return b.fail(Failure::Covered,
+                  fmt::format("cannot pick {}: it is covered by {}", name,
+                              scene.bodies[static_cast<std::size_t>(on[0])].name));
+  }
+  const std::vector<Grasp> grasps = top_grasps(scene, index, c);
+  if (grasps.empty()) {
+    return b.fail(Failure::NoGrasp,
+                  fmt::format("cannot pick {}: it is wider than the gripper opens", name));
+  }
+  Scene open = scene;
+  open.robot.gripper = c.robot().max_gripper_width();
+  Failure failure = Failure::NoIk;
+  std::string reason = fmt::format("cannot pick {}: no collision-free grasp configuration", name);
+  for (const Grasp& g : grasps) {
+    world::CollisionChecker& checker = c.checker_for(open);
+    const Pose pre = raised(g.tcp, c.options().approach_height);
+    const auto q_pre =
+        solve_ik(c, checker, open, pre, scene.robot.joints, nullptr, c.options().ik.restarts);
+    if (!q_pre) {
+      continue;
+    }
+    checker.set_ignored(index, true);
+    const auto q_grasp = solve_ik(c, checker, open, g.tcp, *q_pre, &*q_pre, 4);
+    if (!q_grasp) {
+      continue;
+    }
+    SkillBuilder attempt(b);
+    if (scene.robot.gripper < open.robot.gripper) {
+      attempt.set_gripper(open.robot.gripper, "open");
+    }
+    if (!attempt.move_to(*q_pre, "approach")) {
+      failure = Failure::NoPath;
+      reason =
+          fmt::format("cannot pick {}: no path to the pre-grasp: {}", name, attempt.last_problem());
+      continue;
+    }
+    const int ignored[] = {index};
+    if (!attempt.move_straight(*q_grasp, "descend", ignored)) {
+      failure = Failure::NoPath;
+      reason = fmt::format("cannot pick {}: cannot descend: {}", name, attempt.last_problem());
+      continue;
+    }
+    attempt.grasp(index, g.width, lift_offset(c));
+    if (!attempt.move_straight(*q_pre, "lift")) {
+      failure = Failure::NoPath;
+      reason = fmt::format("cannot pick {}: cannot lift: {}", name, attempt.last_problem());
+      continue;
+    }
+    return attempt.succeed();
+  }
+  return b.fail(failure, reason);
+}
+
+SkillResult place_on_table(const Scene& scene, double x, double y, double yaw, SkillContext& c) {
+  if (!scene.robot.attached) {
+    return SkillBuilder(scene, c).fail(Failure::NotHolding, "cannot place: the gripper is empty");
+  }
+  const Body& held = scene.bodies[static_cast<std::size_t>(scene.robot.attached->body)];
+  std::vector<Placement> targets;
+  for (double a : yaw_variants(held, yaw, false)) {
+    targets.push_back({resting_pose(held, x, y, scene.table.top(), a)});
+  }
+  return place_at(scene, targets, c, fmt::format("on the table at ({:.3f}, {:.3f})", x, y));
+}
+
+SkillResult place_on(const Scene& scene, std::string_view support, SkillContext& c) {
+  SkillBuilder b(scene, c);
+  if (!scene.robot.attached) {
+    return b.fail(Failure::NotHolding, "cannot place: the gripper is empty");
+  }
+  const int s = scene.find_body(support);
+  if (s < 0 || scene.holding(s)) {
+    return b.fail(Failure::BadRequest,
+                  fmt::format("cannot place on {}: no such free body", support));
+  }
+  if (const auto on = world::bodies_on(scene, s); !on.empty()) {
+    return b.fail(Failure::TargetOccupied,
+                  fmt::format("cannot place on {}: {} is already on it", support,
+                              scene.bodies[static_cast<std::size_t>(on[0])].name));
+  }
+  const Body& held = scene.bodies[static_cast<std::size_t>(scene.robot.attached->body)];
+  const Body& base = scene.bodies[static_cast<std::size_t>(s)];
+  std::vector<Placement> targets;
+  for (double a : yaw_variants(held, world::yaw_of(base.pose), true)) {
+    targets.push_back({resting_pose(held, base.pose.translation().x(), base.pose.translation().y(),
+                                    world::top_z(base), a)});
+  }
+  return place_at(scene, targets, c, fmt::format("on {}", support));
+}
+
+SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext& c) {
+  SkillBuilder b(scene, c);
+  if (!scene.robot.attached) {
+    return b.fail(Failure::NotHolding, "cannot place: the gripper is empty");
+  }
+  const int f = scene.find_fixture(fixture);
+  if (f < 0) {
+    return b.fail(Failure::BadRequest, fmt::format("cannot place in {}: no such fixture", fixture));
+  }
+  const world::Fixture& fx = scene.fixtures[static_cast<std::size_t>(f)];
+  const world::PlacementRegion region = world::placement_region(fx);
+  const Body& held = scene.bodies[static_cast<std::size_t>(scene.robot.attached->body)];
+  const double half =
+      held.kind == Body::Kind::Box ? held.extents.head<2>().norm() / 2 : held.radius();
+  const Eigen::Vector2d room = region.half_extents - Eigen::Vector2d(half, half);
+  if (room.x() < 0 || room.y() < 0) {
+    return b.fail(Failure::BadRequest,
+                  fmt::format("cannot place {} in {}: it does not fit", held.name, fixture));
+  }
+  const double yaw = world::yaw_of(fx.pose);
+  // Into a container the body is dropped from just above its walls, as the hand cannot reach in.
+  double wall_top = 0.0;
+  for (const world::PlacedShape& ps : world::fixture_geometry(fx)) {
+    wall_top = std::max(wall_top, ps.origin.translation().z() + ps.shape.size.z() / 2);
+  }
+  const double drop = wall_top > region.floor + 1e-6 ? wall_top - region.floor + 0.01 : 0.0;
+  std::vector<Placement> targets;
+  for (int k = 0; k < c.options().placement_candidates; ++k) {
+    const Eigen::Vector2d local = k == 0 ? Eigen::Vector2d::Zero()
+                                         : Eigen::Vector2d(c.rng().uniform(-room.x(), room.x()),
+                                                           c.rng().uniform(-room.y(), room.y()));
+    const Eigen::Vector3d at = fx.pose * Eigen::Vector3d(local.x(), local.y(), region.floor);
+    targets.push_back({resting_pose(held, at.x(), at.y(), at.z(), yaw + (k % 2) * kPi / 2), drop});
+  }
+  return place_at(scene, targets, c, fmt::format("in {}", fixture));
+}
+
+SkillResult retreat(const Scene& scene, SkillContext& c) {
+  SkillBuilder b(scene, c);
+  const Pose up =
+      raised(world::tcp_world(scene, c.robot(), scene.robot.joints), c.options().approach_height);
+  world::CollisionChecker& checker = c.checker_for(scene);
+  const auto q = solve_ik(c, checker, scene, up, scene.robot.joints, &scene.robot.joints, 4);
+  if (!q) {
+    return b.fail(Failure::NoIk, "cannot retreat: no collision-free configuration above");
+  }
+  if (!b.move_straight(*q, "retreat")) {
+    return b.fail(Failure::NoPath, "cannot retreat: " + b.last_problem());
+  }
+  return b.succeed();
+}
+
+SkillResult go_home(const Scene& scene, SkillContext& c) {
+  SkillBuilder b(scene, c);
+  if (!b.move_to(c.robot().home(), "home")) {
+    return b.fail(Failure::NoPath, "cannot go home: " + b.last_problem());
+  }
+  return b.succeed();
+}
+
+void SkillLibrary::add(const std::string& name, SkillFunction function) {
+  skills_[name] = std::move(function);
+}
+
+bool SkillLibrary::contains(std::string_view name) const {
+  return skills_.contains(name);
+}
+
+std::vector<std::string> SkillLibrary::names() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : skills_) {
+    out.push_back(k);
+  }
+  return out;
+}
+
+SkillResult SkillLibrary::run(std::string_view name, const Scene& scene,
+                              std::span<const std::string> args, SkillContext& context) const {
+  auto it = skills_.find(name);
+  if (it == skills_.end()) {
+    return SkillBuilder(scene, context)
+        .fail(Failure::BadRequest, fmt::format("no skill '{}'", name));
+  }
+  return it->second(scene, args, context);
+}
+
+SkillLibrary SkillLibrary::standard() {
+  SkillLibrary lib;
+  auto arity = [](std::string_view name, std::size_t n, std::span<const std::string> args,
+                  const Scene& s, SkillContext& c) -> std::optional<SkillResult> {
+    if (args.size() != n) {
+      return SkillBuilder(s, c).fail(
+          Failure::BadRequest,
+          fmt::format("{} takes {} argument(s), got {}", name, n, args.size()));
+    }
+    return std::nullopt;
+  };
+  lib.add("pick", [arity](const Scene& s, std::span<const std::string> a, SkillContext& c) {
+    if (auto bad = arity("pick", 1, a, s, c)) {
+      return *bad;
+    }
+    return pick(s, a[0], c);
+  });
+  lib.add("place_on", [arity](const Scene& s, std::span<const std::string> a, SkillContext& c) {
+    if (auto bad = arity("place_on", 1, a, s, c)) {
+      return *bad;
+    }
+    return place_on(s, a[0], c);
+  });
+  lib.add("place_in", [arity](const Scene& s, std::span<const std::string> a, SkillContext& c) {
+    if (auto bad = arity("place_in", 1, a, s, c)) {
+      return *bad;
+    }
+    return place_in(s, a[0], c);
+  });
+  lib.add("place_on_table",
+          [arity](const Scene& s, std::span<const std::string> a, SkillContext& c) {
+            if (auto bad = arity("place_on_table", 3, a, s, c)) {
+              return *bad;
+            }
+            double v[3];
+            for (int i = 0; i < 3; ++i) {
+              char* end = nullptr;
+              v[i] = std::strtod(a[static_cast<std::size_t>(i)].c_str(), &end);
+              if (end == a[static_cast<std::size_t>(i)].c_str() || *end != '\0') {
+                return SkillBuilder(s, c).fail(Failure::BadRequest,
+                                               fmt::format("place_on_table: '{}' is not a number",
+                                                           a[static_cast<std::size_t>(i)]));
+              }
+            }
+            return place_on_table(s, v[0], v[1], v[2], c);
+          });
+  lib.add("retreat", [arity](const Scene& s, std::span<const std::string> a, SkillContext& c) {
+    if (auto bad = arity("retreat", 0, a, s, c)) {
+      return *bad;
+    }
+    return retreat(s, c);
+  });
+  lib.add("home", [arity](const Scene& s, std::span<const std::string> a, SkillContext& c) {
+    if (auto bad = arity("home", 0, a, s, c)) {
+      return *bad;
+    }
+    return go_home(s, c);
+  });
+  return lib;
+}
+
+std::vector<Scene> trajectory_frames(const Scene& start, const Trajectory& trajectory,
+                                     const world::Robot& robot, int max_frames) {
+  std::vector<Scene> all{start};
+  Scene s = start;
+  for (const TrajectorySegment& seg : trajectory.segments) {
+    switch (seg.kind) {
+      case TrajectorySegment::Kind::Move: {
+        for (std::size_t i = 0; i + 1 < seg.path.size(); ++i) {
+          const double dist = (seg.path[i + 1] - seg.path[i]).cwiseAbs().maxCoeff();
+          const int n = std::max(1, static_cast<int>(std::ceil(dist / 0.1)));
+          for (int k = 1; k <= n; ++k) {
+            world::set_joints(
+                s, robot,
+                seg.path[i] + (static_cast<double>(k) / n) * (seg.path[i + 1] - seg.path[i]));
+            all.push_back(s);
+          }
+        }
+        break;
+      }
+      case TrajectorySegment::Kind::Grasp:
+        s.robot.gripper = seg.gripper;
+        s.bodies.at(static_cast<std::size_t>(seg.body)).pose = seg.body_pose;
+        world::attach(s, robot, seg.body);
+        all.push_back(s);
+        break;
+      case TrajectorySegment::Kind::Release:
+        if (seg.body >= 0) {
+          world::detach(s);
+          s.bodies.at(static_cast<std::size_t>(seg.body)).pose = seg.body_pose;
+        }
+        s.robot.gripper = seg.gripper;
+        all.push_back(s);
+        break;
+      case TrajectorySegment::Kind::Effect:
+        s.bodies.at(static_cast<std::size_t>(seg.body)).properties[seg.property] = seg.value;
+        all.push_back(s);
+        break;
+    }
+  }
+  if (max_frames <= 1 || static_cast<int>(all.size()) <= max_frames) {
+    return all;
+  }
+  std::vector<Scene> out;
+  for (int k = 0; k < max_frames; ++k) {
+    const auto i = static_cast<std::size_t>(std::llround(
+        static_cast<double>(k) * static_cast<double>(all.size() - 1) / (max_frames - 1)));
+    out.push_back(all[i]);
+  }
+  return out;
+}
+
+}  // namespace di::motion

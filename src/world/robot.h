@@ -1,0 +1,90 @@
+// The robot arm: a URDF read with urdfdom into a KDL chain (base link to tool centre point),
+// forward kinematics of every link, and inverse kinematics of the gripper pose with joint limits.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "world/geometry.h"
+
+namespace di::world {
+
+// One rigid body of the robot with its collision geometry (in the link frame).
+struct RobotLink {
+  std::string name;
+  // Index of the link's frame in the vector Robot::link_frames fills.
+  int frame = 0;
+  // Index of the parent link in Robot::links(), -1 for the base.
+  int parent = -1;
+  // Fingers move with the gripper width instead of the arm joints.
+  bool finger = false;
+  std::vector<PlacedShape> geometry;
+};
+
+struct IkOptions {
+  // Random restarts after the attempt from the seed configuration.
+  int restarts = 30;
+  double position_tolerance = 1e-4;     // metres
+  double orientation_tolerance = 1e-3;  // radians
+};
+
+class Robot {
+ public:
+  // Reads a URDF file; throws InputError naming the file when it is missing or not a serial arm
+  // with seven revolute joints from `base_link` to `tcp_link`.
+  static Robot load(const std::string& urdf_path, const std::string& base_link = "panda_link0",
+                    const std::string& tcp_link = "panda_hand_tcp");
+  // The shipped Panda (data/robots/panda.urdf of the source tree this was built from).
+  static Robot panda();
+  static std::string default_urdf_path();
+
+  const std::string& name() const;
+  const JointVector& lower() const;
+  const JointVector& upper() const;
+  // A comfortable configuration above the table, gripper pointing down.
+  const JointVector& home() const;
+  double max_gripper_width() const;
+  bool within_limits(const JointVector& q) const;
+
+  const std::vector<RobotLink>& links() const;
+  // Index into links(), -1 when absent.
+  int find_link(const std::string& name) const;
+  int hand_link() const;
+  // Links joined by a joint (geometry-less links in between are looked through) never count as
+  // colliding: their shapes overlap at the joint by design.
+  bool adjacent(int link_a, int link_b) const;
+
+  // Frames of all links in the robot base frame, indexed by RobotLink::frame; the last one is the
+  // tool centre point. `frames` is resized as needed (reuse it to avoid allocation).
+  void link_frames(const JointVector& q, double gripper_width, std::vector<Pose>& frames) const;
+  int tcp_frame() const;
+  // Tool centre point in the robot base frame.
+  Pose tcp_pose(const JointVector& q) const;
+
+  // A configuration within the joint limits whose tool centre point is `target` (base frame): first
+  // from `seed`, then from random restarts drawn from `rng` (deterministic for the rng's state).
+  std::optional<JointVector> ik(const Pose& target, const JointVector& seed, Rng& rng,
+                                const IkOptions& options = {}) const;
+  // As ik, but a solution must also pass `accept` (e.g. be collision-free) to end the restarts.
+  std::optional<JointVector> ik_filtered(const Pose& target, const JointVector& seed, Rng& rng,
+                                         const std::function<bool(const JointVector&)>& accept,
+                                         const IkOptions& options = {}) const;
+
+  // Upper bound, per joint, on how far (metres) any point of the arm, gripper or a grasped body of
+  // at most `payload_radius` moves per radian of that joint: used to bound the motion between
+  // collision-checked states.
+  JointVector sweep_radii(double payload_radius) const;
+
+  JointVector random_configuration(Rng& rng) const;
+
+  struct Impl;
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace di::world
