@@ -61,6 +61,7 @@ int run_plan(const PlanFlags& flags) {
                 {"expanded", s.expanded},
                 {"evaluated", s.evaluated},
                 {"generated", s.generated},
+                {"states", s.states},
                 {"grounding_s", s.grounding_s},
                 {"search_s", s.search_s},
                 {"time_s", s.grounding_s + s.search_s}};

@@ -25,6 +25,9 @@ class SearchSpace {
         heuristics_(task) {
     buffer_.resize(registry_.words());
   }
+  ~SearchSpace() { stats_.states = static_cast<std::int64_t>(registry_.size()); }
+  SearchSpace(const SearchSpace&) = delete;
+  SearchSpace& operator=(const SearchSpace&) = delete;
 
   StateId initial() {
     std::fill(buffer_.begin(), buffer_.end(), 0);
@@ -86,7 +89,6 @@ class SearchSpace {
   }
 
   StateView state(StateId id) const { return registry_.get(id); }
-  std::size_t states() const { return registry_.size(); }
   const SuccessorGenerator& successors() const { return successors_; }
   RelaxedHeuristics& heuristics() { return heuristics_; }
   Statistics& stats() { return stats_; }
@@ -219,9 +221,7 @@ SearchResult greedy_best_first_search(const GroundTask& task, const SearchLimits
     }
     for (OperatorId o : applicable)
       is_preferred[static_cast<std::size_t>(o)] = 0;
-    stats.states = static_cast<std::int64_t>(space.states());
   }
-  stats.states = static_cast<std::int64_t>(space.states());
   return {Status::kUnsolvable, {}};
 }
 
@@ -257,10 +257,8 @@ SearchResult astar_search(const GroundTask& task, AdmissibleHeuristic heuristic,
     auto si = static_cast<std::size_t>(e.s);
     if (e.g != g[si] || closed[si])
       continue;
-    if (space.is_goal(e.s)) {
-      stats.states = static_cast<std::int64_t>(space.states());
+    if (space.is_goal(e.s))
       return {Status::kSolved, space.extract_plan(e.s)};
-    }
     closed[si] = 1;
     if (auto hit = space.limit_hit(open.size() * sizeof(Entry) + g.capacity() * 9))
       return {*hit, {}};
@@ -286,7 +284,6 @@ SearchResult astar_search(const GroundTask& task, AdmissibleHeuristic heuristic,
       open.push({gt + h[ti], h[ti], gt, t});
     }
   }
-  stats.states = static_cast<std::int64_t>(space.states());
   return {Status::kUnsolvable, {}};
 }
 

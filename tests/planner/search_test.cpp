@@ -74,6 +74,7 @@ TEST(Search, BothSearchesSolveShippedProblemsWithValidPlans) {
       EXPECT_GT(r.stats.facts, 0);
       EXPECT_GT(r.stats.operators, 0);
       EXPECT_GT(r.stats.evaluated, 0);
+      EXPECT_GE(r.stats.states, r.stats.expanded);
     }
   }
 }
