@@ -1,0 +1,326 @@
+#include "inference/domain_builder.h"
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <set>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace di::inference {
+
+namespace {
+
+using demo::LogicalState;
+using demo::NamedAtom;
+
+std::string atom_text(const NamedAtom& atom) {
+  std::string out = "(" + atom.predicate;
+  for (const std::string& a : atom.args)
+    out += " " + a;
+  return out + ")";
+}
+
+pddl::TypeId type_id(const tamp::Signature& signature, const std::string& name,
+                     const std::string& what) {
+  auto t = signature.types.find_type(name);
+  if (!t)
+    throw InputError(
+        fmt::format("{}: unknown type '{}' (not in the vocabulary's hierarchy)", what, name));
+  return *t;
+}
+
+std::vector<pddl::Parameter> parameters_of(const tamp::Signature& signature,
+                                           const tamp::ElementSignature& element) {
+  std::vector<pddl::Parameter> params;
+  for (std::size_t i = 0; i < element.parameter_types.size(); ++i)
+    params.push_back(pddl::Parameter{
+        fmt::format("?x{}", i + 1),
+        {type_id(signature, element.parameter_types[i], "'" + element.name + "'")}});
+  return params;
+}
+
+std::vector<LiftedAtom> intersect(const std::vector<LiftedAtom>& a,
+                                  const std::vector<LiftedAtom>& b) {
+  std::vector<LiftedAtom> out;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+std::vector<LiftedAtom> difference(const std::vector<LiftedAtom>& a,
+                                   const std::vector<LiftedAtom>& b) {
+  std::vector<LiftedAtom> out;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+// Checks a trajectory against the signature; every error names where it is.
+class TrajectoryChecker {
+ public:
+  TrajectoryChecker(const tamp::Signature& signature, const demo::LogicalTrajectory& trajectory,
+                    std::string where)
+      : signature_(signature), where_(std::move(where)) {
+    for (const demo::ObjectDecl& o : trajectory.objects) {
+      pddl::TypeId t = type_id(signature, o.type, where_ + ": object '" + o.name + "'");
+      if (!objects_.emplace(o.name, t).second)
+        fail(fmt::format("object '{}' is declared twice", o.name));
+    }
+    check_state(trajectory.initial, "initial state");
+    check_state(trajectory.final, "final state");
+    for (std::size_t s = 0; s < trajectory.steps.size(); ++s) {
+      const demo::LogicalStep& step = trajectory.steps[s];
+      std::string at = fmt::format("step {} ({}", s + 1, step.action);
+      for (const std::string& a : step.args)
+        at += " " + a;
+      at += ")";
+      auto a = signature.find_action(step.action);
+      if (!a)
+        fail(fmt::format("{}: unknown action '{}'", at, step.action));
+      const auto& sig = signature.actions[static_cast<std::size_t>(*a)];
+      check_args(step.args, sig, at);
+      check_state(step.pre_image, at + " pre-image");
+      check_state(step.post_image, at + " post-image");
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(where_ + ": " + what); }
+
+  void check_args(const std::vector<std::string>& args, const tamp::ElementSignature& sig,
+                  const std::string& at) const {
+    if (args.size() != sig.parameter_types.size())
+      fail(fmt::format("{}: '{}' takes {} arguments, got {}", at, sig.name,
+                       sig.parameter_types.size(), args.size()));
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      auto o = objects_.find(args[i]);
+      if (o == objects_.end())
+        fail(fmt::format("{}: undeclared object '{}'", at, args[i]));
+      pddl::TypeId want = type_id(signature_, sig.parameter_types[i], "'" + sig.name + "'");
+      if (!signature_.types.is_subtype(o->second, want))
+        fail(fmt::format("{}: object '{}' of type '{}' cannot be argument {} of '{}' (type '{}')",
+                         at, args[i],
+                         signature_.types.types[static_cast<std::size_t>(o->second)].name, i + 1,
+                         sig.name, sig.parameter_types[i]));
+    }
+  }
+
+  void check_state(const LogicalState& state, const std::string& what) const {
+    for (const NamedAtom& atom : state) {
+      auto p = signature_.find_predicate(atom.predicate);
+      if (!p)
+        fail(fmt::format("{}: atom {} uses unknown predicate '{}'", what, atom_text(atom),
+                         atom.predicate));
+      check_args(atom.args, signature_.predicates[static_cast<std::size_t>(*p)],
+                 what + ": atom " + atom_text(atom));
+    }
+  }
+
+  const tamp::Signature& signature_;
+  std::string where_;
+  std::map<std::string, pddl::TypeId> objects_;
+};
+
+pddl::Atom to_pddl(const LiftedAtom& atom, const std::vector<int>& predicate_ids) {
+  pddl::Atom out;
+  out.predicate = predicate_ids[static_cast<std::size_t>(atom.predicate)];
+  for (int p : atom.params)
+    out.args.push_back(pddl::Term::parameter(p));
+  return out;
+}
+
+}  // namespace
+
+std::string to_string(const demo::NamedAtom& atom) {
+  return atom_text(atom);
+}
+
+std::vector<LiftedAtom> lift(const tamp::Signature& signature, const demo::LogicalState& image,
+                             std::span<const std::string> args) {
+  std::set<LiftedAtom> out;
+  for (const NamedAtom& atom : image) {
+    auto p = signature.find_predicate(atom.predicate);
+    if (!p)
+      continue;
+    // Every parameter position each argument can be read as; an atom with an argument outside
+    // the instance is dropped.
+    std::vector<std::vector<int>> choices;
+    bool relevant = true;
+    for (const std::string& a : atom.args) {
+      std::vector<int> positions;
+      for (std::size_t i = 0; i < args.size(); ++i)
+        if (args[i] == a)
+          positions.push_back(static_cast<int>(i));
+      if (positions.empty()) {
+        relevant = false;
+        break;
+      }
+      choices.push_back(std::move(positions));
+    }
+    if (!relevant)
+      continue;
+    std::vector<std::size_t> pick(choices.size(), 0);
+    for (;;) {
+      LiftedAtom lifted{*p, {}};
+      for (std::size_t j = 0; j < choices.size(); ++j)
+        lifted.params.push_back(choices[j][pick[j]]);
+      out.insert(std::move(lifted));
+      std::size_t j = 0;
+      while (j < choices.size() && ++pick[j] == choices[j].size())
+        pick[j++] = 0;
+      if (j == choices.size())
+        break;
+    }
+  }
+  return {out.begin(), out.end()};
+}
+
+DomainBuilder::DomainBuilder(tamp::Signature signature,
+                             std::vector<demo::LogicalTrajectory> trajectories,
+                             BuildOptions options, const std::string& source)
+    : signature_(std::move(signature)),
+      trajectories_(std::move(trajectories)),
+      options_(std::move(options)),
+      models_(signature_.actions.size()) {
+  for (const auto& e : signature_.predicates)
+    parameters_of(signature_, e);  // checks the type names
+  for (const auto& e : signature_.actions)
+    parameters_of(signature_, e);
+  for (std::size_t t = 0; t < trajectories_.size(); ++t) {
+    std::string where =
+        trajectories_.size() == 1 ? source : fmt::format("{} (trajectory {})", source, t + 1);
+    TrajectoryChecker(signature_, trajectories_[t], where);
+  }
+  for (const demo::LogicalTrajectory& trajectory : trajectories_) {
+    for (const demo::LogicalStep& step : trajectory.steps) {
+      auto a = static_cast<std::size_t>(*signature_.find_action(step.action));
+      ActionModel& m = models_[a];
+      auto pre = lift(signature_, step.pre_image, step.args);
+      auto post = lift(signature_, step.post_image, step.args);
+      if (m.instances == 0) {
+        m.pre = std::move(pre);
+        m.post = std::move(post);
+      } else {
+        m.pre = intersect(m.pre, pre);
+        m.post = intersect(m.post, post);
+      }
+      ++m.instances;
+    }
+  }
+}
+
+int DomainBuilder::instance_count(int action) const {
+  return models_.at(static_cast<std::size_t>(action)).instances;
+}
+
+const std::vector<LiftedAtom>& DomainBuilder::precondition(int action) const {
+  return models_.at(static_cast<std::size_t>(action)).pre;
+}
+
+const std::vector<LiftedAtom>& DomainBuilder::post_image(int action) const {
+  return models_.at(static_cast<std::size_t>(action)).post;
+}
+
+BuiltDomain DomainBuilder::build(const DomainSet& set) const {
+  BuiltDomain out;
+  pddl::Domain& d = out.domain;
+  d.name = options_.domain_name;
+  d.requirements = {":strips", ":typing"};
+  d.types = signature_.types.types;
+  std::vector<int> predicate_ids(signature_.predicates.size(), -1);
+  for (int p : set.predicates()) {
+    const auto& sig = signature_.predicates.at(static_cast<std::size_t>(p));
+    predicate_ids[static_cast<std::size_t>(p)] = static_cast<int>(d.predicates.size());
+    d.predicates.push_back(pddl::Predicate{sig.name, parameters_of(signature_, sig)});
+  }
+  auto restrict_to_set = [&](const std::vector<LiftedAtom>& atoms) {
+    std::vector<LiftedAtom> kept;
+    for (const LiftedAtom& a : atoms)
+      if (set.contains_predicate(a.predicate))
+        kept.push_back(a);
+    return kept;
+  };
+  for (int a : set.actions()) {
+    const auto& sig = signature_.actions.at(static_cast<std::size_t>(a));
+    const ActionModel& m = models_[static_cast<std::size_t>(a)];
+    if (m.instances == 0) {
+      out.unbuilt_actions.push_back(sig.name);
+      continue;
+    }
+    pddl::Action action;
+    action.name = sig.name;
+    action.parameters = parameters_of(signature_, sig);
+    auto pre = restrict_to_set(m.pre);
+    auto post = restrict_to_set(m.post);
+    for (const LiftedAtom& l : pre)
+      action.precondition.push_back(pddl::Literal{to_pddl(l, predicate_ids), true});
+    for (const LiftedAtom& l : difference(post, pre))
+      action.add_effects.push_back(to_pddl(l, predicate_ids));
+    for (const LiftedAtom& l : difference(pre, post))
+      action.delete_effects.push_back(to_pddl(l, predicate_ids));
+    d.actions.push_back(std::move(action));
+  }
+  return out;
+}
+
+BuiltDomain build_domain(const tamp::Signature& signature, const DomainSet& set,
+                         std::span<const demo::LogicalTrajectory> trajectories,
+                         const BuildOptions& options) {
+  DomainBuilder builder(signature, {trajectories.begin(), trajectories.end()}, options);
+  return builder.build(set);
+}
+
+BuiltProblem build_problem(const pddl::Domain& domain, std::span<const demo::ObjectDecl> objects,
+                           const demo::LogicalState& initial, std::span<const demo::NamedAtom> goal,
+                           const std::string& name) {
+  BuiltProblem out;
+  pddl::Problem& p = out.problem;
+  p.name = name;
+  p.domain_name = domain.name;
+  std::map<std::string, pddl::ObjectId> ids;
+  for (const demo::ObjectDecl& o : objects) {
+    auto t = domain.find_type(o.type);
+    if (!t)
+      throw InputError(
+          fmt::format("problem '{}': object '{}' has unknown type '{}'", name, o.name, o.type));
+    auto id = static_cast<pddl::ObjectId>(domain.constants.size() + p.objects.size());
+    if (!ids.emplace(o.name, id).second)
+      throw InputError(fmt::format("problem '{}': object '{}' is declared twice", name, o.name));
+    p.objects.push_back(pddl::Object{o.name, *t});
+  }
+  // nullopt: the domain lacks the predicate.
+  auto ground = [&](const NamedAtom& atom, const char* part) -> std::optional<pddl::GroundAtom> {
+    auto pred = domain.find_predicate(atom.predicate);
+    if (!pred)
+      return std::nullopt;
+    const pddl::Predicate& decl = domain.predicates[static_cast<std::size_t>(*pred)];
+    if (static_cast<int>(atom.args.size()) != decl.arity())
+      throw InputError(fmt::format("problem '{}': {} atom {}: '{}' takes {} arguments", name, part,
+                                   atom_text(atom), decl.name, decl.arity()));
+    pddl::GroundAtom g{*pred, {}};
+    for (const std::string& a : atom.args) {
+      auto it = ids.find(a);
+      if (it == ids.end())
+        throw InputError(fmt::format("problem '{}': {} atom {}: undeclared object '{}'", name, part,
+                                     atom_text(atom), a));
+      g.args.push_back(it->second);
+    }
+    return g;
+  };
+  std::set<pddl::GroundAtom> init;
+  for (const NamedAtom& atom : initial)
+    if (auto g = ground(atom, "initial"))
+      init.insert(std::move(*g));
+  p.init.assign(init.begin(), init.end());
+  for (const NamedAtom& atom : goal) {
+    if (auto g = ground(atom, "goal"))
+      p.goal.push_back(pddl::GroundLiteral{std::move(*g), true});
+    else
+      out.unexpressed_goal.push_back(atom);
+  }
+  return out;
+}
+
+}  // namespace di::inference

@@ -1,0 +1,108 @@
+// Domain construction from demonstrations (paper Section IV-C): the PDDL domain D of a domain set
+// ω.
+//
+// Lifting. An action instance a(o_1 … o_k) binds parameter i to object o_i. A lifted atom
+// p(?x_j1 … ?x_jm) is "true in an image X of the instance" iff its grounding under that binding,
+// p(o_j1 … o_jm), is in X. The lifted image of X is the set of all such lifted atoms, so:
+//   - an atom whose arguments are all among the instance's arguments lifts to parameter terms;
+//   - an atom mentioning any other object is dropped (it says nothing about the parameters);
+//   - a nullary atom (handempty) is kept as it is;
+//   - when the same object fills several parameters (a(b, b)), an atom mentioning it lifts once for
+//     every choice of those parameters: clear(b) becomes both (clear ?x1) and (clear ?x2). The
+//     intersection with instances that bind distinct objects then keeps only the readings that hold
+//     there too. No equality literals are added: the demonstrations do not say that two parameters
+//     must (or must not) be the same object.
+// Precondition = ∩ over the action's instances of the lifted pre-images, restricted to ω's
+// predicates. With Post = ∩ of the lifted post-images: add effects = Post \ Precondition, delete
+// effects = Precondition \ Post. Restriction to ω commutes with lifting and intersection, so the
+// builder computes the images once over all of P and filters per ω: a build costs O(|atoms|).
+//
+// An action of ω with no instance in the demonstrations cannot be built: it is reported in
+// BuiltDomain::unbuilt_actions and left out of the domain. The domain's types are the signature's
+// hierarchy; its predicates are ω's, in signature order, typed as in the signature; actions are in
+// signature order with parameters ?x1 … ?xk typed from the action's signature; atoms are in a fixed
+// (sorted) order. The same inputs therefore always give the same domain and the same PDDL text.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "demo/logical.h"
+#include "inference/domain_set.h"
+#include "pddl/model.h"
+#include "tamp/signature.h"
+
+namespace di::inference {
+
+struct BuildOptions {
+  std::string domain_name = "inferred";
+};
+
+struct BuiltDomain {
+  pddl::Domain domain;
+  std::vector<std::string> unbuilt_actions;  // actions of ω without an instance, signature order
+};
+
+// A lifted atom over an action's parameters: predicate index into the Signature, parameter indices.
+struct LiftedAtom {
+  int predicate = 0;
+  std::vector<int> params;
+  auto operator<=>(const LiftedAtom&) const = default;
+  bool operator==(const LiftedAtom&) const = default;
+};
+
+class DomainBuilder {
+ public:
+  // Checks every trajectory against the signature (known action, predicate, object and type names,
+  // arities, argument types) and throws InputError naming `source`, the trajectory and the step.
+  DomainBuilder(tamp::Signature signature, std::vector<demo::LogicalTrajectory> trajectories,
+                BuildOptions options = {}, const std::string& source = "demonstration");
+
+  BuiltDomain build(const DomainSet& set) const;
+
+  const tamp::Signature& signature() const { return signature_; }
+  const std::vector<demo::LogicalTrajectory>& trajectories() const { return trajectories_; }
+  // How many instances of signature action `action` the demonstrations hold.
+  int instance_count(int action) const;
+  // The lifted precondition and post-image intersection over all of P (before restriction to ω).
+  const std::vector<LiftedAtom>& precondition(int action) const;
+  const std::vector<LiftedAtom>& post_image(int action) const;
+
+ private:
+  struct ActionModel {
+    int instances = 0;
+    std::vector<LiftedAtom> pre;   // sorted
+    std::vector<LiftedAtom> post;  // sorted
+  };
+  tamp::Signature signature_;
+  std::vector<demo::LogicalTrajectory> trajectories_;
+  BuildOptions options_;
+  std::vector<ActionModel> models_;  // per signature action
+};
+
+// Convenience: one build.
+BuiltDomain build_domain(const tamp::Signature& signature, const DomainSet& set,
+                         std::span<const demo::LogicalTrajectory> trajectories,
+                         const BuildOptions& options = {});
+
+// The lifted image of a logical state for one instance (exposed for tests and diagnostics).
+std::vector<LiftedAtom> lift(const tamp::Signature& signature, const demo::LogicalState& image,
+                             std::span<const std::string> args);
+
+// A PDDL problem over `domain` (typically a built candidate) for a logical initial state and goal.
+// Atoms over predicates the domain lacks are left out of the initial state (closed world: the
+// domain cannot see them); goal atoms the domain cannot express are returned in
+// `unexpressed_goal` rather than dropped silently, since a goal the task planner cannot state
+// cannot be planned for. Unknown objects or types, and wrong arities, are InputErrors.
+struct BuiltProblem {
+  pddl::Problem problem;
+  std::vector<demo::NamedAtom> unexpressed_goal;
+};
+BuiltProblem build_problem(const pddl::Domain& domain, std::span<const demo::ObjectDecl> objects,
+                           const demo::LogicalState& initial, std::span<const demo::NamedAtom> goal,
+                           const std::string& name = "problem");
+
+std::string to_string(const demo::NamedAtom& atom);  // "(on a b)"
+
+}  // namespace di::inference

@@ -1,0 +1,135 @@
+#include "inference/scores.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/files.h"
+
+namespace di::inference {
+
+double Scores::of(Element e) const {
+  const auto& v = e.is_predicate() ? predicates : actions;
+  return v.at(static_cast<std::size_t>(e.index));
+}
+
+namespace {
+
+std::vector<double> parse_section(const Json& json, const char* section, const char* kind,
+                                  const std::vector<tamp::ElementSignature>& elements,
+                                  const std::string& source) {
+  auto it = json.find(section);
+  if (it == json.end())
+    throw InputError(
+        fmt::format("{}: missing \"{}\" (an object of {} scores)", source, section, kind));
+  if (!it->is_object())
+    throw InputError(fmt::format("{}: \"{}\" must be an object mapping {} names to scores", source,
+                                 section, kind));
+  std::vector<double> values(elements.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& [name, value] : it->items()) {
+    auto found = std::find_if(elements.begin(), elements.end(),
+                              [&](const tamp::ElementSignature& e) { return e.name == name; });
+    if (found == elements.end())
+      throw InputError(
+          fmt::format("{}: unknown {} '{}' (not in the vocabulary)", source, kind, name));
+    if (!value.is_number())
+      throw InputError(fmt::format("{}: score of {} '{}' must be a number in [0, 1], got {}",
+                                   source, kind, name, value.dump()));
+    double u = value.get<double>();
+    if (!(u >= 0.0 && u <= 1.0))
+      throw InputError(
+          fmt::format("{}: score of {} '{}' is {}, outside [0, 1]", source, kind, name, u));
+    values[static_cast<std::size_t>(found - elements.begin())] = u;
+  }
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    if (std::isnan(values[i]))
+      throw InputError(
+          fmt::format("{}: no score for {} '{}' (every {} of the vocabulary needs one)", source,
+                      kind, elements[i].name, kind));
+  return values;
+}
+
+}  // namespace
+
+Scores parse_scores(const Json& json, const tamp::Signature& signature, const std::string& source) {
+  check_format(json, "scores", 1, source);
+  Scores s;
+  s.predicates = parse_section(json, "predicates", "predicate", signature.predicates, source);
+  s.actions = parse_section(json, "actions", "action", signature.actions, source);
+  return s;
+}
+
+Scores parse_scores(const std::string& text, const tamp::Signature& signature,
+                    const std::string& source) {
+  return parse_scores(parse_json(text, source), signature, source);
+}
+
+Scores load_scores(const std::string& path, const tamp::Signature& signature) {
+  return parse_scores(read_file(path), signature, path);
+}
+
+Json scores_to_json(const tamp::Signature& signature, const Scores& scores) {
+  Json j = Json::object();
+  j["format"] = format_tag("scores", 1);
+  Json p = Json::object(), a = Json::object();
+  for (std::size_t i = 0; i < signature.predicates.size(); ++i)
+    p[signature.predicates[i].name] = scores.predicates.at(i);
+  for (std::size_t i = 0; i < signature.actions.size(); ++i)
+    a[signature.actions[i].name] = scores.actions.at(i);
+  j["predicates"] = std::move(p);
+  j["actions"] = std::move(a);
+  return j;
+}
+
+double log_domain_score(const Scores& scores, const DomainSet& set) {
+  double sum = 0;
+  auto add = [&](const std::vector<double>& u, bool is_predicate) {
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      Element e{is_predicate ? ElementKind::kPredicate : ElementKind::kAction, static_cast<int>(i)};
+      sum += set.contains(e) ? std::log(u[i]) : std::log1p(-u[i]);
+    }
+  };
+  add(scores.predicates, true);
+  add(scores.actions, false);
+  return sum;
+}
+
+double domain_score(const Scores& scores, const DomainSet& set) {
+  return std::exp(log_domain_score(scores, set));
+}
+
+DomainSet top_domain_set(const tamp::Signature& signature, const Scores& scores) {
+  DomainSet top;
+  for (Element e : all_elements(signature))
+    if (scores.of(e) > 0.5)
+      top.insert(e);
+  return top;
+}
+
+std::vector<Element> by_descending_score(const tamp::Signature& signature, const Scores& scores,
+                                         std::vector<Element> elements) {
+  std::sort(elements.begin(), elements.end(), [&](Element a, Element b) {
+    double ua = scores.of(a), ub = scores.of(b);
+    if (ua != ub)
+      return ua > ub;
+    const std::string &na = element_name(signature, a), &nb = element_name(signature, b);
+    if (na != nb)
+      return na < nb;
+    return a < b;  // predicates before actions
+  });
+  return elements;
+}
+
+std::vector<Element> priority_list(const tamp::Signature& signature, const Scores& scores,
+                                   const DomainSet& top) {
+  std::vector<Element> rest;
+  for (Element e : all_elements(signature))
+    if (!top.contains(e))
+      rest.push_back(e);
+  return by_descending_score(signature, scores, std::move(rest));
+}
+
+}  // namespace di::inference

@@ -1,0 +1,312 @@
+#include "inference/search.h"
+
+#include <algorithm>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "core/timer.h"
+
+namespace di::inference {
+
+namespace {
+
+struct BudgetExhausted {
+  std::string reason;
+};
+
+double success_rate(const TestOutcome& o, int problems) {
+  return problems == 0 ? 1.0 : static_cast<double>(o.problems_solved) / problems;
+}
+
+class Run {
+ public:
+  Run(const DomainBuilder& builder, Tester& tester, const SearchOptions& options)
+      : builder_(builder),
+        tester_(tester),
+        options_(options),
+        deadline_(Deadline::after_seconds(options.budget.time_s)) {
+    result.method = options.method;
+  }
+
+  const tamp::Signature& signature() const { return builder_.signature(); }
+  int problem_count() const { return tester_.problem_count(); }
+
+  // plan(D, Q_v) for `set`; throws BudgetExhausted, before testing, when a budget is used up.
+  TestOutcome test(const DomainSet& set, const std::string& stage, const std::string& change,
+                   const TestOptions& test_options = {}) {
+    const Budget& b = options_.budget;
+    if (b.max_tests >= 0 && result.tests >= b.max_tests)
+      throw BudgetExhausted{"max tests"};
+    if (b.max_motion_queries >= 0 && result.motion_queries >= b.max_motion_queries)
+      throw BudgetExhausted{"max motion queries"};
+    if (deadline_.expired())
+      throw BudgetExhausted{"time limit"};
+    BuiltDomain built = builder_.build(set);
+    TestOptions with_deadline = test_options;
+    with_deadline.deadline = deadline_;
+    TestOutcome o = tester_.test(set, built.domain, with_deadline);
+    ++result.tests;
+    result.motion_queries += o.motion_queries;
+    result.memoized_motion_queries += o.memoized_motion_queries;
+    result.planner_calls += o.planner_calls;
+    result.trace.push_back(TraceEntry{stage, change, set, o, result.motion_queries,
+                                      result.planner_calls, clock_.seconds()});
+    if (o.timed_out)
+      throw BudgetExhausted{"time limit"};  // this test's answer is unknown: its costs still count
+    return o;
+  }
+
+  std::string plus(Element e) const { return "+" + describe(signature(), e); }
+  std::string minus(Element e) const { return "-" + describe(signature(), e); }
+
+  // The contraction stage: D_optm = d; try removing each element in `order` once.
+  void contract(DomainSet d, const std::vector<Element>& order) {
+    current = d;
+    current_solved = true;
+    for (Element e : order) {
+      if (!current.contains(e))
+        continue;
+      DomainSet perturbed = current.without(e);
+      if (test(perturbed, "contract", minus(e)).solved)
+        current = std::move(perturbed);
+    }
+  }
+
+  SearchResult finish() {
+    result.domain_set = current;
+    result.solved = current_solved;
+    result.size = current.size();
+    BuiltDomain built = builder_.build(current);
+    result.domain = std::move(built.domain);
+    result.unbuilt_actions = std::move(built.unbuilt_actions);
+    result.time_s = clock_.seconds();
+    return std::move(result);
+  }
+
+  SearchResult result;
+  DomainSet current;  // the best domain set so far
+  bool current_solved = false;
+
+ private:
+  const DomainBuilder& builder_;
+  Tester& tester_;
+  const SearchOptions& options_;
+  Deadline deadline_;
+  Stopwatch clock_;
+};
+
+void shuffle(std::vector<Element>& v, Rng& rng) {
+  // Fisher-Yates with Rng::uniform_int, so the order depends on the seed alone.
+  for (std::size_t i = v.size(); i > 1; --i)
+    std::swap(v[i - 1], v[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(i) - 1))]);
+}
+
+void run_ours(Run& run, const Scores& scores) {
+  const tamp::Signature& sig = run.signature();
+  DomainSet d = top_domain_set(sig, scores);
+  std::vector<Element> priority = priority_list(sig, scores, d);
+  std::vector<Element> element_list = by_descending_score(sig, scores, d.elements());
+  run.current = d;
+  bool solved = run.test(d, "initial", "").solved;
+  std::size_t next = 0;
+  while (!solved) {
+    if (next == priority.size()) {
+      run.result.failure = "the priority list ran out: no domain set tried solves Q_v";
+      return;
+    }
+    Element e = priority[next++];
+    d.insert(e);
+    run.current = d;
+    solved = run.test(d, "expand", run.plus(e)).solved;
+    element_list.push_back(e);
+  }
+  run.contract(d, element_list);
+}
+
+void run_contraction(Run& run, Rng& rng) {
+  DomainSet d = DomainSet::full(run.signature());
+  run.current = d;
+  if (!run.test(d, "initial", "").solved) {
+    run.result.failure = "the full domain P ∪ A does not solve Q_v, so no subset does";
+    return;
+  }
+  std::vector<Element> order = d.elements();
+  shuffle(order, rng);
+  run.contract(d, order);
+}
+
+void run_rib(Run& run, Rng& rng, double inclusion) {
+  DomainSet d;
+  for (Element e : all_elements(run.signature()))
+    if (rng.bernoulli(inclusion))
+      d.insert(e);
+  run.current = d;
+  bool solved = run.test(d, "initial", "").solved;
+  while (!solved) {
+    std::vector<Element> outside;
+    for (Element e : all_elements(run.signature()))
+      if (!d.contains(e))
+        outside.push_back(e);
+    if (outside.empty()) {
+      run.result.failure = "the full domain P ∪ A does not solve Q_v";
+      return;
+    }
+    Element e =
+        outside[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(outside.size()) - 1))];
+    d.insert(e);
+    run.current = d;
+    solved = run.test(d, "expand", run.plus(e)).solved;
+  }
+  std::vector<Element> order = d.elements();
+  shuffle(order, rng);
+  run.contract(d, order);
+}
+
+void run_hill_climbing(Run& run, Rng& rng, int plateau_moves) {
+  const tamp::Signature& sig = run.signature();
+  const TestOptions all{.stop_at_first_failure = false};
+  DomainSet d;
+  std::vector<Element> added;
+  run.current = d;
+  TestOutcome here = run.test(d, "initial", "", all);
+  double rate = success_rate(here, run.problem_count());
+  int plateau_left = plateau_moves;
+  while (!here.solved) {
+    std::vector<Element> candidates;
+    for (Element e : all_elements(sig))
+      if (!d.contains(e))
+        candidates.push_back(e);
+    std::sort(candidates.begin(), candidates.end(), [&](Element a, Element b) {
+      const std::string &na = element_name(sig, a), &nb = element_name(sig, b);
+      return na != nb ? na < nb : a < b;
+    });
+    if (candidates.empty()) {
+      run.result.failure = "the full domain P ∪ A does not solve Q_v";
+      return;
+    }
+    std::vector<std::pair<Element, TestOutcome>> best;
+    double best_rate = -1;
+    for (Element e : candidates) {
+      TestOutcome o = run.test(d.with(e), "climb", run.plus(e), all);
+      double r = success_rate(o, run.problem_count());
+      if (r > best_rate) {
+        best_rate = r;
+        best.clear();
+      }
+      if (r == best_rate)
+        best.emplace_back(e, o);
+    }
+    std::size_t pick = 0;
+    if (best_rate < rate) {
+      run.result.failure = fmt::format(
+          "hill-climbing stopped at success rate {:.3f}: every single addition lowers it", rate);
+      return;
+    }
+    if (best_rate == rate) {
+      if (plateau_left == 0) {
+        run.result.failure = fmt::format(
+            "hill-climbing stopped at success rate {:.3f}: no single addition improves it", rate);
+        return;
+      }
+      if (plateau_left > 0)
+        --plateau_left;
+      pick = static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(best.size()) - 1));
+    }
+    d.insert(best[pick].first);
+    added.push_back(best[pick].first);
+    here = best[pick].second;
+    rate = best_rate;
+    run.current = d;
+    run.current_solved = here.solved;
+  }
+  run.contract(d, added);
+}
+
+}  // namespace
+
+std::string to_string(Method method) {
+  switch (method) {
+    case Method::kOurs:
+      return "ours";
+    case Method::kRib:
+      return "rib";
+    case Method::kContraction:
+      return "contraction";
+    case Method::kHillClimbing:
+      return "hill-climbing";
+  }
+  return "?";
+}
+
+Method parse_method(const std::string& name) {
+  for (Method m : {Method::kOurs, Method::kRib, Method::kContraction, Method::kHillClimbing})
+    if (to_string(m) == name)
+      return m;
+  throw InputError("unknown search method '" + name +
+                   "' (expected ours, rib, contraction or hill-climbing)");
+}
+
+SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
+                    const SearchOptions& options) {
+  if (options.method == Method::kOurs && scores == nullptr)
+    throw InputError("the 'ours' search needs relevance scores");
+  Run run(builder, tester, options);
+  Rng rng(options.seed);
+  try {
+    switch (options.method) {
+      case Method::kOurs:
+        run_ours(run, *scores);
+        break;
+      case Method::kRib:
+        run_rib(run, rng, options.rib_inclusion);
+        break;
+      case Method::kContraction:
+        run_contraction(run, rng);
+        break;
+      case Method::kHillClimbing:
+        run_hill_climbing(run, rng, options.plateau_moves);
+        break;
+    }
+  } catch (const BudgetExhausted& b) {
+    run.result.budget_exhausted = true;
+    run.result.budget_reason = b.reason;
+  }
+  return run.finish();
+}
+
+Json to_json(const tamp::Signature& signature, const SearchResult& result) {
+  Json j = Json::object();
+  j["method"] = to_string(result.method);
+  j["solved"] = result.solved;
+  j["predicates"] = predicate_names(signature, result.domain_set);
+  j["actions"] = action_names(signature, result.domain_set);
+  j["size"] = result.size;
+  j["unbuilt_actions"] = result.unbuilt_actions;
+  j["motion_queries"] = result.motion_queries;
+  j["memoized_motion_queries"] = result.memoized_motion_queries;
+  j["planner_calls"] = result.planner_calls;
+  j["tests"] = result.tests;
+  j["time_s"] = result.time_s;
+  j["budget_exhausted"] = result.budget_exhausted;
+  j["budget_reason"] = result.budget_reason;
+  j["failure"] = result.failure;
+  Json trace = Json::array();
+  for (const TraceEntry& t : result.trace) {
+    Json e = to_json(t.outcome);
+    e["stage"] = t.stage;
+    e["change"] = t.change;
+    e["predicates"] = predicate_names(signature, t.set);
+    e["actions"] = action_names(signature, t.set);
+    e["motion_queries_total"] = t.motion_queries_total;
+    e["planner_calls_total"] = t.planner_calls_total;
+    e["time_s"] = t.time_s;
+    trace.push_back(std::move(e));
+  }
+  j["trace"] = std::move(trace);
+  return j;
+}
+
+}  // namespace di::inference

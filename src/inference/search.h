@@ -1,0 +1,105 @@
+// The domain search (paper Section IV-D) and the baselines of Section V-B. Every method tests
+// candidate domain sets with a Tester (plan(D, Q_v)), builds each candidate's PDDL domain with a
+// DomainBuilder, and reports the final domain, its cost and a trace with one entry per test.
+//
+// Methods (all single contraction pass, justified by Assumption 1: once removing e from D fails,
+// removing e from any subset of D fails too, so a removal that failed need not be retried):
+//   kOurs (Algorithm 1): D = ω_top; while plan(D, Q_v) fails: add top(L) to D, append it to the
+//     element list, pop it from L. Then D_optm = D; for each e of the element list (ω_top's
+//     elements by descending score, then the added ones in order): if plan(D_optm − e) succeeds,
+//     D_optm = D_optm − e. Fails if L runs out before D solves Q_v.
+//   kRib (random initial, blind): ω = each element of P ∪ A independently with probability
+//     `rib_inclusion` (seeded); while not solved, add a uniformly random element outside ω; then
+//     contract over ω's elements in a random (seeded) order. Scores are not used.
+//   kContraction: D = P ∪ A; if it does not solve Q_v the search fails (by Assumption 2 no subset
+//     does); otherwise contract over all elements in a random (seeded) order, as RIB does.
+//   kHillClimbing (blind): D = ∅; at each step try adding every single element outside D and
+//     measure the success rate over all of Q_v (no early stop); move to the best one (ties by
+//     name). When the best addition only equals the rate the climb takes a sideways (plateau) move
+//     to a random best candidate (seeded), at most `plateau_moves` times in all (-1: no limit;
+//     0: strict hill-climbing, which from ∅ usually stops at once, since no single element solves
+//     anything); with none left, or when every addition lowers the rate, it stops and fails. It
+//     stops as soon as D solves all of Q_v, then contracts over its elements in the order they
+//     were added.
+// Budgets: before each test the search checks max_tests, max_motion_queries and the wall-time
+// limit (which the tester also gets, to stop inside a test); when one is exhausted it stops,
+// reports which, and returns the best domain set so far (the last one known to solve Q_v, else the
+// current candidate, with solved = false). A test cut short by the deadline counts (its costs are
+// in the totals and the trace) but decides nothing.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "inference/domain_builder.h"
+#include "inference/domain_set.h"
+#include "inference/scores.h"
+#include "inference/tester.h"
+
+namespace di::inference {
+
+enum class Method { kOurs, kRib, kContraction, kHillClimbing };
+
+std::string to_string(Method method);  // "ours", "rib", "contraction", "hill-climbing"
+// Parses the names above; throws InputError otherwise.
+Method parse_method(const std::string& name);
+
+struct Budget {
+  std::int64_t max_tests = -1;           // -1: no limit
+  std::int64_t max_motion_queries = -1;  // -1: no limit
+  double time_s = std::numeric_limits<double>::infinity();
+};
+
+struct SearchOptions {
+  Method method = Method::kOurs;
+  std::uint64_t seed = 0;  // RIB, Contraction order, hill-climbing plateau moves
+  Budget budget;
+  double rib_inclusion = 0.5;
+  int plateau_moves = -1;
+};
+
+struct TraceEntry {
+  std::string stage;                      // "initial", "expand", "contract", "climb"
+  std::string change;                     // "+predicate on", "-action pick", "" for an initial test
+  DomainSet set;                          // the domain set tested
+  TestOutcome outcome;                    // of this test
+  std::int64_t motion_queries_total = 0;  // so far, this test included
+  std::int64_t planner_calls_total = 0;
+  double time_s = 0;  // since the search started
+};
+
+struct SearchResult {
+  Method method = Method::kOurs;
+  DomainSet domain_set;
+  pddl::Domain domain;                       // built from domain_set
+  std::vector<std::string> unbuilt_actions;  // actions of domain_set without demonstrations
+  bool solved = false;                       // domain_set was tested and solves Q_v
+  int size = 0;                              // |domain_set|
+  std::int64_t tests = 0;
+  std::int64_t motion_queries = 0;
+  std::int64_t memoized_motion_queries = 0;
+  std::int64_t planner_calls = 0;
+  double time_s = 0;
+  bool budget_exhausted = false;
+  std::string budget_reason;  // "max tests", "max motion queries", "time limit"
+  std::string failure;        // why the search failed, if it did
+  std::vector<TraceEntry> trace;
+};
+
+// `scores` is required by kOurs and ignored by the blind baselines (nullptr allowed there).
+// Throws InputError if kOurs gets no scores.
+SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
+                    const SearchOptions& options = {});
+
+// {"method", "solved", "predicates", "actions", "size", "unbuilt_actions", "motion_queries",
+//  "memoized_motion_queries", "planner_calls", "tests", "time_s", "budget_exhausted",
+//  "budget_reason", "failure", "trace": [{"stage", "change", "predicates", "actions", "solved",
+//  "problems_solved", "problems_tried", "motion_queries", "planner_calls", "failure",
+//  "motion_queries_total", "planner_calls_total", "time_s"}, …]}
+Json to_json(const tamp::Signature& signature, const SearchResult& result);
+
+}  // namespace di::inference

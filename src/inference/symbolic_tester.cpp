@@ -1,0 +1,243 @@
+#include "inference/symbolic_tester.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "inference/domain_builder.h"
+
+namespace di::inference {
+
+namespace {
+
+using State = std::set<pddl::GroundAtom>;
+
+pddl::GroundAtom ground(const pddl::Atom& atom, const std::vector<pddl::ObjectId>& args) {
+  pddl::GroundAtom g{atom.predicate, {}};
+  for (const pddl::Term& t : atom.args)
+    g.args.push_back(t.is_parameter() ? args.at(static_cast<std::size_t>(t.index)) : t.index);
+  return g;
+}
+
+bool holds(const State& state, const pddl::GroundAtom& atom) {
+  if (atom.predicate == pddl::kEquality)
+    return atom.args.size() == 2 && atom.args[0] == atom.args[1];
+  return state.count(atom) > 0;
+}
+
+// Why the step cannot be applied, or nullopt when it can.
+std::optional<std::string> check_step(const pddl::Domain& domain, const pddl::Problem& problem,
+                                      const State& state, const pddl::PlanStep& step) {
+  const pddl::Action& action = domain.actions.at(static_cast<std::size_t>(step.action));
+  if (step.args.size() != action.parameters.size())
+    return fmt::format("'{}' takes {} arguments, got {}", action.name, action.parameters.size(),
+                       step.args.size());
+  for (std::size_t i = 0; i < step.args.size(); ++i) {
+    const pddl::Object& o = pddl::object_at(domain, problem, step.args[i]);
+    if (!domain.fits(o.type, action.parameters[i].types))
+      return fmt::format("object '{}' cannot bind to {} of '{}'", o.name, action.parameters[i].name,
+                         action.name);
+  }
+  for (const pddl::Literal& l : action.precondition) {
+    pddl::GroundAtom g = ground(l.atom, step.args);
+    if (holds(state, g) != l.positive)
+      return fmt::format("precondition {} is false",
+                         to_string(domain, problem, pddl::GroundLiteral{g, l.positive}));
+  }
+  return std::nullopt;
+}
+
+void apply(const pddl::Domain& domain, State& state, const pddl::PlanStep& step) {
+  const pddl::Action& action = domain.actions.at(static_cast<std::size_t>(step.action));
+  for (const pddl::Atom& a : action.delete_effects)
+    state.erase(ground(a, step.args));
+  for (const pddl::Atom& a : action.add_effects)
+    state.insert(ground(a, step.args));
+}
+
+demo::NamedAtom named(const pddl::Domain& domain, const pddl::Problem& problem,
+                      const pddl::GroundAtom& atom) {
+  demo::NamedAtom out;
+  out.predicate = domain.predicates.at(static_cast<std::size_t>(atom.predicate)).name;
+  for (pddl::ObjectId o : atom.args)
+    out.args.push_back(pddl::object_at(domain, problem, o).name);
+  return out;
+}
+
+demo::LogicalState named(const pddl::Domain& domain, const pddl::Problem& problem,
+                         const State& state) {
+  demo::LogicalState out;
+  for (const pddl::GroundAtom& a : state)
+    out.insert(named(domain, problem, a));
+  return out;
+}
+
+std::string step_text(const pddl::Domain& domain, const pddl::Problem& problem,
+                      const pddl::PlanStep& step) {
+  return to_string(domain, problem, step);
+}
+
+}  // namespace
+
+tamp::Signature signature_of(const pddl::Domain& domain) {
+  tamp::Signature s;
+  s.types.name = domain.name + "-types";
+  s.types.requirements = {":strips", ":typing"};
+  s.types.types = domain.types;
+  auto element = [&](const std::string& name, const std::vector<pddl::Parameter>& params) {
+    tamp::ElementSignature e{name, {}};
+    for (const pddl::Parameter& p : params) {
+      if (p.types.size() != 1)
+        throw InputError(
+            fmt::format("'{}': parameter {} has an (either ...) type, which a "
+                        "vocabulary signature cannot express",
+                        name, p.name));
+      e.parameter_types.push_back(domain.types.at(static_cast<std::size_t>(p.types[0])).name);
+    }
+    return e;
+  };
+  for (const pddl::Predicate& p : domain.predicates)
+    s.predicates.push_back(element(p.name, p.parameters));
+  for (const pddl::Action& a : domain.actions)
+    s.actions.push_back(element(a.name, a.parameters));
+  return s;
+}
+
+LogicalProblem logical_problem_of(const pddl::Domain& domain, const pddl::Problem& problem) {
+  LogicalProblem out;
+  out.name = problem.name;
+  for (const pddl::Object& o : problem.objects)
+    out.objects.push_back(
+        demo::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
+  for (const pddl::GroundAtom& a : problem.init)
+    out.initial.insert(named(domain, problem, a));
+  for (const pddl::GroundLiteral& l : problem.goal) {
+    if (!l.positive || l.atom.predicate == pddl::kEquality)
+      throw InputError(fmt::format("problem '{}': goal literal {} is not a positive atom",
+                                   problem.name, to_string(domain, problem, l)));
+    out.goal.push_back(named(domain, problem, l.atom));
+  }
+  return out;
+}
+
+demo::LogicalTrajectory record_trajectory(const pddl::Domain& domain, const pddl::Problem& problem,
+                                          const pddl::Plan& plan) {
+  if (!domain.constants.empty())
+    throw InputError("record_trajectory: domains with constants are not supported");
+  demo::LogicalTrajectory t;
+  for (const pddl::Object& o : problem.objects)
+    t.objects.push_back(
+        demo::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
+  State state(problem.init.begin(), problem.init.end());
+  t.initial = named(domain, problem, state);
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const pddl::PlanStep& step = plan[i];
+    if (auto why = check_step(domain, problem, state, step))
+      throw InputError(fmt::format("record_trajectory: step {} {}: {}", i + 1,
+                                   step_text(domain, problem, step), *why));
+    demo::LogicalStep ls;
+    ls.action = domain.actions.at(static_cast<std::size_t>(step.action)).name;
+    for (pddl::ObjectId o : step.args)
+      ls.args.push_back(pddl::object_at(domain, problem, o).name);
+    ls.pre_image = named(domain, problem, state);
+    apply(domain, state, step);
+    ls.post_image = named(domain, problem, state);
+    t.steps.push_back(std::move(ls));
+  }
+  t.final = named(domain, problem, state);
+  return t;
+}
+
+SymbolicTester::SymbolicTester(pddl::Domain reference, std::vector<LogicalProblem> problems,
+                               SymbolicTesterOptions options)
+    : reference_(std::move(reference)), problems_(std::move(problems)), options_(options) {
+  for (const LogicalProblem& p : problems_) {
+    for (const demo::NamedAtom& a : p.initial)
+      if (!reference_.find_predicate(a.predicate))
+        throw InputError(
+            fmt::format("validation problem '{}': initial atom {} uses predicate "
+                        "'{}', which the reference domain lacks",
+                        p.name, to_string(a), a.predicate));
+    BuiltProblem built = build_problem(reference_, p.objects, p.initial, p.goal, p.name);
+    if (!built.unexpressed_goal.empty())
+      throw InputError(
+          fmt::format("validation problem '{}': goal atom {} uses a predicate the "
+                      "reference domain lacks",
+                      p.name, to_string(built.unexpressed_goal.front())));
+    reference_problems_.push_back(std::move(built.problem));
+  }
+}
+
+std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
+                                TestOutcome& outcome) {
+  const LogicalProblem& lp = problems_[index];
+  BuiltProblem built = build_problem(domain, lp.objects, lp.initial, lp.goal, lp.name);
+  if (!built.unexpressed_goal.empty())
+    return fmt::format("goal atom {} uses a predicate outside the domain set",
+                       to_string(built.unexpressed_goal.front()));
+  ++outcome.planner_calls;
+  planner::Result r = planner::solve(domain, built.problem, options_.planner);
+  if (!r.solved())
+    return "no task plan (" + planner::to_string(r.status) + ")";
+
+  const pddl::Problem& world = reference_problems_[index];
+  State state(world.init.begin(), world.init.end());
+  for (std::size_t i = 0; i < r.plan.size(); ++i) {
+    const pddl::PlanStep& planned = r.plan[i];
+    const pddl::Action& action = domain.actions.at(static_cast<std::size_t>(planned.action));
+    pddl::PlanStep step;
+    auto id = reference_.find_action(action.name);
+    if (!id)
+      return fmt::format("step {}: action '{}' has no skill in the world", i + 1, action.name);
+    step.action = *id;
+    for (pddl::ObjectId o : planned.args) {
+      const std::string& name = pddl::object_at(domain, built.problem, o).name;
+      step.args.push_back(*pddl::find_object(reference_, world, name));
+    }
+    if (options_.memoize_queries) {
+      std::vector<int> key{step.action};
+      key.insert(key.end(), step.args.begin(), step.args.end());
+      if (memo_.emplace(std::vector<pddl::GroundAtom>(state.begin(), state.end()), key).second)
+        ++outcome.motion_queries;
+      else
+        ++outcome.memoized_motion_queries;
+    } else {
+      ++outcome.motion_queries;
+    }
+    if (auto why = check_step(reference_, world, state, step))
+      return fmt::format("step {} {} fails in the world: {}", i + 1,
+                         step_text(reference_, world, step), *why);
+    apply(reference_, state, step);
+  }
+  for (const pddl::GroundLiteral& g : world.goal)
+    if (holds(state, g.atom) != g.positive)
+      return fmt::format("plan of {} steps ends with goal {} false", r.plan.size(),
+                         to_string(reference_, world, g));
+  return {};
+}
+
+TestOutcome SymbolicTester::test(const DomainSet& /*set*/, const pddl::Domain& domain,
+                                 const TestOptions& options) {
+  TestOutcome outcome;
+  for (std::size_t i = 0; i < problems_.size(); ++i) {
+    if (options.deadline.expired()) {
+      outcome.timed_out = true;
+      break;
+    }
+    ++outcome.problems_tried;
+    std::string failure = run(i, domain, outcome);
+    if (failure.empty()) {
+      ++outcome.problems_solved;
+      continue;
+    }
+    if (outcome.failure.empty())
+      outcome.failure = fmt::format("problem '{}': {}", problems_[i].name, failure);
+    if (options.stop_at_first_failure)
+      break;
+  }
+  outcome.solved = !outcome.timed_out && outcome.problems_solved == problem_count();
+  return outcome;
+}
+
+}  // namespace di::inference

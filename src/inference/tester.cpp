@@ -1,0 +1,18 @@
+#include "inference/tester.h"
+
+namespace di::inference {
+
+Json to_json(const TestOutcome& outcome) {
+  Json j = Json::object();
+  j["solved"] = outcome.solved;
+  j["problems_solved"] = outcome.problems_solved;
+  j["problems_tried"] = outcome.problems_tried;
+  j["motion_queries"] = outcome.motion_queries;
+  j["memoized_motion_queries"] = outcome.memoized_motion_queries;
+  j["planner_calls"] = outcome.planner_calls;
+  j["failure"] = outcome.failure;
+  j["timed_out"] = outcome.timed_out;
+  return j;
+}
+
+}  // namespace di::inference

@@ -1,0 +1,61 @@
+// The tester of the domain search: plan(D, Q_v) of Algorithm 1. A tester owns the validation
+// problem set Q_v and answers, for a candidate domain set ω and its built PDDL domain D, whether D
+// solves every problem of Q_v. Testers count their own cost: the search reads it from the outcome.
+//
+// Implementations:
+//   - SymbolicTester (symbolic_tester.h): task plan with D, then execute the plan against a
+//     ground-truth reference domain; each executed step is one "motion query".
+//   - the TAMP tester (inference/tamp_tester.h, on tamp::TampSolver and the tasks of the
+//     twelve-task issue; it lives here since inference sits above tamp): the strict TAMP solve of
+//     each validation problem (task plan with D -> skills -> motion planner -> execute -> goal
+//     check), counting real motion-planner queries and, separately, those answered from a memo of
+//     queries already posed in an identical scene.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/json.h"
+#include "core/timer.h"
+#include "inference/domain_set.h"
+#include "pddl/model.h"
+
+namespace di::inference {
+
+struct TestOptions {
+  // plan(D, Q_v) of Algorithm 1 stops at the first failing problem: one failure decides the
+  // answer. The hill-climbing baseline needs the success rate over all of Q_v, so it turns this
+  // off.
+  bool stop_at_first_failure = true;
+  // The search's wall-time budget: a tester checks it between problems (and may inside one) and,
+  // when it has passed, stops with timed_out set. Its answer is then unknown, not a failure.
+  Deadline deadline = Deadline::never();
+};
+
+struct TestOutcome {
+  bool solved = false;  // every problem of Q_v solved (problems_solved == problem_count)
+  int problems_solved = 0;
+  int problems_tried = 0;
+  std::int64_t motion_queries = 0;           // queries posed to motion planners (the paper's count)
+  std::int64_t memoized_motion_queries = 0;  // queries answered from the memo instead
+  std::int64_t planner_calls = 0;            // task-planner calls
+  std::string failure;     // why the first failing problem failed; empty if solved
+  bool timed_out = false;  // stopped at TestOptions::deadline; then solved is false
+
+  bool operator==(const TestOutcome&) const = default;
+};
+
+Json to_json(const TestOutcome& outcome);
+
+class Tester {
+ public:
+  virtual ~Tester() = default;
+  // |Q_v|.
+  virtual int problem_count() const = 0;
+  // plan(D, Q_v). `set` is ω (the TAMP tester takes the motion planners C_D of ω's actions from
+  // it); `domain` is the PDDL domain built from ω. Must be deterministic for the same inputs.
+  virtual TestOutcome test(const DomainSet& set, const pddl::Domain& domain,
+                           const TestOptions& options = {}) = 0;
+};
+
+}  // namespace di::inference

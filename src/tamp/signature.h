@@ -1,0 +1,39 @@
+// The symbolic side of the vocabulary (the full predicate set P and the full action set A): the one
+// type hierarchy every task uses and the name and parameter types of each predicate and action.
+// Nothing here depends on the world, so the inference layer can work on it alone. The vocabulary
+// (tamp/vocabulary.h) adds a classifier to each predicate and a skill to each action.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pddl/model.h"
+
+namespace di::tamp {
+
+struct ElementSignature {
+  std::string name;
+  std::vector<std::string> parameter_types;  // type names of the hierarchy in Signature::types
+  bool operator==(const ElementSignature&) const = default;
+};
+
+struct Signature {
+  // A domain that holds only the type hierarchy: no predicates, no actions, no constants.
+  pddl::Domain types;
+  std::vector<ElementSignature> predicates;  // P
+  std::vector<ElementSignature> actions;     // A
+
+  std::optional<int> find_predicate(std::string_view name) const { return find(predicates, name); }
+  std::optional<int> find_action(std::string_view name) const { return find(actions, name); }
+
+ private:
+  static std::optional<int> find(const std::vector<ElementSignature>& v, std::string_view name) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (v[i].name == name) return static_cast<int>(i);
+    return std::nullopt;
+  }
+};
+
+}  // namespace di::tamp

@@ -1,0 +1,230 @@
+#include "inference/search.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "fixtures.h"
+#include "inference/symbolic_tester.h"
+
+namespace di::inference {
+namespace {
+
+using testing::demonstration;
+using testing::oracle_scores;
+using testing::oracle_set;
+using testing::random_problems;
+using testing::reference_domain;
+using testing::set_score;
+
+class SearchTest : public ::testing::Test {
+ protected:
+  pddl::Domain world = reference_domain();
+  tamp::Signature sig = signature_of(world);
+  DomainBuilder builder{sig, {demonstration(world)}};
+  std::vector<LogicalProblem> validation = random_problems("v", 5, 3, 6, 2024);
+  DomainSet oracle = oracle_set(sig);
+
+  SearchResult run(Method m, const Scores* scores, std::uint64_t seed = 1, Budget budget = {}) {
+    SymbolicTester tester(world, validation);
+    SearchOptions o;
+    o.method = m;
+    o.seed = seed;
+    o.budget = budget;
+    return search(builder, scores, tester, o);
+  }
+
+  // A solved domain set is minimal if no single element can be removed.
+  bool minimal(const DomainSet& set) {
+    SymbolicTester tester(world, validation);
+    if (!tester.test(set, builder.build(set).domain).solved)
+      return false;
+    for (Element e : set.elements()) {
+      DomainSet smaller = set.without(e);
+      if (tester.test(smaller, builder.build(smaller).domain).solved)
+        return false;
+    }
+    return true;
+  }
+
+  // Honest counts: the totals are the sums over the trace, which holds one entry per test.
+  static void expect_consistent(const SearchResult& r) {
+    EXPECT_EQ(static_cast<std::int64_t>(r.trace.size()), r.tests);
+    std::int64_t queries = 0, calls = 0;
+    for (const TraceEntry& t : r.trace) {
+      queries += t.outcome.motion_queries;
+      calls += t.outcome.planner_calls;
+      EXPECT_EQ(t.motion_queries_total, queries);
+      EXPECT_EQ(t.planner_calls_total, calls);
+    }
+    EXPECT_EQ(r.motion_queries, queries);
+    EXPECT_EQ(r.planner_calls, calls);
+    EXPECT_EQ(r.size, r.domain_set.size());
+  }
+};
+
+TEST_F(SearchTest, OracleIsMinimalOnTheValidationSet) {
+  EXPECT_TRUE(minimal(oracle));
+}
+
+TEST_F(SearchTest, FullDomainIsComplete) {
+  SymbolicTester tester(world, validation);
+  DomainSet full = DomainSet::full(sig);
+  TestOutcome o = tester.test(full, builder.build(full).domain);
+  EXPECT_TRUE(o.solved) << o.failure;
+}
+
+TEST_F(SearchTest, OursExpandsAndContractsToTheOracle) {
+  Scores s = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
+  set_score(sig, s, "put-down", 0.45);  // an oracle element outside ω_top: expansion must add it
+  set_score(sig, s, "painted", 0.7);    // a distractor inside ω_top: contraction must drop it
+  SearchResult r = run(Method::kOurs, &s);
+  EXPECT_TRUE(r.solved) << r.failure;
+  EXPECT_FALSE(r.budget_exhausted);
+  EXPECT_EQ(r.domain_set, oracle) << to_string(sig, r.domain_set);
+  EXPECT_TRUE(r.unbuilt_actions.empty());
+  ASSERT_GE(r.trace.size(), 2u);
+  EXPECT_EQ(r.trace[0].stage, "initial");
+  EXPECT_FALSE(r.trace[0].outcome.solved);
+  EXPECT_EQ(r.trace[1].stage, "expand");
+  EXPECT_EQ(r.trace[1].change, "+action put-down");
+  EXPECT_TRUE(r.trace[1].outcome.solved);
+  // Contraction tries every element of ω_top ∪ {put-down} once.
+  EXPECT_EQ(r.tests, 2 + oracle.size() + 1);
+  expect_consistent(r);
+}
+
+TEST_F(SearchTest, OursWithNoisyScoresFindsTheOracleAndGeneralizes) {
+  std::vector<LogicalProblem> fresh = random_problems("fresh", 10, 2, 9, 99);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Scores s = oracle_scores(sig, 0.75, 0.25, 0.15, seed);
+    SearchResult r = run(Method::kOurs, &s);
+    ASSERT_TRUE(r.solved) << "seed " << seed << ": " << r.failure;
+    EXPECT_EQ(r.domain_set, oracle) << "seed " << seed << ": " << to_string(sig, r.domain_set);
+    expect_consistent(r);
+    SymbolicTester check(world, fresh);
+    TestOutcome o = check.test(r.domain_set, r.domain, {.stop_at_first_failure = false});
+    EXPECT_EQ(o.problems_solved, 10) << o.failure;
+  }
+}
+
+TEST_F(SearchTest, ContractionFindsAMinimalDomainAtHigherCost) {
+  SearchResult c = run(Method::kContraction, nullptr, 3);
+  ASSERT_TRUE(c.solved) << c.failure;
+  EXPECT_TRUE(minimal(c.domain_set)) << to_string(sig, c.domain_set);
+  EXPECT_EQ(c.domain_set, oracle);
+  EXPECT_EQ(c.tests, 1 + static_cast<std::int64_t>(all_elements(sig).size()));
+  expect_consistent(c);
+
+  Scores s = oracle_scores(sig, 0.75, 0.25, 0.1, 4);
+  SearchResult ours = run(Method::kOurs, &s);
+  ASSERT_TRUE(ours.solved);
+  // The target: at most a fifth of Contraction's motion queries with informative scores.
+  EXPECT_LE(ours.motion_queries * 5, c.motion_queries)
+      << "ours " << ours.motion_queries << " vs contraction " << c.motion_queries;
+}
+
+TEST_F(SearchTest, RibTerminatesWithHonestCounts) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SearchResult r = run(Method::kRib, nullptr, seed);
+    EXPECT_FALSE(r.budget_exhausted);
+    expect_consistent(r);
+    if (r.solved) {
+      EXPECT_TRUE(minimal(r.domain_set)) << to_string(sig, r.domain_set);
+    }
+    SearchResult again = run(Method::kRib, nullptr, seed);
+    EXPECT_EQ(again.domain_set, r.domain_set);
+    EXPECT_EQ(again.motion_queries, r.motion_queries);
+  }
+}
+
+TEST_F(SearchTest, HillClimbingTerminatesWithHonestCounts) {
+  SearchResult r = run(Method::kHillClimbing, nullptr, 5);
+  EXPECT_FALSE(r.budget_exhausted);
+  expect_consistent(r);
+  EXPECT_EQ(r.trace[0].set, DomainSet());
+  if (r.solved) {
+    EXPECT_TRUE(minimal(r.domain_set)) << to_string(sig, r.domain_set);
+  }
+  for (const TraceEntry& t : r.trace) {
+    if (t.stage == "climb") {
+      EXPECT_EQ(t.outcome.problems_tried, static_cast<int>(validation.size()));
+    }
+  }
+}
+
+TEST_F(SearchTest, StrictHillClimbingStopsOnAPlateau) {
+  SymbolicTester tester(world, validation);
+  SearchOptions o;
+  o.method = Method::kHillClimbing;
+  o.plateau_moves = 0;
+  SearchResult r = search(builder, nullptr, tester, o);
+  // From ∅ no single element solves any problem, so the strict climb stops after one round.
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.tests, 1 + static_cast<std::int64_t>(all_elements(sig).size()));
+  EXPECT_NE(r.failure.find("no single addition"), std::string::npos);
+}
+
+TEST_F(SearchTest, BudgetsStopTheSearch) {
+  Scores s = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
+  set_score(sig, s, "put-down", 0.45);
+  SearchResult r = run(Method::kOurs, &s, 1, Budget{.max_tests = 3});
+  EXPECT_TRUE(r.budget_exhausted);
+  EXPECT_EQ(r.budget_reason, "max tests");
+  EXPECT_EQ(r.tests, 3);
+  EXPECT_TRUE(r.solved);  // expansion succeeded at test 2: the best set so far is complete
+  expect_consistent(r);
+
+  SearchResult q = run(Method::kContraction, nullptr, 1, Budget{.max_motion_queries = 1});
+  EXPECT_TRUE(q.budget_exhausted);
+  EXPECT_EQ(q.budget_reason, "max motion queries");
+  EXPECT_EQ(q.tests, 1);
+  EXPECT_TRUE(q.solved);
+  EXPECT_EQ(q.domain_set, DomainSet::full(sig));
+
+  SearchResult t = run(Method::kHillClimbing, nullptr, 1, Budget{.time_s = 0});
+  EXPECT_TRUE(t.budget_exhausted);
+  EXPECT_EQ(t.budget_reason, "time limit");
+  EXPECT_EQ(t.tests, 0);
+  EXPECT_FALSE(t.solved);
+}
+
+TEST_F(SearchTest, MemoizedQueriesAreReportedSeparately) {
+  SymbolicTesterOptions memo;
+  memo.memoize_queries = true;
+  SymbolicTester tester(world, validation, memo);
+  SearchOptions o;
+  o.method = Method::kContraction;
+  SearchResult r = search(builder, nullptr, tester, o);
+  SearchResult plain = run(Method::kContraction, nullptr, 0);
+  EXPECT_EQ(r.domain_set, plain.domain_set);
+  // Removing an unused element replays the same plans: those queries come from the memo.
+  EXPECT_GT(r.memoized_motion_queries, 0);
+  EXPECT_EQ(r.motion_queries + r.memoized_motion_queries, plain.motion_queries);
+}
+
+TEST_F(SearchTest, OursNeedsScores) {
+  SymbolicTester tester(world, validation);
+  EXPECT_THROW(search(builder, nullptr, tester, {}), InputError);
+}
+
+TEST_F(SearchTest, MethodNames) {
+  for (Method m : {Method::kOurs, Method::kRib, Method::kContraction, Method::kHillClimbing})
+    EXPECT_EQ(parse_method(to_string(m)), m);
+  EXPECT_THROW(parse_method("greedy"), InputError);
+}
+
+TEST_F(SearchTest, JsonReport) {
+  Scores s = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
+  SearchResult r = run(Method::kOurs, &s);
+  Json j = to_json(sig, r);
+  EXPECT_EQ(j["solved"], true);
+  EXPECT_EQ(j["method"], "ours");
+  EXPECT_EQ(j["predicates"], Json(testing::kOraclePredicates));
+  EXPECT_EQ(j["actions"].size(), 4u);
+  EXPECT_EQ(j["motion_queries"], r.motion_queries);
+  EXPECT_EQ(j["trace"].size(), r.trace.size());
+  EXPECT_TRUE(j["trace"][0].contains("problems_solved"));
+}
+
+}  // namespace
+}  // namespace di::inference
