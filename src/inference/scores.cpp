@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/rng.h"
 
 namespace di::inference {
 
@@ -130,6 +131,29 @@ std::vector<Element> priority_list(const tamp::Signature& signature, const Score
     if (!top.contains(e))
       rest.push_back(e);
   return by_descending_score(signature, scores, std::move(rest));
+}
+
+Scores scores_around(const tamp::Signature& signature, const DomainSet& relevant, double high,
+                     double low, double sigma, std::uint64_t seed) {
+  Rng rng(seed);
+  Scores s;
+  s.predicates.resize(signature.predicates.size());
+  s.actions.resize(signature.actions.size());
+  for (Element e : all_elements(signature)) {
+    double u = (relevant.contains(e) ? high : low) + (sigma > 0 ? rng.normal(0, sigma) : 0.0);
+    (e.is_predicate() ? s.predicates : s.actions)[static_cast<std::size_t>(e.index)] =
+        std::clamp(u, 0.01, 0.99);
+  }
+  return s;
+}
+
+DomainSet domain_set_of(const tamp::Signature& signature, const pddl::Domain& domain) {
+  std::vector<std::string> predicates, actions;
+  for (const auto& p : domain.predicates)
+    predicates.push_back(p.name);
+  for (const auto& a : domain.actions)
+    actions.push_back(a.name);
+  return DomainSet::from_names(signature, predicates, actions);
 }
 
 }  // namespace di::inference

@@ -11,11 +11,13 @@
 // file and the element.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/json.h"
 #include "inference/domain_set.h"
+#include "pddl/model.h"
 #include "tamp/signature.h"
 
 namespace di::inference {
@@ -50,5 +52,15 @@ std::vector<Element> priority_list(const tamp::Signature& signature, const Score
 // All elements of `set` in the same order (descending score, name, kind).
 std::vector<Element> by_descending_score(const tamp::Signature& signature, const Scores& scores,
                                          std::vector<Element> elements);
+
+// Informative scores for experiments before the estimator exists: `high` for the elements of
+// `relevant` (e.g. an oracle domain's), `low` for the rest, plus Gaussian noise of `sigma`
+// (seeded), clamped to [0.01, 0.99].
+Scores scores_around(const tamp::Signature& signature, const DomainSet& relevant, double high,
+                     double low, double sigma, std::uint64_t seed);
+
+// The domain set of a PDDL domain: its predicates and actions by name. Throws InputError naming
+// an element that is not in the signature.
+DomainSet domain_set_of(const tamp::Signature& signature, const pddl::Domain& domain);
 
 }  // namespace di::inference

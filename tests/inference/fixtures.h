@@ -166,17 +166,7 @@ inline demo::LogicalTrajectory demonstration(const pddl::Domain& world) {
 // noise of `sigma`, clamped to [0.01, 0.99].
 inline Scores oracle_scores(const tamp::Signature& sig, double high, double low, double sigma,
                             std::uint64_t seed) {
-  Rng rng(seed);
-  DomainSet oracle = oracle_set(sig);
-  Scores s;
-  s.predicates.resize(sig.predicates.size());
-  s.actions.resize(sig.actions.size());
-  for (Element e : all_elements(sig)) {
-    double u = (oracle.contains(e) ? high : low) + (sigma > 0 ? rng.normal(0, sigma) : 0.0);
-    u = std::clamp(u, 0.01, 0.99);
-    (e.is_predicate() ? s.predicates : s.actions)[static_cast<std::size_t>(e.index)] = u;
-  }
-  return s;
+  return scores_around(sig, oracle_set(sig), high, low, sigma, seed);
 }
 
 inline void set_score(const tamp::Signature& sig, Scores& s, const std::string& name, double u) {

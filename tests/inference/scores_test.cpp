@@ -141,3 +141,41 @@ TEST(ScoresFile, ClearErrors) {
 
 }  // namespace
 }  // namespace di::inference
+
+namespace di::inference {
+namespace {
+
+TEST(ScoresAround, RelevantElementsScoreHighOthersLowWithinBounds) {
+  tamp::Signature sig;
+  sig.predicates = {{"on", {"object", "object"}}, {"clear", {"object"}}, {"wet", {"object"}}};
+  sig.actions = {{"pick", {"object"}}, {"paint", {"object"}}};
+  std::vector<std::string> preds{"on", "clear"}, acts{"pick"};
+  DomainSet relevant = DomainSet::from_names(sig, preds, acts);
+  Scores exact = scores_around(sig, relevant, 0.9, 0.1, 0.0, 1);
+  EXPECT_DOUBLE_EQ(exact.predicates[0], 0.9);
+  EXPECT_DOUBLE_EQ(exact.predicates[2], 0.1);
+  EXPECT_DOUBLE_EQ(exact.actions[1], 0.1);
+  EXPECT_EQ(top_domain_set(sig, exact), relevant);
+  Scores noisy = scores_around(sig, relevant, 0.9, 0.1, 0.5, 7);
+  for (double u : noisy.predicates) {
+    EXPECT_GE(u, 0.01);
+    EXPECT_LE(u, 0.99);
+  }
+  EXPECT_EQ(noisy.predicates, scores_around(sig, relevant, 0.9, 0.1, 0.5, 7).predicates);
+}
+
+TEST(ScoresAround, DomainSetOfAPddlDomainNamesItsElements) {
+  tamp::Signature sig;
+  sig.predicates = {{"on", {"object", "object"}}, {"clear", {"object"}}};
+  sig.actions = {{"pick", {"object"}}};
+  pddl::Domain d;
+  d.predicates.push_back({"clear", {{"?x", {0}}}});
+  d.actions.push_back({"pick", {{"?x", {0}}}, {}, {}, {}});
+  DomainSet set = domain_set_of(sig, d);
+  EXPECT_EQ(set.size(), 2);
+  d.actions.push_back({"fly", {}, {}, {}, {}});
+  EXPECT_THROW(domain_set_of(sig, d), InputError);
+}
+
+}  // namespace
+}  // namespace di::inference
