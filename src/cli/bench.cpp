@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli/bench_motion.h"
+#include "cli/bench_tasks.h"
 #include "cli/command.h"
 #include "core/json.h"
 #include "planner/benchmarks.h"
@@ -92,6 +93,21 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                        "Print one JSON object {\"collision_checks_per_s\": ..., ...}");
   motion_cmd->callback([motion_json, &exit_code] {
     exit_code = guarded([&] { return run_motion_bench(*motion_json); });
+  });
+
+  auto tasks_flags = std::make_shared<TasksBenchFlags>();
+  CLI::App* tasks_cmd = bench->add_subcommand(
+      "tasks", "Oracle TAMP solves of the task grid: success rate, median time and motion queries");
+  tasks_cmd->add_flag("--json", tasks_flags->json, "Print one JSON object {\"tasks\": [...]}");
+  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task");
+  tasks_cmd->add_option("--min-objects", tasks_flags->min_objects, "Smallest object count");
+  tasks_cmd->add_option("--max-objects", tasks_flags->max_objects, "Largest object count");
+  tasks_cmd->add_option("--problems", tasks_flags->problems, "Problems per task and object count");
+  tasks_cmd->add_option("--time-limit", tasks_flags->time_limit, "Seconds per problem");
+  tasks_cmd->add_option("--replans", tasks_flags->replans,
+                        "Replans allowed per problem (0: strict)");
+  tasks_cmd->callback([tasks_flags, &exit_code] {
+    exit_code = guarded([&] { return run_tasks_bench(*tasks_flags); });
   });
 }
 

@@ -21,6 +21,12 @@ int main(int argc, char** argv) {
   di::cli::add_validate_command(app, exit_code);
   di::cli::add_bench_command(app, exit_code);
   di::cli::add_render_command(app, exit_code);
+  di::cli::add_infer_command(app, exit_code);
+  di::cli::add_tasks_command(app, exit_code);
+  di::cli::add_vocabulary_command(app, exit_code);
+  di::cli::add_solve_command(app, exit_code);
+  di::cli::add_record_command(app, exit_code);
+  di::cli::add_abstract_command(app, exit_code);
 
   app.parse_complete_callback([&] { di::setup_logging(verbosity); });
   try {

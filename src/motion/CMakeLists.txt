@@ -6,6 +6,15 @@ target_include_directories(di_motion PUBLIC ${DI_SOURCE_DIR}/src)
 # dependencies on Boost, so link it alone.
 set(_di_ompl_libraries ${OMPL_LIBRARIES})
 list(FILTER _di_ompl_libraries INCLUDE REGEX "ompl")
-target_link_libraries(di_motion PUBLIC di_world PRIVATE ${_di_ompl_libraries})
+# libompl.so exports its own instantiations of Eigen templates (JacobiSVD, ...) that KDL's shared
+# library uses too; the dynamic linker binds KDL's calls to whichever library is loaded first, and
+# OMPL's copies break KDL's IK (an Eigen assertion inside ChainIkSolverPos_LMA) in executables whose
+# link line happens to list OMPL first. KDL is named here by path (so that CMake does not merge it
+# with di_world's -lorocos-kdl further down the line) and kept even under --as-needed, so that it
+# is loaded ahead of OMPL.
+find_library(DI_KDL_LIBRARY NAMES orocos-kdl REQUIRED)
+target_link_libraries(di_motion PUBLIC di_world
+                      PRIVATE "-Wl,--push-state,--no-as-needed" ${DI_KDL_LIBRARY} "-Wl,--pop-state"
+                              ${_di_ompl_libraries})
 # Debian's OMPL headers are not warning-clean under -Wall -Wextra.
 target_include_directories(di_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

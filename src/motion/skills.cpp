@@ -514,7 +514,7 @@ SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext&
   const Body& held = scene.bodies[static_cast<std::size_t>(scene.robot.attached->body)];
   const double half =
       held.kind == Body::Kind::Box ? held.extents.head<2>().norm() / 2 : held.radius();
-  const Eigen::Vector2d room = region.half_extents - Eigen::Vector2d(half, half);
+  Eigen::Vector2d room = region.half_extents - Eigen::Vector2d(half, half);
   if (room.x() < 0 || room.y() < 0) {
     return b.fail(Failure::BadRequest,
                   fmt::format("cannot place {} in {}: it does not fit", held.name, fixture));
@@ -526,6 +526,12 @@ SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext&
     wall_top = std::max(wall_top, ps.origin.translation().z() + ps.shape.size.z() / 2);
   }
   const double drop = wall_top > region.floor + 1e-6 ? wall_top - region.floor + 0.01 : 0.0;
+  if (drop > 0.0) {
+    // Keep room for the open fingers between the body and the walls, so that it can be picked
+    // out again (a body dropped against a wall cannot be grasped from above).
+    const double fingers = std::max(0.0, c.robot().max_gripper_width() / 2 + 0.012 - half);
+    room = (room - Eigen::Vector2d(fingers, fingers)).cwiseMax(0.0);
+  }
   std::vector<Placement> targets;
   for (int k = 0; k < c.options().placement_candidates; ++k) {
     const Eigen::Vector2d local = k == 0 ? Eigen::Vector2d::Zero()

@@ -1,0 +1,62 @@
+#include "cli/bench_tasks.h"
+
+#include <fmt/core.h>
+
+#include "cli/command.h"
+#include "core/json.h"
+
+namespace di::cli {
+
+int run_tasks_bench(const TasksBenchFlags& flags) {
+  tasks::TasksBenchOptions options;
+  if (!flags.task.empty())
+    options.tasks = {flags.task};
+  options.min_objects = flags.min_objects;
+  options.max_objects = flags.max_objects;
+  options.problems = flags.problems;
+  options.time_limit = flags.time_limit;
+  options.replans = flags.replans;
+  int failures = 0;
+  const tasks::TasksBenchResult r =
+      tasks::run_tasks_benchmark(options, [&](const tasks::ProblemOutcome& o) {
+        if (!(o.success && o.valid_plan)) {
+          ++failures;
+          fmt::print(stderr, "FAILED {} n={} seed={}: {}\n", o.task, o.objects, o.seed, o.reason);
+        }
+      });
+  int problems = 0;
+  for (const auto& t : r.tasks)
+    problems += t.problems;
+  if (flags.json) {
+    Json tasks = Json::array();
+    for (const auto& t : r.tasks) {
+      tasks.push_back({{"name", t.task},
+                       {"problems", t.problems},
+                       {"solved", t.solved},
+                       {"success_rate", t.success_rate},
+                       {"median_time_s", t.median_time_s},
+                       {"max_time_s", t.max_time_s},
+                       {"median_motion_queries", t.median_motion_queries},
+                       {"median_plan_length", t.median_plan_length}});
+    }
+    fmt::print("{}\n", Json{{"tasks", tasks},
+                            {"problems", problems},
+                            {"failures", failures},
+                            {"time_limit_s", flags.time_limit},
+                            {"replans", flags.replans},
+                            {"total_s", r.total_s}}
+                           .dump());
+  } else {
+    fmt::print("{:<16} {:>8} {:>8} {:>10} {:>10} {:>10} {:>8}\n", "task", "problems", "success",
+               "median_s", "max_s", "queries", "length");
+    for (const auto& t : r.tasks) {
+      fmt::print("{:<16} {:>8} {:>7.1f}% {:>10.3f} {:>10.3f} {:>10.0f} {:>8.0f}\n", t.task,
+                 t.problems, 100.0 * t.success_rate, t.median_time_s, t.max_time_s,
+                 t.median_motion_queries, t.median_plan_length);
+    }
+    fmt::print("{} problems, {} failed, {:.1f} s in all\n", problems, failures, r.total_s);
+  }
+  return failures == 0 ? kExitSuccess : kExitNegative;
+}
+
+}  // namespace di::cli

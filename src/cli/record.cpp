@@ -1,0 +1,69 @@
+// domain-infer record --task T --objects N --seed S -o demo.json: solve a generated problem with
+// the oracle domain and write the execution as a demonstration@1 file.
+#include <fmt/core.h>
+
+#include "cli/command.h"
+#include "core/json.h"
+#include "demo/demonstration.h"
+#include "tamp/solver.h"
+#include "tasks/tasks.h"
+
+namespace di::cli {
+
+namespace {
+
+struct RecordFlags {
+  std::string task;
+  int objects = 3;
+  std::uint64_t seed = 0;
+  std::string output;
+  int frames_per_action = 8;
+  double time_limit = 30;
+  bool json = false;
+};
+
+int run_record(const RecordFlags& f) {
+  const tamp::TampProblem problem = tasks::generate(f.task, f.objects, f.seed);
+  tamp::SolveOptions options;
+  options.seed = f.seed;
+  options.time_limit = f.time_limit;
+  options.keep_trajectory = true;
+  const tamp::SolveResult r = tamp::solve(tasks::oracle_domain(f.task), problem, options);
+  if (!r.success) {
+    fmt::print(stderr, "record: the oracle solve of {} failed: {}\n", problem.name, r.reason);
+    return r.limit_hit ? kExitLimit : kExitNegative;
+  }
+  const demo::Demonstration d =
+      demo::record_demonstration(problem, r, world::Robot::panda(), f.frames_per_action);
+  demo::save_demonstration(d, f.output);
+  if (f.json) {
+    fmt::print("{}\n", Json{{"output", f.output},
+                            {"problem", problem.name},
+                            {"frames", d.frames.size()},
+                            {"actions", d.actions.size()},
+                            {"motion_queries", r.motion_queries}}
+                           .dump());
+  } else {
+    fmt::print("{}: {} actions, {} frames -> {}\n", problem.name, d.actions.size(), d.frames.size(),
+               f.output);
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_record_command(CLI::App& app, int& exit_code) {
+  auto f = std::make_shared<RecordFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "record", "Solve a generated problem with the oracle domain and write a demonstration");
+  cmd->add_option("--task", f->task, "Task name (see `domain-infer tasks`)")->required();
+  cmd->add_option("--objects", f->objects, "Number of task objects");
+  cmd->add_option("--seed", f->seed, "Problem seed");
+  cmd->add_option("-o,--output", f->output, "demonstration@1 JSON file to write")->required();
+  cmd->add_option("--frames-per-action", f->frames_per_action, "Frames sampled per action");
+  cmd->add_option("--time-limit", f->time_limit, "Seconds for the solve");
+  cmd->add_flag("--json", f->json, "Print one JSON object");
+  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_record(*f); }); });
+}
+
+}  // namespace di::cli

@@ -1,0 +1,95 @@
+// The TAMP solver: abstract the scene with a domain's predicates, plan with the in-process task
+// planner, refine every step with its action's skill and execute it in the world; success iff the
+// true goal holds in the final scene under P's classifiers and no task rule was broken.
+//
+// Strict by default: a skill that fails on a step of the plan means the task plan asked for
+// something physically impossible, and the solve fails there with the skill's reason. With
+// `replans` K > 0 the failed ground action is excluded in that state and the solver replans from
+// the current scene, up to K times. The solver accepts any domain whose predicates and actions are
+// elements of the vocabulary (same name and arity) and refuses other names with an InputError. It
+// does no file I/O and no logging: the domain search calls it thousands of times.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "motion/planner.h"
+#include "motion/skills.h"
+#include "pddl/model.h"
+#include "planner/planner.h"
+#include "tamp/problem.h"
+#include "world/robot.h"
+
+namespace di::tamp {
+
+struct SolveOptions {
+  int replans = 0;
+  double time_limit = 30.0;  // seconds for the whole solve: planning and execution
+  std::uint64_t seed = 0;    // of the skills' sampling
+  // Keep every executed step's trajectory and scenes (for demonstrations and pictures).
+  bool keep_trajectory = false;
+  motion::SkillOptions skills = [] {
+    motion::SkillOptions o;
+    o.placement_candidates = 48;  // crowded sinks and stoves need more tries
+    return o;
+  }();
+  motion::PlannerOptions motion{.time_limit = 0.5};
+  planner::SearchKind search = planner::SearchKind::kGbfsFF;
+};
+
+struct ExecutedStep {
+  std::string action;
+  std::vector<std::string> args;
+  world::Scene before;  // the scene when the step was triggered
+  motion::Trajectory trajectory;
+};
+
+struct SolveResult {
+  bool success = false;
+  bool limit_hit = false;         // the time limit ended the solve
+  std::vector<std::string> plan;  // the executed steps, "(pick b1)"
+  // The same steps over the domain's actions and the problem's objects in TampProblem::objects
+  // order (the object ids of build_planning_problem), for the plan validator.
+  pddl::Plan executed;
+  std::vector<ExecutedStep> steps;  // with keep_trajectory
+  long long motion_queries = 0;
+  int planner_calls = 0;
+  int replans = 0;
+  double time_s = 0.0;
+  double planning_s = 0.0;
+  double motion_s = 0.0;
+  std::string reason;  // why it failed; empty on success
+  world::Scene final_scene;
+};
+
+// Throws InputError unless every type, predicate and action of `domain` is in the vocabulary
+// (predicates and actions with the vocabulary's arity).
+void check_domain(const pddl::Domain& domain);
+
+// The planning problem of `problem` for `domain`: objects typed by the nearest type the domain
+// declares, init = the true atoms of the domain's predicates. Returns false (with `why`) when a
+// goal atom's predicate is not in the domain: the domain cannot express the goal.
+bool build_planning_problem(const pddl::Domain& domain, const TampProblem& problem,
+                            const world::Scene& scene, pddl::Problem& out, std::string& why);
+
+class TampSolver {
+ public:
+  explicit TampSolver(world::Robot robot = world::Robot::panda());
+  SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,
+                    const SolveOptions& options = {}) const;
+  const world::Robot& robot() const { return robot_; }
+
+ private:
+  world::Robot robot_;
+};
+
+// With the shipped Panda.
+SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,
+                  const SolveOptions& options = {});
+
+// Whether the goal holds in the scene under P's classifiers, and the first atom that does not.
+bool goal_holds(const TampProblem& problem, const world::Scene& scene,
+                std::string* unmet = nullptr);
+
+}  // namespace di::tamp

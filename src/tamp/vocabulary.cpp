@@ -1,0 +1,696 @@
+#include "tamp/vocabulary.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "world/state.h"
+
+namespace di::tamp {
+
+using motion::Failure;
+using motion::SkillBuilder;
+using motion::SkillContext;
+using motion::SkillResult;
+using world::Body;
+using world::Fixture;
+using world::Pose;
+using world::Scene;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+const Body& body(const Scene& s, int i) {
+  return s.bodies[static_cast<std::size_t>(i)];
+}
+const Fixture& fixture(const Scene& s, int i) {
+  return s.fixtures[static_cast<std::size_t>(i)];
+}
+
+double property(const Body& b, std::string_view name) {
+  const auto it = b.properties.find(name);
+  return it == b.properties.end() ? 0.0 : it->second;
+}
+
+// The body's centre in the fixture's frame and the height of the fixture's floor (world z).
+Eigen::Vector3d in_fixture_frame(const Fixture& f, const Body& b) {
+  return f.pose.inverse() * b.pose.translation();
+}
+
+bool centre_in_region(const Fixture& f, const Body& b) {
+  const world::PlacementRegion r = world::placement_region(f);
+  const Eigen::Vector3d local = in_fixture_frame(f, b);
+  return std::abs(local.x()) <= r.half_extents.x() + 1e-3 &&
+         std::abs(local.y()) <= r.half_extents.y() + 1e-3;
+}
+
+double floor_z(const Fixture& f) {
+  return f.pose.translation().z() + world::placement_region(f).floor;
+}
+
+double half_width(const Body& b) {
+  return std::max(b.extents.x(), b.extents.y()) / 2.0;
+}
+
+// Predicate classifiers. Arguments are resolved and typed by the caller.
+using Args = std::span<const ObjectRef>;
+
+bool is_body(const ObjectRef& r) {
+  return !r.fixture && r.index >= 0;
+}
+
+Classifier unary_body(std::function<bool(const Scene&, int)> f) {
+  return [f = std::move(f)](const Scene& s, Args a) { return is_body(a[0]) && f(s, a[0].index); };
+}
+
+Classifier property_at_least(std::string name, double threshold, bool strict) {
+  return unary_body([name, threshold, strict](const Scene& s, int i) {
+    const double v = property(body(s, i), name);
+    return strict ? v > threshold : v >= threshold;
+  });
+}
+
+// --- skills ---------------------------------------------------------------------------------
+
+SkillResult fail(const Scene& s, SkillContext& c, Failure f, std::string reason) {
+  return SkillBuilder(s, c).fail(f, std::move(reason));
+}
+
+Pose top_down_pose(const Eigen::Vector3d& position, double yaw) {
+  Pose p = Pose::Identity();
+  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d z(0.0, 0.0, -1.0);
+  p.linear().col(0) = x;
+  p.linear().col(1) = z.cross(x);
+  p.linear().col(2) = z;
+  p.translation() = position;
+  return p;
+}
+
+std::optional<world::JointVector> solve_ik(SkillContext& c, world::CollisionChecker& checker,
+                                           const Scene& s, const Pose& tcp,
+                                           const world::JointVector& seed,
+                                           const world::JointVector* near, int restarts) {
+  world::IkOptions ik = c.options().ik;
+  ik.restarts = restarts;
+  return c.robot().ik_filtered(
+      s.robot.base.inverse() * tcp, seed, c.rng(),
+      [&](const world::JointVector& q) {
+        return (near == nullptr || (q - *near).cwiseAbs().maxCoeff() < 1.0) && checker.valid(q);
+      },
+      ik);
+}
+
+struct Effect {
+  std::string property;
+  double value;
+};
+
+// Brings the tool (or the tip of a held tool) just above the top of a body, applies the effects
+// there and comes back up: the motion of washing, turning food on the stove, painting, labeling.
+SkillResult touch(const Scene& scene, int target, const std::string& label,
+                  const std::vector<Effect>& effects, SkillContext& c) {
+  SkillBuilder b(scene, c);
+  const Body& t = body(scene, target);
+  const Pose tcp_now = world::tcp_world(scene, c.robot(), scene.robot.joints);
+  // Height of the tcp above the tip that touches: the finger tips reach 1 cm beyond the tcp; a held
+  // tool reaches down to its lowest point.
+  double reach = 0.01;
+  if (scene.robot.attached) {
+    reach = tcp_now.translation().z() - world::bottom_z(body(scene, scene.robot.attached->body));
+  }
+  // A hand's breadth above the top: neighbours of about the same height stay clear of the tips.
+  const double gap = c.options().collision.margin + 0.02;
+  Eigen::Vector3d at = t.pose.translation();
+  at.z() = world::top_z(t) + gap + reach;
+  const Pose home = world::tcp_world(scene, c.robot(), c.robot().home());
+  const Eigen::Vector3d rel = scene.robot.base.inverse() * at;
+  const double natural = world::yaw_of(home) + std::atan2(rel.y(), rel.x());
+  std::string reason =
+      fmt::format("cannot {} {}: no collision-free configuration above it", label, t.name);
+  Failure failure = Failure::NoIk;
+  for (int k = 0; k < 6; ++k) {
+    const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);
+    const Pose pose = top_down_pose(at, natural + step * kPi / 4);
+    Pose pre = pose;
+    pre.translation().z() += c.options().approach_height;
+    world::CollisionChecker& checker = c.checker_for(scene);
+    const auto q_pre =
+        solve_ik(c, checker, scene, pre, scene.robot.joints, nullptr, c.options().ik.restarts);
+    if (!q_pre)
+      continue;
+    checker.set_ignored(target, true);
+    const auto q_touch = solve_ik(c, checker, scene, pose, *q_pre, &*q_pre, 4);
+    if (!q_touch)
+      continue;
+    SkillBuilder attempt(b);
+    const int ignored[] = {target};
+    if (!scene.robot.attached && scene.robot.gripper > 0.02)
+      attempt.set_gripper(0.02, "close");
+    if (!attempt.move_to(*q_pre, "approach")) {
+      failure = Failure::NoPath;
+      reason =
+          fmt::format("cannot {} {}: no path above it: {}", label, t.name, attempt.last_problem());
+      continue;
+    }
+    if (!attempt.move_straight(*q_touch, "descend", ignored)) {
+      failure = Failure::NoPath;
+      reason = fmt::format("cannot {} {}: {}", label, t.name, attempt.last_problem());
+      continue;
+    }
+    for (const Effect& e : effects)
+      attempt.set_property(target, e.property, e.value, label);
+    if (!attempt.move_straight(*q_pre, "withdraw", ignored)) {
+      failure = Failure::NoPath;
+      reason = fmt::format("cannot {} {}: {}", label, t.name, attempt.last_problem());
+      continue;
+    }
+    return attempt.succeed();
+  }
+  return b.fail(failure, reason);
+}
+
+// Lifts the held body a little and lowers it again while a property changes (drying by shaking,
+// cooling by waving).
+SkillResult shake(const Scene& scene, int held, const std::string& label, const Effect& effect,
+                  SkillContext& c) {
+  SkillBuilder b(scene, c);
+  const Pose now = world::tcp_world(scene, c.robot(), scene.robot.joints);
+  Pose up = now;
+  up.translation().z() += 0.05;
+  world::CollisionChecker& checker = c.checker_for(scene);
+  const auto q = solve_ik(c, checker, scene, up, scene.robot.joints, &scene.robot.joints, 4);
+  if (!q)
+    return b.fail(Failure::NoIk,
+                  fmt::format("cannot {} {}: no room above", label, body(scene, held).name));
+  const world::JointVector back = scene.robot.joints;
+  if (!b.move_straight(*q, "shake")) {
+    return b.fail(Failure::NoPath, fmt::format("cannot {}: {}", label, b.last_problem()));
+  }
+  b.set_property(held, effect.property, effect.value, label);
+  if (!b.move_straight(back, "shake")) {
+    return b.fail(Failure::NoPath, fmt::format("cannot {}: {}", label, b.last_problem()));
+  }
+  return b.succeed();
+}
+
+// A free spot on the table (away from bodies and fixtures, within comfortable reach).
+std::vector<Eigen::Vector2d> free_spots(const Scene& s, const Body& held, SkillContext& c, int n) {
+  std::vector<Eigen::Vector2d> out;
+  const double r_body = half_width(held) * std::sqrt(2.0);
+  for (int attempt = 0; attempt < 400 && static_cast<int>(out.size()) < n; ++attempt) {
+    const double r = c.rng().uniform(0.35, 0.65);
+    const double a = c.rng().uniform(-1.1, 1.1);
+    const Eigen::Vector2d p(r * std::cos(a), r * std::sin(a));
+    bool ok = true;
+    for (std::size_t i = 0; i < s.bodies.size() && ok; ++i) {
+      if (s.holding(static_cast<int>(i)))
+        continue;
+      const world::Footprint f = world::footprint(s.bodies[i]);
+      ok = p.x() + r_body + 0.02 < f.min.x() || p.x() - r_body - 0.02 > f.max.x() ||
+           p.y() + r_body + 0.02 < f.min.y() || p.y() - r_body - 0.02 > f.max.y();
+    }
+    for (const Fixture& f : s.fixtures) {
+      if (!ok)
+        break;
+      const Eigen::Vector3d local = f.pose.inverse() * Eigen::Vector3d(p.x(), p.y(), 0.0);
+      ok = std::abs(local.x()) > f.extents.x() / 2 + r_body + 0.03 ||
+           std::abs(local.y()) > f.extents.y() / 2 + r_body + 0.03;
+    }
+    if (ok)
+      out.push_back(p);
+  }
+  return out;
+}
+
+int require_body(const Scene& s, std::string_view name) {
+  return s.find_body(name);
+}
+
+bool covered(const Scene& s, int i) {
+  return !world::bodies_on(s, i).empty();
+}
+
+using Names = std::span<const std::string>;
+
+std::optional<SkillResult> check_arity(std::string_view name, std::size_t n, Names a,
+                                       const Scene& s, SkillContext& c) {
+  if (a.size() != n) {
+    return fail(s, c, Failure::BadRequest,
+                fmt::format("{} takes {} argument(s), got {}", name, n, a.size()));
+  }
+  return std::nullopt;
+}
+
+// Resolves the body arguments of a skill; fails with BadRequest naming the unknown one.
+std::optional<SkillResult> bodies_of(std::string_view action, Names a, std::size_t count,
+                                     const Scene& s, SkillContext& c, std::vector<int>& out) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const int i = require_body(s, a[k]);
+    if (i < 0) {
+      return fail(s, c, Failure::BadRequest,
+                  fmt::format("cannot {}: no body named '{}'", action, a[k]));
+    }
+    out.push_back(i);
+  }
+  return std::nullopt;
+}
+
+std::optional<SkillResult> not_holding_check(std::string_view action, const Scene& s,
+                                             SkillContext& c) {
+  if (s.robot.attached) {
+    return fail(s, c, Failure::AlreadyHolding,
+                fmt::format("cannot {}: the gripper holds {}", action,
+                            body(s, s.robot.attached->body).name));
+  }
+  return std::nullopt;
+}
+
+std::optional<SkillResult> holding_check(std::string_view action, const Scene& s, int i,
+                                         SkillContext& c) {
+  if (!s.holding(i)) {
+    return fail(s, c, Failure::NotHolding,
+                fmt::format("cannot {} {}: it is not in the gripper", action, body(s, i).name));
+  }
+  return std::nullopt;
+}
+
+SkillResult chain(const Scene& start, const SkillResult& first, const SkillResult& second,
+                  SkillContext& c) {
+  if (!second.ok()) {
+    SkillResult r = SkillBuilder(start, c).fail(second.failure, second.reason);
+    r.queries = first.queries + second.queries;
+    r.milliseconds = first.milliseconds + second.milliseconds;
+    return r;
+  }
+  SkillResult r = second;
+  r.trajectory = first.trajectory;
+  r.trajectory.append(second.trajectory);
+  r.queries = first.queries + second.queries;
+  r.milliseconds = first.milliseconds + second.milliseconds;
+  return r;
+}
+
+motion::SkillLibrary make_skills() {
+  motion::SkillLibrary lib;
+  lib.add("pick", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("pick", 1, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("pick", a, 1, s, c, b))
+      return *bad;
+    if (auto bad = not_holding_check("pick", s, c))
+      return *bad;
+    if (!on_table(s, b[0])) {
+      return fail(s, c, Failure::BadRequest,
+                  fmt::format("cannot pick {}: it is not on the table", a[0]));
+    }
+    return motion::pick(s, a[0], c);
+  });
+  lib.add("put-down", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("put-down", 1, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("put-down", a, 1, s, c, b))
+      return *bad;
+    if (auto bad = holding_check("put down", s, b[0], c))
+      return *bad;
+    SkillResult last = fail(s, c, Failure::TargetOccupied,
+                            fmt::format("cannot put down {}: no free spot on the table", a[0]));
+    for (const Eigen::Vector2d& p : free_spots(s, body(s, b[0]), c, 8)) {
+      const double yaw = std::atan2(p.y(), p.x());
+      SkillResult r = motion::place_on_table(s, p.x(), p.y(), yaw, c);
+      if (r.ok())
+        return r;
+      last = r;
+    }
+    return last;
+  });
+  lib.add("stack", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("stack", 2, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("stack", a, 2, s, c, b))
+      return *bad;
+    if (auto bad = holding_check("stack", s, b[0], c))
+      return *bad;
+    return motion::place_on(s, a[1], c);
+  });
+  lib.add("unstack", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("unstack", 2, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("unstack", a, 2, s, c, b))
+      return *bad;
+    if (auto bad = not_holding_check("unstack", s, c))
+      return *bad;
+    if (!world::rests_on(body(s, b[0]), body(s, b[1]), kRestTolerance)) {
+      return fail(s, c, Failure::BadRequest,
+                  fmt::format("cannot unstack {} from {}: it is not on it", a[0], a[1]));
+    }
+    return motion::pick(s, a[0], c);
+  });
+  lib.add("take-out", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("take-out", 2, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("take-out", a, 1, s, c, b))
+      return *bad;
+    if (auto bad = not_holding_check("take out", s, c))
+      return *bad;
+    const int f = s.find_fixture(a[1]);
+    if (f < 0 || !inside_fixture(s, b[0], f)) {
+      return fail(s, c, Failure::BadRequest,
+                  fmt::format("cannot take {} out of {}: it is not in it", a[0], a[1]));
+    }
+    return motion::pick(s, a[0], c);
+  });
+  lib.add("put-in", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("put-in", 2, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("put-in", a, 1, s, c, b))
+      return *bad;
+    if (auto bad = holding_check("put", s, b[0], c))
+      return *bad;
+    // Plans against neighbours made wider by the room the open fingers need, so that whatever is
+    // put in can be taken out again (conservative: a path clear of the wider bodies is clear).
+    Scene wide = s;
+    for (std::size_t i = 0; i < wide.bodies.size(); ++i) {
+      if (!wide.holding(static_cast<int>(i))) {
+        wide.bodies[i].extents.head<2>() += Eigen::Vector2d(0.05, 0.05);
+      }
+    }
+    SkillResult r = motion::place_in(wide, a[1], c);
+    if (r.ok()) {
+      for (std::size_t i = 0; i < r.scene.bodies.size(); ++i)
+        r.scene.bodies[i].extents = s.bodies[i].extents;
+      return r;
+    }
+    // Crowded: the true neighbours.
+    return motion::place_in(s, a[1], c);
+  });
+  auto at_fixture = [](std::string action, Fixture::Kind kind, std::vector<Effect> effects) {
+    return [action, kind, effects](const Scene& s, Names a, SkillContext& c) {
+      if (auto bad = check_arity(action, 2, a, s, c))
+        return *bad;
+      std::vector<int> b;
+      if (auto bad = bodies_of(action, a, 1, s, c, b))
+        return *bad;
+      if (auto bad = not_holding_check(action, s, c))
+        return *bad;
+      const int f = s.find_fixture(a[1]);
+      if (f < 0 || fixture(s, f).kind != kind) {
+        return fail(
+            s, c, Failure::BadRequest,
+            fmt::format("cannot {} in {}: it is not a {}", action, a[1], world::to_string(kind)));
+      }
+      if (!inside_fixture(s, b[0], f)) {
+        return fail(s, c, Failure::BadRequest,
+                    fmt::format("cannot {} {}: it is not in {}", action, a[0], a[1]));
+      }
+      return touch(s, b[0], action, effects, c);
+    };
+  };
+  lib.add("wash", at_fixture("wash", Fixture::Kind::Sink, {{"dirt", 0.0}, {"wetness", 1.0}}));
+  lib.add("cook",
+          at_fixture("cook", Fixture::Kind::Stove, {{"temperature", 90.0}, {"doneness", 1.0}}));
+  lib.add("paint", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("paint", 1, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("paint", a, 1, s, c, b))
+      return *bad;
+    if (auto bad = not_holding_check("paint", s, c))
+      return *bad;
+    if (covered(s, b[0])) {
+      return fail(s, c, Failure::Covered,
+                  fmt::format("cannot paint {}: it is covered by {}", a[0],
+                              body(s, world::bodies_on(s, b[0])[0]).name));
+    }
+    return touch(s, b[0], "paint", {{"paint", 1.0}}, c);
+  });
+  lib.add("label", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("label", 2, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("label", a, 2, s, c, b))
+      return *bad;
+    if (!s.holding(b[1])) {
+      return fail(s, c, Failure::NotHolding,
+                  fmt::format("cannot label {}: the pen {} is not in the gripper", a[0], a[1]));
+    }
+    if (s.holding(b[0]) || covered(s, b[0])) {
+      return fail(s, c, Failure::Covered,
+                  fmt::format("cannot label {}: its top is not free", a[0]));
+    }
+    return touch(s, b[0], "label", {{"label", 1.0}}, c);
+  });
+  lib.add("move", [](const Scene& s, Names a, SkillContext& c) {
+    if (auto bad = check_arity("move", 3, a, s, c))
+      return *bad;
+    std::vector<int> b;
+    if (auto bad = bodies_of("move", a, 1, s, c, b))
+      return *bad;
+    if (auto bad = not_holding_check("move", s, c))
+      return *bad;
+    const auto from = resolve(s, a[1]);
+    const auto to = resolve(s, a[2]);
+    if (!from || !to) {
+      return fail(s, c, Failure::BadRequest,
+                  fmt::format("cannot move {}: unknown {}", a[0], !from ? a[1] : a[2]));
+    }
+    const bool on_from = from->fixture
+                             ? rests_on_fixture(s, b[0], from->index)
+                             : world::rests_on(body(s, b[0]), body(s, from->index), kRestTolerance);
+    if (!on_from) {
+      return fail(s, c, Failure::BadRequest,
+                  fmt::format("cannot move {} from {}: it is not on it", a[0], a[1]));
+    }
+    const SkillResult up = motion::pick(s, a[0], c);
+    if (!up.ok())
+      return up;
+    const SkillResult down =
+        to->fixture ? motion::place_in(up.scene, a[2], c) : motion::place_on(up.scene, a[2], c);
+    return chain(s, up, down, c);
+  });
+  auto held_effect = [](std::string action, Effect effect) {
+    return [action, effect](const Scene& s, Names a, SkillContext& c) {
+      if (auto bad = check_arity(action, 1, a, s, c))
+        return *bad;
+      std::vector<int> b;
+      if (auto bad = bodies_of(action, a, 1, s, c, b))
+        return *bad;
+      if (auto bad = holding_check(action, s, b[0], c))
+        return *bad;
+      return shake(s, b[0], action, effect, c);
+    };
+  };
+  lib.add("dry", held_effect("dry", {"wetness", 0.0}));
+  lib.add("cool", held_effect("cool", {"temperature", 20.0}));
+  return lib;
+}
+
+}  // namespace
+
+std::optional<ObjectRef> resolve(const Scene& scene, std::string_view name) {
+  if (const int b = scene.find_body(name); b >= 0)
+    return ObjectRef{false, b};
+  if (const int f = scene.find_fixture(name); f >= 0)
+    return ObjectRef{true, f};
+  return std::nullopt;
+}
+
+bool on_table(const Scene& s, int i) {
+  const Body& b = body(s, i);
+  return !s.holding(i) && std::abs(world::bottom_z(b) - s.table.top()) <= kRestTolerance;
+}
+
+bool rests_on_fixture(const Scene& s, int i, int f) {
+  const Body& b = body(s, i);
+  const Fixture& fx = fixture(s, f);
+  return !s.holding(i) && std::abs(world::bottom_z(b) - floor_z(fx)) <= kRestTolerance &&
+         centre_in_region(fx, b);
+}
+
+bool inside_fixture(const Scene& s, int i, int f) {
+  const Body& b = body(s, i);
+  const Fixture& fx = fixture(s, f);
+  const double z = world::bottom_z(b) - floor_z(fx);
+  return !s.holding(i) && z >= -kRestTolerance && z <= 0.3 && centre_in_region(fx, b);
+}
+
+Vocabulary::Vocabulary() : skills_(make_skills()) {
+  pddl::Domain& t = signature_.types;
+  t.name = "vocabulary";
+  t.requirements = {":strips", ":typing", ":negative-preconditions"};
+  auto add_type = [&](const std::string& name, const std::string& parent) {
+    t.types.push_back({name, *t.find_type(parent)});
+  };
+  add_type("item", "object");
+  add_type("place", "object");
+  for (const char* n : {"block", "food", "disc", "pen"})
+    add_type(n, "item");
+  for (const char* n : {"zone", "sink", "stove", "bin", "plate", "peg"})
+    add_type(n, "place");
+
+  auto pred = [&](std::string name, std::vector<std::string> types, Classifier c) {
+    signature_.predicates.push_back({std::move(name), std::move(types)});
+    classifiers_.push_back(std::move(c));
+  };
+  pred("on", {"item", "object"}, [](const Scene& s, Args a) {
+    if (!is_body(a[0]) || s.holding(a[0].index))
+      return false;
+    if (a[1].fixture)
+      return rests_on_fixture(s, a[0].index, a[1].index);
+    return a[0].index != a[1].index && !s.holding(a[1].index) &&
+           world::rests_on(body(s, a[0].index), body(s, a[1].index), kRestTolerance);
+  });
+  pred("on-table", {"item"}, unary_body([](const Scene& s, int i) { return on_table(s, i); }));
+  pred("clear", {"object"}, [](const Scene& s, Args a) {
+    if (a[0].fixture) {
+      for (std::size_t i = 0; i < s.bodies.size(); ++i)
+        if (rests_on_fixture(s, static_cast<int>(i), a[0].index))
+          return false;
+      return true;
+    }
+    return !s.holding(a[0].index) && !covered(s, a[0].index);
+  });
+  pred("holding", {"item"}, unary_body([](const Scene& s, int i) { return s.holding(i); }));
+  pred("hand-empty", {}, [](const Scene& s, Args) { return !s.robot.attached.has_value(); });
+  pred("in", {"item", "place"}, [](const Scene& s, Args a) {
+    return is_body(a[0]) && a[1].fixture && inside_fixture(s, a[0].index, a[1].index);
+  });
+  pred("clean", {"item"},
+       unary_body([](const Scene& s, int i) { return property(body(s, i), "dirt") < kCleanDirt; }));
+  pred("cooked", {"item"}, property_at_least("doneness", kCookedDoneness, false));
+  pred("painted", {"item"}, property_at_least("paint", kPaintedPaint, false));
+  pred("labeled", {"item"}, property_at_least("label", kLabeledLabel, false));
+  pred("smaller", {"item", "object"}, [](const Scene& s, Args a) {
+    if (!is_body(a[0]))
+      return false;
+    const double w = half_width(body(s, a[0].index));
+    if (a[1].fixture) {
+      const world::PlacementRegion r = world::placement_region(fixture(s, a[1].index));
+      return w <= std::min(r.half_extents.x(), r.half_extents.y());
+    }
+    return w < half_width(body(s, a[1].index)) - 1e-4;
+  });
+  pred("hot", {"item"}, property_at_least("temperature", kHotTemperature, true));
+  pred("wet", {"item"}, property_at_least("wetness", kWetWetness, true));
+  pred("near", {"item", "item"}, [](const Scene& s, Args a) {
+    return a[0].index != a[1].index && (body(s, a[0].index).pose.translation().head<2>() -
+                                        body(s, a[1].index).pose.translation().head<2>())
+                                               .norm() < kNearDistance;
+  });
+  pred("left-of", {"item", "item"}, [](const Scene& s, Args a) {
+    return body(s, a[0].index).pose.translation().y() >
+           body(s, a[1].index).pose.translation().y() + 0.03;
+  });
+  pred("heavy", {"item"}, property_at_least("mass", kHeavyMass, true));
+  pred("upright", {"item"}, unary_body([](const Scene& s, int i) {
+         return body(s, i).pose.linear().col(2).z() > std::cos(15.0 * kPi / 180.0);
+       }));
+
+  auto act = [&](std::string name, std::vector<std::string> types) {
+    signature_.actions.push_back({std::move(name), std::move(types)});
+  };
+  act("pick", {"item"});
+  act("put-down", {"item"});
+  act("stack", {"item", "item"});
+  act("unstack", {"item", "item"});
+  act("take-out", {"item", "place"});
+  act("put-in", {"item", "place"});
+  act("wash", {"item", "sink"});
+  act("cook", {"item", "stove"});
+  act("paint", {"item"});
+  act("label", {"item", "pen"});
+  act("move", {"disc", "object", "object"});
+  act("dry", {"item"});
+  act("cool", {"item"});
+}
+
+const Vocabulary& Vocabulary::standard() {
+  static const Vocabulary v;
+  return v;
+}
+
+bool Vocabulary::holds(int predicate, const Scene& scene, std::span<const ObjectRef> args) const {
+  return classifiers_.at(static_cast<std::size_t>(predicate))(scene, args);
+}
+
+bool Vocabulary::is_a(std::string_view type, std::string_view parameter) const {
+  const auto a = signature_.types.find_type(type);
+  const auto b = signature_.types.find_type(parameter);
+  return a && b && signature_.types.is_subtype(*a, *b);
+}
+
+bool Vocabulary::holds(const Scene& scene, const demo::NamedAtom& atom) const {
+  const auto p = signature_.find_predicate(atom.predicate);
+  if (!p || signature_.predicates[static_cast<std::size_t>(*p)].parameter_types.size() !=
+                atom.args.size()) {
+    return false;
+  }
+  std::vector<ObjectRef> refs;
+  for (const std::string& name : atom.args) {
+    const auto r = resolve(scene, name);
+    if (!r)
+      return false;
+    refs.push_back(*r);
+  }
+  return holds(*p, scene, refs);
+}
+
+demo::LogicalState Vocabulary::abstract(const Scene& scene,
+                                        std::span<const demo::ObjectDecl> objects,
+                                        std::span<const std::string> only) const {
+  std::vector<ObjectRef> refs;
+  std::vector<const demo::ObjectDecl*> present;
+  for (const demo::ObjectDecl& o : objects) {
+    if (const auto r = resolve(scene, o.name)) {
+      refs.push_back(*r);
+      present.push_back(&o);
+    }
+  }
+  demo::LogicalState state;
+  std::vector<ObjectRef> args;
+  std::vector<std::size_t> pick;
+  for (std::size_t p = 0; p < signature_.predicates.size(); ++p) {
+    const ElementSignature& sig = signature_.predicates[p];
+    if (!only.empty() && std::find(only.begin(), only.end(), sig.name) == only.end())
+      continue;
+    // Candidates per parameter.
+    std::vector<std::vector<std::size_t>> candidates(sig.parameter_types.size());
+    bool empty = false;
+    for (std::size_t k = 0; k < sig.parameter_types.size(); ++k) {
+      for (std::size_t o = 0; o < present.size(); ++o)
+        if (is_a(present[o]->type, sig.parameter_types[k]))
+          candidates[k].push_back(o);
+      empty = empty || candidates[k].empty();
+    }
+    if (empty)
+      continue;
+    pick.assign(sig.parameter_types.size(), 0);
+    while (true) {
+      args.clear();
+      for (std::size_t k = 0; k < pick.size(); ++k)
+        args.push_back(refs[candidates[k][pick[k]]]);
+      if (classifiers_[p](scene, args)) {
+        demo::NamedAtom atom{sig.name, {}};
+        for (std::size_t k = 0; k < pick.size(); ++k)
+          atom.args.push_back(present[candidates[k][pick[k]]]->name);
+        state.insert(std::move(atom));
+      }
+      std::size_t k = 0;
+      while (k < pick.size() && ++pick[k] == candidates[k].size())
+        pick[k++] = 0;
+      if (k == pick.size())
+        break;
+    }
+  }
+  return state;
+}
+
+}  // namespace di::tamp

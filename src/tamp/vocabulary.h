@@ -1,0 +1,83 @@
+// The vocabulary every task draws from: the full predicate set P, each predicate with a classifier
+// over the continuous scene, and the full action set A, each action with a skill built on the
+// robot-world skills. Scene objects (bodies and fixtures) are named by their scene names and typed
+// by the one type hierarchy of Signature::types:
+//
+//   object > item  > block, food, disc, pen        (movable bodies)
+//   object > place > zone, sink, stove, bin, plate, peg   (fixtures)
+//
+// Classifiers read only the scene (poses, properties, the gripper and what it holds), so that a
+// frame of a real pose track, turned into a scene, abstracts the same way as a simulated one.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "demo/logical.h"
+#include "motion/skills.h"
+#include "tamp/signature.h"
+#include "world/scene.h"
+
+namespace di::tamp {
+
+// Thresholds of the property classifiers (properties absent from a body count as 0).
+inline constexpr double kCleanDirt = 0.1;        // clean: dirt below
+inline constexpr double kCookedDoneness = 0.9;   // cooked: doneness at least
+inline constexpr double kHotTemperature = 45.0;  // hot: temperature above (degrees C)
+inline constexpr double kWetWetness = 0.5;
+inline constexpr double kPaintedPaint = 0.5;
+inline constexpr double kLabeledLabel = 0.5;
+inline constexpr double kHeavyMass = 0.3;        // kg
+inline constexpr double kRestTolerance = 0.006;  // metres between a bottom and its support
+inline constexpr double kNearDistance = 0.12;    // centre distance in the table plane
+
+// A scene object a predicate or action argument refers to.
+struct ObjectRef {
+  bool fixture = false;
+  int index = -1;  // into Scene::bodies or Scene::fixtures
+};
+
+using Classifier = std::function<bool(const world::Scene&, std::span<const ObjectRef>)>;
+
+class Vocabulary {
+ public:
+  // The one vocabulary (built once, thread-safe to read).
+  static const Vocabulary& standard();
+
+  const Signature& signature() const { return signature_; }
+  // Skills by action name; each takes its action's arguments (object names).
+  const motion::SkillLibrary& skills() const { return skills_; }
+
+  // The classifier of predicate `index` (into signature().predicates) on resolved arguments.
+  bool holds(int predicate, const world::Scene& scene, std::span<const ObjectRef> args) const;
+
+  // True when an object of vocabulary type `type` may bind to a parameter of type `parameter`.
+  bool is_a(std::string_view type, std::string_view parameter) const;
+
+  // All true ground atoms over P (or over the predicates named in `only`) for the given objects.
+  // Objects absent from the scene are skipped.
+  demo::LogicalState abstract(const world::Scene& scene, std::span<const demo::ObjectDecl> objects,
+                              std::span<const std::string> only = {}) const;
+  // One atom's truth; false when an argument is not in the scene or the name is not in P.
+  bool holds(const world::Scene& scene, const demo::NamedAtom& atom) const;
+
+ private:
+  Vocabulary();
+  Signature signature_;
+  std::vector<Classifier> classifiers_;
+  motion::SkillLibrary skills_;
+};
+
+// Resolves a name to a body (first) or fixture of the scene.
+std::optional<ObjectRef> resolve(const world::Scene& scene, std::string_view name);
+
+// Geometric relations the classifiers and skills share.
+bool on_table(const world::Scene& s, int body);
+bool rests_on_fixture(const world::Scene& s, int body, int fixture);
+bool inside_fixture(const world::Scene& s, int body, int fixture);
+
+}  // namespace di::tamp

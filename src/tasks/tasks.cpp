@@ -1,0 +1,400 @@
+#include "tasks/tasks.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <optional>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "pddl/parser.h"
+#include "world/robot.h"
+
+#ifndef DI_DATA_DIR
+#define DI_DATA_DIR "data"
+#endif
+
+namespace di::tasks {
+
+using demo::NamedAtom;
+using demo::ObjectDecl;
+using tamp::TampProblem;
+using world::Body;
+using world::Fixture;
+using world::make_pose;
+using world::Scene;
+
+namespace {
+
+std::uint64_t fnv(std::string_view s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : s)
+    h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return h;
+}
+
+struct Builder {
+  TampProblem p;
+  Rng rng;
+  // A spot new bodies keep clear of (where a tall tower will grow).
+  std::optional<Eigen::Vector2d> keep_away;
+  double keep_distance = 0.0;
+  Builder(std::string_view task, int n, std::uint64_t seed)
+      : rng(fnv(task) ^ (seed * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::uint64_t>(n) << 40)) {
+    p.task = std::string(task);
+    p.name = fmt::format("{}-n{}-s{}", task, n, seed);
+    p.scene = world::make_empty_scene(world::Robot::panda().home());
+  }
+
+  void fixture(const std::string& name, Fixture::Kind kind, Eigen::Vector3d size, double x,
+               double y, const std::string& type) {
+    p.scene.fixtures.push_back({name, kind, size, make_pose(x, y, p.scene.table.top()), {}});
+    p.objects.push_back({name, type});
+  }
+
+  Body block(const std::string& name) {
+    Body b;
+    b.name = name;
+    const double s = rng.uniform(0.04, 0.046);
+    b.extents = {s, s, s};
+    b.properties = {{"mass", rng.uniform(0.1, 0.5)}};
+    return b;
+  }
+  Body food(const std::string& name) {
+    Body b;
+    b.name = name;
+    b.kind = Body::Kind::Cylinder;
+    const double r = rng.uniform(0.019, 0.023);
+    b.extents = {2 * r, 2 * r, rng.uniform(0.035, 0.042)};
+    b.properties = {{"dirt", rng.uniform(0.5, 1.0)},
+                    {"temperature", 20.0},
+                    {"doneness", 0.0},
+                    {"mass", rng.uniform(0.05, 0.4)}};
+    return b;
+  }
+
+  // A free spot for a body's footprint in front of the robot, away from bodies and fixtures.
+  Eigen::Vector2d spot(double radius, double clearance = 0.075) {
+    Eigen::Vector2d best(0.45, 0.0);
+    for (int attempt = 0; attempt < 4000; ++attempt) {
+      const double r = rng.uniform(0.36, 0.64);
+      const double a = rng.uniform(-0.6, 0.6);
+      const Eigen::Vector2d q(r * std::cos(a), r * std::sin(a));
+      bool free = true;
+      for (const Body& o : p.scene.bodies) {
+        free = free && (o.pose.translation().head<2>() - q).norm() > radius + clearance;
+      }
+      if (keep_away)
+        free = free && (*keep_away - q).norm() > keep_distance;
+      for (const Fixture& f : p.scene.fixtures) {
+        const Eigen::Vector3d local = f.pose.inverse() * Eigen::Vector3d(q.x(), q.y(), 0.0);
+        free = free && (std::abs(local.x()) > f.extents.x() / 2 + radius + 0.04 ||
+                        std::abs(local.y()) > f.extents.y() / 2 + radius + 0.04);
+      }
+      if (free)
+        return q;
+    }
+    return best;
+  }
+
+  // Puts a body on the table at a free spot, or on top of `below` when given.
+  void place(Body b, const std::string& type, const Body* below = nullptr,
+             double clearance = 0.075) {
+    const double yaw = rng.uniform(-0.6, 0.6);
+    if (below) {
+      const Eigen::Vector3d c = below->pose.translation();
+      b.pose = make_pose(c.x(), c.y(), world::top_z(*below) + b.height() / 2,
+                         world::yaw_of(below->pose));
+    } else {
+      const Eigen::Vector2d q = spot(std::max(b.extents.x(), b.extents.y()) / 2, clearance);
+      b.pose = make_pose(q.x(), q.y(), p.scene.table.top() + b.height() / 2, yaw);
+    }
+    p.objects.push_back({b.name, type});
+    p.scene.bodies.push_back(std::move(b));
+  }
+
+  // Bodies in towers of at most `height`; returns the towers bottom first.
+  std::vector<std::vector<int>> towers(std::vector<Body> bodies, const std::string& type,
+                                       int height) {
+    std::vector<std::vector<int>> out;
+    const int n = static_cast<int>(bodies.size());
+    const int count = (n + height - 1) / height;
+    for (int t = 0; t < count; ++t)
+      out.emplace_back();
+    for (int i = 0; i < n; ++i)
+      out[static_cast<std::size_t>(i % count)].push_back(i);
+    for (const auto& tower : out) {
+      const Body* below = nullptr;
+      for (const int i : tower) {
+        place(bodies[static_cast<std::size_t>(i)], type, below);
+        below = &p.scene.bodies.back();
+      }
+    }
+    return out;
+  }
+
+  void goal(std::string predicate, std::vector<std::string> args) {
+    p.goal.push_back({std::move(predicate), std::move(args)});
+  }
+
+  void sink() { fixture("sink", Fixture::Kind::Sink, {0.40, 0.40, 0.035}, 0.3, 0.46, "sink"); }
+  void stove() { fixture("stove", Fixture::Kind::Stove, {0.40, 0.40, 0.02}, 0.3, -0.46, "stove"); }
+};
+
+std::string item_name(const char* prefix, int i) {
+  return fmt::format("{}{}", prefix, i);
+}
+
+TampProblem stacking(Builder& b, int n) {
+  // The tower grows on b0: the others start well away from it, so that the arm can reach them
+  // beside a tall tower.
+  b.place(b.block("b0"), "block");
+  b.keep_away = b.p.scene.bodies.back().pose.translation().head<2>();
+  b.keep_distance = 0.2;
+  for (int i = 1; i < n; ++i)
+    b.place(b.block(item_name("b", i)), "block");
+  for (int i = 1; i < n; ++i)
+    b.goal("on", {item_name("b", i), item_name("b", i - 1)});
+  return b.p;
+}
+
+TampProblem unstacking(Builder& b, int n) {
+  std::vector<Body> blocks;
+  for (int i = 0; i < n; ++i)
+    blocks.push_back(b.block(item_name("b", i)));
+  b.towers(blocks, "block", n <= 5 ? 5 : 4);
+  for (int i = 0; i < n; ++i)
+    b.goal("on-table", {item_name("b", i)});
+  return b.p;
+}
+
+TampProblem sorting(Builder& b, int n) {
+  b.fixture("zone-red", Fixture::Kind::Zone, {0.26, 0.26, 0.0}, 0.22, 0.46, "zone");
+  b.fixture("zone-blue", Fixture::Kind::Zone, {0.26, 0.26, 0.0}, 0.22, -0.46, "zone");
+  std::vector<int> colour(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    colour[static_cast<std::size_t>(i)] = i % 2;
+  std::shuffle(colour.begin(), colour.end(), b.rng.engine());
+  for (int i = 0; i < n; ++i) {
+    Body blk = b.block(item_name("b", i));
+    blk.properties["color"] = colour[static_cast<std::size_t>(i)];
+    b.place(blk, "block");
+    b.goal("in", {blk.name, colour[static_cast<std::size_t>(i)] == 0 ? "zone-red" : "zone-blue"});
+  }
+  return b.p;
+}
+
+TampProblem washing(Builder& b, int n) {
+  b.sink();
+  for (int i = 0; i < n; ++i) {
+    b.place(b.food(item_name("f", i)), "food");
+    b.goal("clean", {item_name("f", i)});
+  }
+  return b.p;
+}
+
+TampProblem grilling(Builder& b, int n) {
+  b.stove();
+  for (int i = 0; i < n; ++i) {
+    b.place(b.food(item_name("f", i)), "food");
+    b.goal("cooked", {item_name("f", i)});
+  }
+  return b.p;
+}
+
+TampProblem cooking(Builder& b, int n) {
+  b.sink();
+  b.stove();
+  for (int i = 0; i < n; ++i) {
+    b.place(b.food(item_name("f", i)), "food");
+    b.goal("clean", {item_name("f", i)});
+    b.goal("cooked", {item_name("f", i)});
+  }
+  return b.p;
+}
+
+TampProblem table_cleaning(Builder& b, int n) {
+  b.fixture("bin", Fixture::Kind::Bin, {0.32, 0.32, 0.06}, 0.2, 0.46, "bin");
+  for (int i = 0; i < n; ++i) {
+    const bool is_food = b.rng.bernoulli(0.5);
+    const std::string name = item_name(is_food ? "f" : "b", i);
+    b.place(is_food ? b.food(name) : b.block(name), is_food ? "food" : "block");
+    b.goal("in", {name, "bin"});
+  }
+  return b.p;
+}
+
+TampProblem painting(Builder& b, int n) {
+  for (int i = 0; i < n; ++i) {
+    b.place(b.block(item_name("b", i)), "block");
+    b.goal("painted", {item_name("b", i)});
+  }
+  return b.p;
+}
+
+TampProblem hanoi(Builder& b, int n) {
+  const double ys[3] = {-0.2, 0.0, 0.2};
+  for (int k = 0; k < 3; ++k) {
+    b.fixture(fmt::format("peg{}", k + 1), Fixture::Kind::Peg, {0.1, 0.1, 0.01}, 0.48, ys[k],
+              "peg");
+  }
+  // d1 is the smallest; the tower starts on peg1, largest at the bottom.
+  const Fixture& peg = b.p.scene.fixtures[0];
+  double bottom = b.p.scene.table.top() + world::placement_region(peg).floor;
+  for (int i = n; i >= 1; --i) {
+    Body d;
+    d.name = item_name("d", i);
+    d.kind = Body::Kind::Disc;
+    const double r = 0.014 + 0.0025 * (i - 1);
+    d.extents = {2 * r, 2 * r, 0.02};
+    d.pose = make_pose(peg.pose.translation().x(), peg.pose.translation().y(), bottom + 0.01);
+    bottom += 0.02;
+    b.p.objects.push_back({d.name, "disc"});
+    b.p.scene.bodies.push_back(d);
+  }
+  for (int i = 1; i < n; ++i)
+    b.goal("on", {item_name("d", i), item_name("d", i + 1)});
+  b.goal("on", {item_name("d", n), "peg3"});
+  b.p.rules.push_back(
+      {"no disc on a smaller disc", [](const Scene& s) -> std::optional<std::string> {
+         for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+           for (const int j : world::bodies_on(s, static_cast<int>(i))) {
+             const Body& top = s.bodies[static_cast<std::size_t>(j)];
+             if (top.extents.x() > s.bodies[i].extents.x() + 1e-6) {
+               return fmt::format("{} rests on the smaller {}", top.name, s.bodies[i].name);
+             }
+           }
+         }
+         return std::nullopt;
+       }});
+  return b.p;
+}
+
+TampProblem unpack_and_cook(Builder& b, int n) {
+  b.stove();
+  std::vector<Body> food;
+  for (int i = 0; i < n; ++i)
+    food.push_back(b.food(item_name("f", i)));
+  b.towers(food, "food", 3);
+  for (int i = 0; i < n; ++i)
+    b.goal("cooked", {item_name("f", i)});
+  return b.p;
+}
+
+TampProblem cook_and_plate(Builder& b, int n) {
+  b.stove();
+  b.fixture("plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, 0.22, 0.42, "plate");
+  for (int i = 0; i < n; ++i) {
+    b.place(b.food(item_name("f", i)), "food");
+    b.goal("cooked", {item_name("f", i)});
+  }
+  b.goal("in", {"f0", "plate"});
+  for (int i = 1; i < n; ++i)
+    b.goal("on", {item_name("f", i), item_name("f", i - 1)});
+  return b.p;
+}
+
+TampProblem labeling(Builder& b, int n) {
+  std::vector<Body> blocks;
+  for (int i = 0; i < n; ++i)
+    blocks.push_back(b.block(item_name("b", i)));
+  b.towers(blocks, "block", 3);
+  Body pen;
+  pen.name = "pen";
+  pen.kind = Body::Kind::Cylinder;
+  pen.extents = {0.014, 0.014, 0.1};
+  b.place(pen, "pen");
+  for (int i = 0; i < n; ++i)
+    b.goal("labeled", {item_name("b", i)});
+  return b.p;
+}
+
+using Generator = TampProblem (*)(Builder&, int);
+
+struct Entry {
+  TaskInfo info;
+  Generator generate;
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> e = {
+      {{"stacking", "basic", 2, 9, "stack the blocks into one tower in a given order"}, stacking},
+      {{"unstacking", "basic", 2, 9, "take the towers apart: every block on the table"},
+       unstacking},
+      {{"sorting", "basic", 2, 9, "put red blocks in the red zone and blue ones in the blue zone"},
+       sorting},
+      {{"washing", "basic", 2, 9, "wash every food item in the sink"}, washing},
+      {{"grilling", "basic", 2, 9, "cook every food item on the stove"}, grilling},
+      {{"cooking", "basic", 2, 9, "wash and cook every food item"}, cooking},
+      {{"table-cleaning", "basic", 2, 9, "put every item on the table into the bin"},
+       table_cleaning},
+      {{"painting", "basic", 2, 9, "paint every block"}, painting},
+      {{"hanoi", "basic", 2, 9, "move the tower of discs from peg1 to peg3, one disc at a time"},
+       hanoi},
+      {{"unpack-and-cook", "composed", 2, 9, "unstack the piles of food and cook every item"},
+       unpack_and_cook},
+      {{"cook-and-plate", "composed", 2, 9,
+        "cook every food item and stack them in order on the plate"},
+       cook_and_plate},
+      {{"labeling", "composed", 2, 9, "unstack the piles and label every block with the pen"},
+       labeling},
+  };
+  return e;
+}
+
+const Entry& find_entry(std::string_view name) {
+  for (const Entry& e : entries())
+    if (e.info.name == name)
+      return e;
+  std::string known;
+  for (const Entry& e : entries())
+    known += (known.empty() ? "" : ", ") + e.info.name;
+  throw InputError(fmt::format("unknown task '{}' (known: {})", name, known));
+}
+
+}  // namespace
+
+const std::vector<TaskInfo>& task_list() {
+  static const std::vector<TaskInfo> list = [] {
+    std::vector<TaskInfo> out;
+    for (const Entry& e : entries())
+      out.push_back(e.info);
+    return out;
+  }();
+  return list;
+}
+
+const TaskInfo& find_task(std::string_view name) {
+  return find_entry(name).info;
+}
+
+TampProblem generate(std::string_view task, int objects, std::uint64_t seed) {
+  const Entry& e = find_entry(task);
+  if (objects < e.info.min_objects || objects > e.info.max_objects) {
+    throw InputError(fmt::format("task '{}' takes {} to {} objects, not {}", task,
+                                 e.info.min_objects, e.info.max_objects, objects));
+  }
+  Builder b(task, objects, seed);
+  return e.generate(b, objects);
+}
+
+std::string oracle_domain_path(std::string_view task) {
+  return fmt::format("{}/domains/{}.pddl", DI_DATA_DIR, find_task(task).name);
+}
+
+const pddl::Domain& oracle_domain(std::string_view task) {
+  static std::mutex mutex;
+  static std::map<std::string, pddl::Domain, std::less<>> cache;
+  const std::lock_guard lock(mutex);
+  const auto it = cache.find(task);
+  if (it != cache.end())
+    return it->second;
+  pddl::Domain d = pddl::load_domain(oracle_domain_path(task));
+  return cache.emplace(std::string(task), std::move(d)).first->second;
+}
+
+}  // namespace di::tasks

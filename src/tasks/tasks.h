@@ -1,0 +1,39 @@
+// The twelve task families of the seed paper (Section V-C): nine basic tasks and three composed
+// ones. Each has a generator of TAMP problems (object count and seed -> scene, typed objects, goal
+// atoms over P, rules) and a hand-written oracle domain data/domains/<task>.pddl with the task's
+// minimal predicates and actions.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pddl/model.h"
+#include "tamp/problem.h"
+
+namespace di::tasks {
+
+struct TaskInfo {
+  std::string name;
+  std::string kind;  // "basic" or "composed"
+  int min_objects = 2;
+  int max_objects = 9;
+  std::string description;
+};
+
+// In the paper's order.
+const std::vector<TaskInfo>& task_list();
+// Throws InputError naming the known tasks when `name` is not one.
+const TaskInfo& find_task(std::string_view name);
+
+// A problem of the task with `objects` task objects (blocks, food items or discs; fixtures and the
+// pen of labeling come on top). Deterministic for (task, objects, seed). Throws InputError for an
+// unknown task or an object count outside the task's range.
+tamp::TampProblem generate(std::string_view task, int objects, std::uint64_t seed);
+
+// The shipped oracle domain (parsed once and kept).
+std::string oracle_domain_path(std::string_view task);
+const pddl::Domain& oracle_domain(std::string_view task);
+
+}  // namespace di::tasks

@@ -1,0 +1,90 @@
+// The TAMP tester and the domain search on the real stack: demonstrations recorded in the world,
+// candidate domains tested by strict TAMP solves.
+#include "inference/tamp_tester.h"
+
+#include <gtest/gtest.h>
+
+#include "demo/demonstration.h"
+#include "inference/domain_builder.h"
+#include "inference/scores.h"
+#include "inference/search.h"
+#include "tamp/vocabulary.h"
+#include "tasks/tasks.h"
+
+namespace di::inference {
+namespace {
+
+std::vector<tamp::TampProblem> problems(const std::string& task, int objects, int count,
+                                        std::uint64_t seed) {
+  std::vector<tamp::TampProblem> out;
+  for (int i = 0; i < count; ++i)
+    out.push_back(tasks::generate(task, objects, seed + static_cast<std::uint64_t>(i)));
+  return out;
+}
+
+const tamp::Signature& signature() {
+  return tamp::Vocabulary::standard().signature();
+}
+
+TEST(TampTester, OracleDomainSolvesValidationProblemsAndCountsTheirCost) {
+  const pddl::Domain& oracle = tasks::oracle_domain("stacking");
+  TampTester tester(problems("stacking", 3, 3, 100));
+  TestOutcome outcome = tester.test(domain_set_of(signature(), oracle), oracle);
+  EXPECT_TRUE(outcome.solved) << outcome.failure;
+  EXPECT_EQ(outcome.problems_solved, 3);
+  EXPECT_EQ(outcome.problems_tried, 3);
+  EXPECT_GT(outcome.motion_queries, 0);
+  EXPECT_GE(outcome.planner_calls, 3);
+}
+
+// A demonstration recorded now: solve a generated problem with the oracle domain.
+demo::LogicalTrajectory recorded(const std::string& task, int objects, std::uint64_t seed) {
+  tamp::TampProblem p = tasks::generate(task, objects, seed);
+  tamp::SolveOptions keep;
+  keep.keep_trajectory = true;
+  tamp::TampSolver solver;
+  tamp::SolveResult r = solver.solve(tasks::oracle_domain(task), p, keep);
+  EXPECT_TRUE(r.success) << r.reason;
+  return demo::logical_trajectory(demo::record_demonstration(p, r, solver.robot()));
+}
+
+TEST(TampTester, UnstackingWithoutClearFailsInExecution) {
+  DomainBuilder builder(signature(), {recorded("unstacking", 4, 7)});
+  DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("unstacking"));
+  Element clear = Element::predicate(*signature().find_predicate("clear"));
+  ASSERT_TRUE(oracle.contains(clear));
+  TampTester tester(problems("unstacking", 4, 5, 200));
+  TestOptions all;
+  all.stop_at_first_failure = false;
+  TestOutcome with = tester.test(oracle, builder.build(oracle).domain, all);
+  TestOutcome without =
+      tester.test(oracle.without(clear), builder.build(oracle.without(clear)).domain, all);
+  EXPECT_TRUE(with.solved) << with.failure;
+  EXPECT_EQ(with.problems_solved, 5);
+  // The plan picks a covered block; the world refuses, and the test says so.
+  EXPECT_FALSE(without.solved);
+  EXPECT_LT(without.problems_solved, with.problems_solved);
+  EXPECT_NE(without.failure.find("covered"), std::string::npos) << without.failure;
+}
+
+TEST(TampSearch, AlgorithmOneInfersTheStackingDomainFromOneDemonstration) {
+  demo::Demonstration d =
+      demo::load_demonstration(std::string(DI_SOURCE_DIR) + "/data/demos/stacking-n3-s0.json");
+  DomainBuilder builder(signature(), {demo::logical_trajectory(d)});
+  DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("stacking"));
+  Scores scores = scores_around(signature(), oracle, 0.85, 0.15, 0.1, 3);
+  TampTester tester(problems("stacking", 3, 3, 300));
+  SearchOptions options;
+  options.method = Method::kOurs;
+  SearchResult result = search(builder, &scores, tester, options);
+  ASSERT_TRUE(result.solved) << result.failure;
+  EXPECT_GT(result.motion_queries, 0);
+  // The inferred domain solves fresh, larger problems.
+  TampTester fresh(problems("stacking", 6, 5, 400));
+  TestOutcome outcome = fresh.test(result.domain_set, result.domain);
+  EXPECT_TRUE(outcome.solved) << outcome.failure << "\n"
+                              << to_string(signature(), result.domain_set);
+}
+
+}  // namespace
+}  // namespace di::inference

@@ -1,0 +1,120 @@
+#include "tamp/solver.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "pddl/parser.h"
+#include "tasks/tasks.h"
+
+namespace di::tamp {
+namespace {
+
+// The stacking oracle with `clear` taken out of every action.
+const char* kStackingWithoutClear = R"(
+(define (domain stacking-no-clear)
+  (:requirements :strips :typing)
+  (:types item place - object block - item)
+  (:predicates (on ?x - item ?y - object) (on-table ?x - item) (holding ?x - item) (hand-empty))
+  (:action pick :parameters (?x - item)
+    :precondition (and (hand-empty) (on-table ?x))
+    :effect (and (holding ?x) (not (hand-empty)) (not (on-table ?x))))
+  (:action stack :parameters (?x - item ?y - item)
+    :precondition (and (holding ?x))
+    :effect (and (on ?x ?y) (hand-empty) (not (holding ?x)))))
+)";
+
+TEST(Solver, OracleSolvesAndReportsItsWork) {
+  const TampProblem p = tasks::generate("stacking", 4, 0);
+  const SolveResult r = solve(tasks::oracle_domain("stacking"), p);
+  ASSERT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(r.plan.size(), 6u);
+  EXPECT_EQ(r.executed.size(), 6u);
+  EXPECT_GT(r.motion_queries, 0);
+  EXPECT_EQ(r.planner_calls, 1);
+  EXPECT_EQ(r.replans, 0);
+  EXPECT_TRUE(goal_holds(p, r.final_scene));
+  EXPECT_FALSE(goal_holds(p, p.scene));
+}
+
+TEST(Solver, ADomainWithoutClearFailsInExecution) {
+  const pddl::Domain d = pddl::parse_domain(kStackingWithoutClear);
+  for (int seed = 0; seed < 5; ++seed) {
+    // b2 starts on b1, which the goal wants on b0: b1 is on the table but covered.
+    TampProblem p = tasks::generate("stacking", 3, static_cast<std::uint64_t>(seed));
+    world::Body& b1 = p.scene.bodies[static_cast<std::size_t>(p.scene.find_body("b1"))];
+    world::Body& b2 = p.scene.bodies[static_cast<std::size_t>(p.scene.find_body("b2"))];
+    b2.pose = world::make_pose(b1.pose.translation().x(), b1.pose.translation().y(),
+                               world::top_z(b1) + b2.height() / 2, world::yaw_of(b1.pose));
+    p.goal = {{"on", {"b1", "b0"}}};
+    const SolveResult r = solve(d, p);
+    EXPECT_FALSE(r.success);
+    EXPECT_NE(r.reason.find("covered by b2"), std::string::npos) << r.reason;
+    EXPECT_EQ(r.plan.size(), 0u);
+    // The oracle (with clear, without unstack) knows it cannot: no plan, no motion.
+    const SolveResult o = solve(tasks::oracle_domain("stacking"), p);
+    EXPECT_FALSE(o.success);
+    EXPECT_NE(o.reason.find("no plan"), std::string::npos) << o.reason;
+  }
+  // From generated problems the incomplete domain never passes without the goal being true.
+  for (int seed = 0; seed < 5; ++seed) {
+    const TampProblem p = tasks::generate("stacking", 5, static_cast<std::uint64_t>(seed));
+    const SolveResult r = solve(d, p);
+    if (r.success) {
+      EXPECT_TRUE(goal_holds(p, r.final_scene));
+    }
+  }
+}
+
+TEST(Solver, GoalOutsideTheDomainIsUnsolvable) {
+  const TampProblem p = tasks::generate("washing", 2, 0);
+  const SolveResult r = solve(tasks::oracle_domain("grilling"), p);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.reason.find("clean"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.motion_queries, 0);
+}
+
+TEST(Solver, UnknownNamesAreRefused) {
+  const pddl::Domain d = pddl::parse_domain(R"(
+(define (domain bad) (:requirements :strips)
+  (:predicates (levitating ?x))
+  (:action fly :parameters (?x) :precondition (levitating ?x) :effect (not (levitating ?x)))))");
+  EXPECT_THROW(check_domain(d), InputError);
+  try {
+    check_domain(d);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("levitating"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Solver, HanoiRuleIsEnforced) {
+  // Moving onto any clear object, ignoring sizes: the rule stops the solve.
+  const pddl::Domain d = pddl::parse_domain(R"(
+(define (domain hanoi-no-size) (:requirements :strips :typing)
+  (:types item place - object disc - item)
+  (:predicates (on ?x - item ?y - object) (clear ?x - object))
+  (:action move :parameters (?d - disc ?from - object ?to - object)
+    :precondition (and (on ?d ?from) (clear ?d) (clear ?to))
+    :effect (and (on ?d ?to) (clear ?from) (not (on ?d ?from)) (not (clear ?to))))))");
+  int broken = 0;
+  for (int seed = 0; seed < 5; ++seed) {
+    const SolveResult r = solve(d, tasks::generate("hanoi", 3, static_cast<std::uint64_t>(seed)));
+    if (!r.success && r.reason.find("rule") != std::string::npos)
+      ++broken;
+  }
+  EXPECT_GT(broken, 0);
+}
+
+TEST(Solver, ReplansAreCountedAndBounded) {
+  const pddl::Domain d = pddl::parse_domain(kStackingWithoutClear);
+  for (int seed = 0; seed < 5; ++seed) {
+    const TampProblem p = tasks::generate("stacking", 5, static_cast<std::uint64_t>(seed));
+    SolveOptions o;
+    o.replans = 3;
+    const SolveResult r = solve(d, p, o);
+    EXPECT_LE(r.replans, 3);
+    EXPECT_EQ(r.planner_calls, r.replans + 1);
+  }
+}
+
+}  // namespace
+}  // namespace di::tamp

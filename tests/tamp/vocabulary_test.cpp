@@ -1,0 +1,112 @@
+#include "tamp/vocabulary.h"
+
+#include <gtest/gtest.h>
+
+#include "motion/skills.h"
+#include "world/robot.h"
+
+namespace di::tamp {
+namespace {
+
+using world::Body;
+using world::Fixture;
+using world::make_pose;
+
+Body cube(const std::string& name, double x, double y, double bottom = 0.0, double size = 0.04) {
+  Body b;
+  b.name = name;
+  b.extents = {size, size, size};
+  b.pose = make_pose(x, y, bottom + size / 2);
+  return b;
+}
+
+struct VocabularyTest : ::testing::Test {
+  const Vocabulary& v = Vocabulary::standard();
+  world::Scene scene = world::make_empty_scene(world::Robot::panda().home());
+  std::vector<demo::ObjectDecl> objects;
+  void SetUp() override {
+    scene.bodies.push_back(cube("a", 0.5, 0.0));
+    scene.bodies.push_back(cube("b", 0.5, 0.0, 0.04, 0.03));  // on a
+    scene.bodies.push_back(cube("c", 0.45, 0.25));
+    scene.fixtures.push_back(
+        {"sink", Fixture::Kind::Sink, {0.3, 0.3, 0.04}, make_pose(0.2, 0.45, 0), {}});
+    Body food = cube("f", 0.2, 0.45, 0.01);  // on the sink's floor
+    food.kind = Body::Kind::Cylinder;
+    food.properties = {{"dirt", 0.05}, {"doneness", 1.0}, {"temperature", 80.0}};
+    scene.bodies.push_back(food);
+    objects = {{"a", "block"}, {"b", "block"}, {"c", "block"}, {"f", "food"}, {"sink", "sink"}};
+  }
+  bool holds(const std::string& p, std::vector<std::string> args) {
+    return v.holds(scene, {p, std::move(args)});
+  }
+};
+
+TEST_F(VocabularyTest, HasEnoughPredicatesAndActionsEachWithASkill) {
+  EXPECT_GE(v.signature().predicates.size(), 15u);
+  EXPECT_GE(v.signature().actions.size(), 10u);
+  for (const auto& a : v.signature().actions)
+    EXPECT_TRUE(v.skills().contains(a.name)) << a.name;
+  EXPECT_TRUE(v.is_a("block", "item"));
+  EXPECT_TRUE(v.is_a("sink", "place"));
+  EXPECT_FALSE(v.is_a("sink", "item"));
+}
+
+TEST_F(VocabularyTest, ClassifiersAgreeWithAHandBuiltScene) {
+  EXPECT_TRUE(holds("on", {"b", "a"}));
+  EXPECT_FALSE(holds("on", {"a", "b"}));
+  EXPECT_TRUE(holds("on-table", {"a"}));
+  EXPECT_FALSE(holds("on-table", {"b"}));
+  EXPECT_FALSE(holds("on-table", {"f"}));  // in the sink, above the table
+  EXPECT_TRUE(holds("clear", {"b"}));
+  EXPECT_FALSE(holds("clear", {"a"}));
+  EXPECT_TRUE(holds("hand-empty", {}));
+  EXPECT_TRUE(holds("in", {"f", "sink"}));
+  EXPECT_TRUE(holds("on", {"f", "sink"}));
+  EXPECT_FALSE(holds("in", {"a", "sink"}));
+  EXPECT_TRUE(holds("clean", {"f"}));
+  EXPECT_TRUE(holds("cooked", {"f"}));
+  EXPECT_TRUE(holds("hot", {"f"}));
+  EXPECT_FALSE(holds("wet", {"f"}));
+  EXPECT_TRUE(holds("smaller", {"b", "a"}));
+  EXPECT_FALSE(holds("smaller", {"a", "b"}));
+  EXPECT_TRUE(holds("near", {"a", "b"}));
+  EXPECT_FALSE(holds("near", {"a", "c"}));
+  EXPECT_TRUE(holds("left-of", {"c", "a"}));
+  EXPECT_TRUE(holds("upright", {"a"}));
+  EXPECT_FALSE(holds("painted", {"a"}));
+  EXPECT_FALSE(holds("nonsense", {"a"}));
+  scene.bodies[3].properties["dirt"] = 0.8;
+  EXPECT_FALSE(holds("clean", {"f"}));
+}
+
+TEST_F(VocabularyTest, AbstractionListsExactlyTheTrueAtoms) {
+  const demo::LogicalState s = v.abstract(scene, objects);
+  EXPECT_TRUE(s.contains({"on", {"b", "a"}}));
+  EXPECT_TRUE(s.contains({"hand-empty", {}}));
+  EXPECT_FALSE(s.contains({"clear", {"a"}}));
+  for (const demo::NamedAtom& atom : s)
+    EXPECT_TRUE(v.holds(scene, atom)) << atom.predicate;
+  const std::vector<std::string> only = {"on", "clear"};
+  for (const demo::NamedAtom& atom : v.abstract(scene, objects, only)) {
+    EXPECT_TRUE(atom.predicate == "on" || atom.predicate == "clear");
+  }
+}
+
+TEST_F(VocabularyTest, HoldingFollowsTheGripper) {
+  world::Robot robot = world::Robot::panda();
+  motion::MotionPlanner planner;
+  Rng rng(3);
+  motion::SkillContext context(robot, planner, rng);
+  const std::string args[] = {"c"};
+  const motion::SkillResult r = v.skills().run("pick", scene, args, context);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_TRUE(v.holds(r.scene, {"holding", {"c"}}));
+  EXPECT_FALSE(v.holds(r.scene, {"hand-empty", {}}));
+  EXPECT_FALSE(v.holds(r.scene, {"on-table", {"c"}}));
+  // Skills check their situation: b is not on the table.
+  const std::string covered[] = {"a"};
+  EXPECT_FALSE(v.skills().run("pick", scene, covered, context).ok());
+}
+
+}  // namespace
+}  // namespace di::tamp
