@@ -19,11 +19,13 @@ build: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The main job: infer the stacking domain from one shipped demonstration (Algorithm 1, strict TAMP
+# validation), then solve a larger stacking problem with it and draw the result.
 demo: build
-	./$(BUILD)/domain-infer plan data/pddl/blocksworld/domain.pddl data/pddl/blocksworld/p5.pddl
-	./$(BUILD)/domain-infer validate data/pddl/hanoi/domain.pddl data/pddl/hanoi/p3.pddl \
-	  <(./$(BUILD)/domain-infer plan data/pddl/hanoi/domain.pddl data/pddl/hanoi/p3.pddl --search astar)
-	./$(BUILD)/domain-infer render data/scenes/tabletop.json -o $(BUILD)/tabletop.png
+	./$(BUILD)/domain-infer infer --demo data/demos/stacking-n3-s0.json --task stacking \
+	  --scores data/scores/stacking.json --validation 3 -o $(BUILD)/stacking-inferred.pddl
+	./$(BUILD)/domain-infer solve --task stacking --objects 7 --seed 3 \
+	  --domain $(BUILD)/stacking-inferred.pddl --render $(BUILD)/stacking-7.png
 
 test: test-release test-asan test-fuzz
 
