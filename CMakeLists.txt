@@ -65,6 +65,7 @@ add_subdirectory(src/tamp)
 add_subdirectory(src/tasks)
 add_subdirectory(src/demo)
 add_subdirectory(src/inference)
+add_subdirectory(src/experiments)
 add_subdirectory(src/cli)
 
 if(DI_TESTS)

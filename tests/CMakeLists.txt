@@ -14,7 +14,7 @@ function(di_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(layer core pddl planner world motion tamp tasks demo inference cli)
+foreach(layer core pddl planner world motion tamp tasks demo inference experiments cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND (TARGET di_${layer} OR layer STREQUAL "cli"))
     add_subdirectory(${layer})
   endif()

@@ -7,6 +7,7 @@
 #include "cli/bench_tasks.h"
 #include "cli/command.h"
 #include "core/json.h"
+#include "experiments/inference_benchmark.h"
 #include "planner/benchmarks.h"
 
 #ifndef DI_SHARED_IPC_DIR
@@ -68,6 +69,37 @@ int run_planner_bench(const PlannerBenchFlags& flags) {
   return failures == 0 ? kExitSuccess : kExitNegative;
 }
 
+struct InferenceBenchFlags {
+  bool json = false;
+  std::vector<std::string> tasks;
+  std::vector<std::string> methods{"ours", "contraction"};
+  experiments::InferenceBenchOptions options;
+};
+
+int run_inference_bench(InferenceBenchFlags& flags) {
+  flags.options.tasks = flags.tasks;
+  flags.options.methods.clear();
+  for (const auto& m : flags.methods)
+    flags.options.methods.push_back(inference::parse_method(m));
+  auto rows = experiments::run_inference_benchmark(flags.options);
+  Json out = experiments::to_json(rows);
+  if (flags.json) {
+    fmt::print("{}\n", out.dump());
+  } else {
+    fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>7} {:>6} {:>9}  {}\n", "task", "method",
+               "solved", "size", "queries", "planner", "tests", "fresh", "domain set");
+    for (const auto& r : rows) {
+      fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>7} {:>6} {:>4}/{:<4}  {}\n", r.task,
+                 inference::to_string(r.method), r.solved ? "yes" : "no", r.size, r.motion_queries,
+                 r.planner_calls, r.tests, r.fresh_solved, r.fresh_tried,
+                 r.solved ? r.domain_set : r.failure);
+    }
+    for (const auto& [task, ratio] : out["ratios"].items())
+      fmt::print("{}: ours / contraction queries = {:.3f}\n", task, ratio.get<double>());
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
@@ -108,6 +140,21 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                         "Replans allowed per problem (0: strict)");
   tasks_cmd->callback([tasks_flags, &exit_code] {
     exit_code = guarded([&] { return run_tasks_bench(*tasks_flags); });
+  });
+
+  auto inference_flags = std::make_shared<InferenceBenchFlags>();
+  CLI::App* inference_cmd = bench->add_subcommand(
+      "inference", "Domain search per task and method: motion-planner queries, fresh success");
+  inference_cmd->add_flag("--json", inference_flags->json, "Print one JSON object");
+  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks (default: the basic ones)");
+  inference_cmd->add_option("--method", inference_flags->methods,
+                            "Methods (default: ours contraction)");
+  inference_cmd->add_option("--demos", inference_flags->options.demos, "Demonstrations per task");
+  inference_cmd->add_option("--validation", inference_flags->options.validation, "|Q_v|");
+  inference_cmd->add_option("--noise", inference_flags->options.noise, "Score noise sigma");
+  inference_cmd->add_option("--seed", inference_flags->options.seed, "Seed");
+  inference_cmd->callback([inference_flags, &exit_code] {
+    exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
   });
 }
 

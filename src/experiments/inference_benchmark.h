@@ -1,0 +1,48 @@
+// The domain-search benchmark behind `domain-infer bench inference`: for each task, record
+// demonstrations with its oracle domain, make informative scores around the oracle's elements (with
+// noise), run the search methods with strict TAMP validation, and measure the motion-planner
+// queries each needed and how well the domain found solves fresh problems of every object count.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "inference/search.h"
+
+namespace di::experiments {
+
+struct InferenceBenchOptions {
+  std::vector<std::string> tasks;  // empty: the basic tasks
+  std::vector<inference::Method> methods{inference::Method::kOurs, inference::Method::kContraction};
+  int demos = 1;  // demonstrations per task (3 objects, seeds 0, 1, ...)
+  int demo_objects = 3;
+  int validation = 3;          // |Q_v|
+  int validation_objects = 3;  // of the first; each next one has one more object
+  double noise = 0.1;          // σ of the scores around 0.85 (oracle) and 0.15 (others)
+  int fresh_per_count = 2;     // fresh problems per object count for the success rate
+  std::uint64_t seed = 0;
+  inference::Budget budget{.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
+};
+
+struct InferenceBenchRow {
+  std::string task;
+  inference::Method method = inference::Method::kOurs;
+  bool solved = false;
+  int size = 0;
+  std::string domain_set;
+  std::int64_t motion_queries = 0;
+  std::int64_t planner_calls = 0;
+  std::int64_t tests = 0;
+  double time_s = 0;
+  std::string failure;
+  int fresh_solved = 0;  // fresh problems with min..max objects solved by the domain found
+  int fresh_tried = 0;
+};
+
+std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options);
+// {"rows": [...], "ratios": {"stacking": ours/contraction queries, ...}}
+Json to_json(const std::vector<InferenceBenchRow>& rows);
+
+}  // namespace di::experiments

@@ -1,0 +1,56 @@
+#include "experiments/inference_benchmark.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "inference/scores.h"
+#include "tamp/vocabulary.h"
+#include "tasks/tasks.h"
+
+namespace di::experiments {
+namespace {
+
+using inference::Method;
+
+TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLargerProblems) {
+  InferenceBenchOptions options;
+  options.methods = {Method::kOurs};
+  options.demos = 1;
+  options.fresh_per_count = 2;  // 16 fresh problems with 2..9 objects per task
+  const auto rows = run_inference_benchmark(options);
+  ASSERT_EQ(rows.size(), 9u);  // the basic tasks
+  const auto& sig = tamp::Vocabulary::standard().signature();
+  for (const auto& r : rows) {
+    EXPECT_TRUE(r.solved) << r.task << ": " << r.failure;
+    EXPECT_GT(r.motion_queries, 0) << r.task;
+    EXPECT_EQ(r.fresh_solved, r.fresh_tried) << r.task << " " << r.domain_set;
+    EXPECT_GE(r.fresh_tried, 10) << r.task;
+    // Never more than the oracle: what the search keeps, the oracle has.
+    auto oracle = inference::domain_set_of(sig, tasks::oracle_domain(r.task));
+    EXPECT_LE(r.size, oracle.size()) << r.task << " " << r.domain_set;
+  }
+}
+
+TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {
+  InferenceBenchOptions options;
+  options.methods = {Method::kOurs, Method::kContraction};
+  options.demos = 3;
+  options.fresh_per_count = 1;
+  const auto rows = run_inference_benchmark(options);
+  std::map<std::string, const InferenceBenchRow*> ours, contraction;
+  for (const auto& r : rows)
+    (r.method == Method::kOurs ? ours : contraction)[r.task] = &r;
+  ASSERT_EQ(ours.size(), 9u);
+  for (const auto& [task, o] : ours) {
+    const InferenceBenchRow* c = contraction.at(task);
+    ASSERT_TRUE(o->solved && c->solved) << task << ": " << o->failure << c->failure;
+    EXPECT_EQ(o->domain_set, c->domain_set) << task;  // both reach the same minimal domain
+    EXPECT_LE(o->motion_queries * 5, c->motion_queries) << task;
+  }
+  Json j = to_json(rows);
+  EXPECT_EQ(j["ratios"].size(), 9u);
+}
+
+}  // namespace
+}  // namespace di::experiments
