@@ -14,6 +14,17 @@ using world::Body;
 using world::Pose;
 using world::Scene;
 
+Pose top_grasp_pose(const Eigen::Vector3d& position, double yaw) {
+  Pose p = Pose::Identity();
+  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d z(0.0, 0.0, -1.0);
+  p.linear().col(0) = x;
+  p.linear().col(1) = z.cross(x);
+  p.linear().col(2) = z;
+  p.translation() = position;
+  return p;
+}
+
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -24,18 +35,6 @@ double angle_diff(double a, double b) {
 
 Pose raised(Pose p, double dz) {
   p.translation().z() += dz;
-  return p;
-}
-
-// Gripper pointing straight down, its x axis at `yaw`; the fingers close along its y axis.
-Pose top_grasp_pose(const Eigen::Vector3d& position, double yaw) {
-  Pose p = Pose::Identity();
-  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
-  const Eigen::Vector3d z(0.0, 0.0, -1.0);
-  p.linear().col(0) = x;
-  p.linear().col(1) = z.cross(x);
-  p.linear().col(2) = z;
-  p.translation() = position;
   return p;
 }
 

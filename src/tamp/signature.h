@@ -31,7 +31,8 @@ struct Signature {
  private:
   static std::optional<int> find(const std::vector<ElementSignature>& v, std::string_view name) {
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (v[i].name == name) return static_cast<int>(i);
+      if (v[i].name == name)
+        return static_cast<int>(i);
     return std::nullopt;
   }
 };

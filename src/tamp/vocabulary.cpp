@@ -78,17 +78,6 @@ SkillResult fail(const Scene& s, SkillContext& c, Failure f, std::string reason)
   return SkillBuilder(s, c).fail(f, std::move(reason));
 }
 
-Pose top_down_pose(const Eigen::Vector3d& position, double yaw) {
-  Pose p = Pose::Identity();
-  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
-  const Eigen::Vector3d z(0.0, 0.0, -1.0);
-  p.linear().col(0) = x;
-  p.linear().col(1) = z.cross(x);
-  p.linear().col(2) = z;
-  p.translation() = position;
-  return p;
-}
-
 std::optional<world::JointVector> solve_ik(SkillContext& c, world::CollisionChecker& checker,
                                            const Scene& s, const Pose& tcp,
                                            const world::JointVector& seed,
@@ -133,7 +122,7 @@ SkillResult touch(const Scene& scene, int target, const std::string& label,
   Failure failure = Failure::NoIk;
   for (int k = 0; k < 6; ++k) {
     const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);
-    const Pose pose = top_down_pose(at, natural + step * kPi / 4);
+    const Pose pose = motion::top_grasp_pose(at, natural + step * kPi / 4);
     Pose pre = pose;
     pre.translation().z() += c.options().approach_height;
     world::CollisionChecker& checker = c.checker_for(scene);

@@ -1,8 +1,8 @@
 #include "world/render.h"
 
 #include <cairo.h>
-#include <fontconfig/fontconfig.h>
 #include <fmt/format.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <cmath>
