@@ -89,6 +89,8 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
           TestOutcome o = fresh.test(result.domain_set, result.domain, all);
           row.fresh_solved += o.problems_solved;
           row.fresh_tried += o.problems_tried;
+          if (row.fresh_failure.empty())
+            row.fresh_failure = o.failure;
         }
       }
       rows.push_back(std::move(row));
@@ -112,7 +114,8 @@ Json to_json(const std::vector<InferenceBenchRow>& rows) {
                            {"time_s", r.time_s},
                            {"failure", r.failure},
                            {"fresh_solved", r.fresh_solved},
-                           {"fresh_tried", r.fresh_tried}});
+                           {"fresh_tried", r.fresh_tried},
+                           {"fresh_failure", r.fresh_failure}});
     if (r.method == Method::kOurs && r.solved)
       ours[r.task] = r.motion_queries;
     if (r.method == Method::kContraction && r.solved)

@@ -39,6 +39,7 @@ struct InferenceBenchRow {
   std::string failure;
   int fresh_solved = 0;  // fresh problems with min..max objects solved by the domain found
   int fresh_tried = 0;
+  std::string fresh_failure;  // why the first unsolved fresh problem failed; empty if none
 };
 
 std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options);

@@ -91,15 +91,16 @@ std::vector<Grasp> top_grasps(const Scene& s, int index, SkillContext& c) {
   return out;
 }
 
-// A body (not `moving`, not held) that overlaps `at` in footprint and height.
-int occupant(const Scene& s, int moving, const Body& at) {
+// A body (not `moving`, not held) that overlaps `at` in height and comes within `clearance` of it
+// in footprint.
+int occupant(const Scene& s, int moving, const Body& at, double clearance) {
   for (std::size_t j = 0; j < s.bodies.size(); ++j) {
     const int i = static_cast<int>(j);
     if (i == moving || s.holding(i)) {
       continue;
     }
     const Body& o = s.bodies[j];
-    if (world::footprint(o).overlaps(world::footprint(at)) &&
+    if (world::footprint(o).overlaps(world::footprint(at), -clearance) &&
         world::bottom_z(o) < world::top_z(at) - 1e-4 &&
         world::top_z(o) > world::bottom_z(at) + 1e-4) {
       return i;
@@ -121,6 +122,39 @@ std::optional<JointVector> solve_ik(SkillContext& c, world::CollisionChecker& ch
         return (near == nullptr || (q - *near).cwiseAbs().maxCoeff() < 1.0) && checker.valid(q);
       },
       ik);
+}
+
+// How far the fingers open to grasp across `width`: with room to spare, but no wider, so that a
+// body near a wall or a neighbour can be grasped.
+double grasp_opening(const SkillContext& c, double width) {
+  return std::min(c.robot().max_gripper_width(), width + 2 * c.options().grasp_opening_clearance);
+}
+
+// Configurations for a pre-pose and for the target pose straight below it, the second close to the
+// first so that the straight move between them is short; `ignored_at_target` (a body index, or -1)
+// may be touched at the target. A pre-pose configuration can be valid while no target configuration
+// near it is (the wrist folds onto the forearm): then another one is sought from a random seed.
+std::optional<std::pair<JointVector, JointVector>> approach_configurations(
+    SkillContext& c, world::CollisionChecker& checker, const Scene& s, const Pose& pre,
+    const Pose& target, int ignored_at_target) {
+  for (int attempt = 0; attempt < c.options().pre_pose_attempts; ++attempt) {
+    if (ignored_at_target >= 0) {
+      checker.set_ignored(ignored_at_target, false);
+    }
+    const JointVector seed =
+        attempt == 0 ? s.robot.joints : c.robot().random_configuration(c.rng());
+    const auto q_pre = solve_ik(c, checker, s, pre, seed, nullptr, c.options().ik.restarts);
+    if (!q_pre) {
+      return std::nullopt;
+    }
+    if (ignored_at_target >= 0) {
+      checker.set_ignored(ignored_at_target, true);
+    }
+    if (const auto q_target = solve_ik(c, checker, s, target, *q_pre, &*q_pre, 4)) {
+      return std::pair{*q_pre, *q_target};
+    }
+  }
+  return std::nullopt;
 }
 
 // Puts the held body at one of `targets` (final resting poses), trying them in order.
@@ -147,7 +181,9 @@ SkillResult place_at(const Scene& scene, const std::vector<Placement>& targets, 
     const Pose& target = placement.final_pose;
     Body at = held;
     at.pose = target;
-    if (const int o = occupant(scene, index, at); o >= 0) {
+    // A body set down within the collision margin of another could not be lifted again.
+    const double clearance = c.options().collision.margin + 0.002;
+    if (const int o = occupant(scene, index, at, clearance); o >= 0) {
       ++occupied;
       reason = fmt::format("the target {} is occupied by {}", what,
                            scene.bodies[static_cast<std::size_t>(o)].name);
@@ -156,29 +192,25 @@ SkillResult place_at(const Scene& scene, const std::vector<Placement>& targets, 
     const Pose tcp = raised(target, lift_offset(c) + placement.drop) * tcp_to_body.inverse();
     const Pose pre = raised(tcp, c.options().approach_height);
     world::CollisionChecker& checker = c.checker_for(scene);
-    const auto q_pre =
-        solve_ik(c, checker, scene, pre, scene.robot.joints, nullptr, c.options().ik.restarts);
-    if (!q_pre) {
+    const auto q = approach_configurations(c, checker, scene, pre, tcp, -1);
+    if (!q) {
       continue;
     }
-    const auto q_place = solve_ik(c, checker, scene, tcp, *q_pre, &*q_pre, 4);
-    if (!q_place) {
-      continue;
-    }
+    const auto& [q_pre, q_place] = *q;
     SkillBuilder attempt(b);
-    if (!attempt.move_to(*q_pre, "transfer")) {
+    if (!attempt.move_to(q_pre, "transfer")) {
       failure = Failure::NoPath;
       reason = fmt::format("no path to above the target {}: {}", what, attempt.last_problem());
       continue;
     }
-    if (!attempt.move_straight(*q_place, "lower")) {
+    if (!attempt.move_straight(q_place, "lower")) {
       failure = Failure::NoPath;
       reason = fmt::format("cannot lower {} {}: {}", held.name, what, attempt.last_problem());
       continue;
     }
     attempt.release(target, open);
     const int ignored[] = {index};
-    if (!attempt.move_straight(*q_pre, "retreat", ignored)) {
+    if (!attempt.move_straight(q_pre, "retreat", ignored)) {
       failure = Failure::NoPath;
       reason =
           fmt::format("cannot retreat after placing {}: {}", held.name, attempt.last_problem());
@@ -419,40 +451,35 @@ SkillResult pick(const Scene& scene, std::string_view name, SkillContext& c) {
                   fmt::format("cannot pick {}: it is wider than the gripper opens", name));
   }
   Scene open = scene;
-  open.robot.gripper = c.robot().max_gripper_width();
   Failure failure = Failure::NoIk;
   std::string reason = fmt::format("cannot pick {}: no collision-free grasp configuration", name);
   for (const Grasp& g : grasps) {
+    open.robot.gripper = grasp_opening(c, g.width);
     world::CollisionChecker& checker = c.checker_for(open);
     const Pose pre = raised(g.tcp, c.options().approach_height);
-    const auto q_pre =
-        solve_ik(c, checker, open, pre, scene.robot.joints, nullptr, c.options().ik.restarts);
-    if (!q_pre) {
+    const auto q = approach_configurations(c, checker, open, pre, g.tcp, index);
+    if (!q) {
       continue;
     }
-    checker.set_ignored(index, true);
-    const auto q_grasp = solve_ik(c, checker, open, g.tcp, *q_pre, &*q_pre, 4);
-    if (!q_grasp) {
-      continue;
-    }
+    const auto& [q_pre, q_grasp] = *q;
     SkillBuilder attempt(b);
     if (scene.robot.gripper < open.robot.gripper) {
       attempt.set_gripper(open.robot.gripper, "open");
     }
-    if (!attempt.move_to(*q_pre, "approach")) {
+    if (!attempt.move_to(q_pre, "approach")) {
       failure = Failure::NoPath;
       reason =
           fmt::format("cannot pick {}: no path to the pre-grasp: {}", name, attempt.last_problem());
       continue;
     }
     const int ignored[] = {index};
-    if (!attempt.move_straight(*q_grasp, "descend", ignored)) {
+    if (!attempt.move_straight(q_grasp, "descend", ignored)) {
       failure = Failure::NoPath;
       reason = fmt::format("cannot pick {}: cannot descend: {}", name, attempt.last_problem());
       continue;
     }
     attempt.grasp(index, g.width, lift_offset(c));
-    if (!attempt.move_straight(*q_pre, "lift")) {
+    if (!attempt.move_straight(q_pre, "lift")) {
       failure = Failure::NoPath;
       reason = fmt::format("cannot pick {}: cannot lift: {}", name, attempt.last_problem());
       continue;
@@ -528,7 +555,11 @@ SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext&
   if (drop > 0.0) {
     // Keep room for the open fingers between the body and the walls, so that it can be picked
     // out again (a body dropped against a wall cannot be grasped from above).
-    const double fingers = std::max(0.0, c.robot().max_gripper_width() / 2 + 0.012 - half);
+    const double widest =
+        held.kind == Body::Kind::Box ? held.extents.head<2>().maxCoeff() : held.extents.x();
+    // The fingers are 1.8 cm thick and keep the collision margin.
+    const double fingers =
+        std::max(0.0, grasp_opening(c, widest) / 2 + 0.02 + c.options().collision.margin - half);
     room = (room - Eigen::Vector2d(fingers, fingers)).cwiseMax(0.0);
   }
   std::vector<Placement> targets;

@@ -70,11 +70,16 @@ struct SkillResult {
 struct SkillOptions {
   double approach_height = 0.08;  // pre-grasp and pre-place offset above the final pose
   int grasp_candidates = 8;
+  // Pre-grasp (pre-place) configurations tried per candidate until one has a valid configuration
+  // at the grasp (placement) near it.
+  int pre_pose_attempts = 4;
   int placement_candidates = 16;
   world::IkOptions ik{.restarts = 12};
   world::CollisionOptions collision;
   // Fingers must fit around a body with this much room on each side when open.
   double finger_clearance = 0.005;
+  // The open fingers keep this much room on each side of the body on the way down.
+  double grasp_opening_clearance = 0.01;
 };
 
 // What the skills share: robot, planner (and its query counter), random source, options. Keeps one

@@ -31,7 +31,7 @@ struct SolveOptions {
   bool keep_trajectory = false;
   motion::SkillOptions skills = [] {
     motion::SkillOptions o;
-    o.placement_candidates = 48;  // crowded sinks and stoves need more tries
+    o.placement_candidates = 128;  // crowded sinks, stoves and bins need more tries
     return o;
   }();
   motion::PlannerOptions motion{.time_limit = 0.5};

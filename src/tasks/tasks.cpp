@@ -8,6 +8,7 @@
 #include <mutex>
 #include <numeric>
 #include <optional>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -36,6 +37,10 @@ std::uint64_t fnv(std::string_view s) {
     h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   return h;
 }
+
+// Clearance from a body's centre that keeps a tall neighbour out of the way of the hand, which
+// reaches 10 cm to either side of the fingers (plus the collision margin and some slack).
+constexpr double kHandReach = 0.115;
 
 struct Builder {
   TampProblem p;
@@ -78,8 +83,8 @@ struct Builder {
   }
 
   // A free spot for a body's footprint in front of the robot, away from bodies and fixtures.
+  // Throws when there is none (never seen on the shipped tasks' object ranges).
   Eigen::Vector2d spot(double radius, double clearance = 0.075) {
-    Eigen::Vector2d best(0.45, 0.0);
     for (int attempt = 0; attempt < 4000; ++attempt) {
       const double r = rng.uniform(0.36, 0.64);
       const double a = rng.uniform(-0.6, 0.6);
@@ -91,14 +96,17 @@ struct Builder {
       if (keep_away)
         free = free && (*keep_away - q).norm() > keep_distance;
       for (const Fixture& f : p.scene.fixtures) {
+        // The hand reaches 10 cm to either side of the fingers, low enough to hit a tall fixture.
+        const double keep = std::max(radius + 0.04, f.extents.z() > 0.04 ? kHandReach : 0.0);
         const Eigen::Vector3d local = f.pose.inverse() * Eigen::Vector3d(q.x(), q.y(), 0.0);
-        free = free && (std::abs(local.x()) > f.extents.x() / 2 + radius + 0.04 ||
-                        std::abs(local.y()) > f.extents.y() / 2 + radius + 0.04);
+        free = free && (std::abs(local.x()) > f.extents.x() / 2 + keep ||
+                        std::abs(local.y()) > f.extents.y() / 2 + keep);
       }
       if (free)
         return q;
     }
-    return best;
+    throw std::runtime_error(fmt::format(
+        "{}: no free spot on the table for another body of radius {:.3f} m", p.name, radius));
   }
 
   // Puts a body on the table at a free spot, or on top of `below` when given.
@@ -117,7 +125,8 @@ struct Builder {
     p.scene.bodies.push_back(std::move(b));
   }
 
-  // Bodies in towers of at most `height`; returns the towers bottom first.
+  // Bodies in towers of at most `height`, far enough apart for the hand to reach between them;
+  // returns the towers bottom first.
   std::vector<std::vector<int>> towers(std::vector<Body> bodies, const std::string& type,
                                        int height) {
     std::vector<std::vector<int>> out;
@@ -130,7 +139,7 @@ struct Builder {
     for (const auto& tower : out) {
       const Body* below = nullptr;
       for (const int i : tower) {
-        place(bodies[static_cast<std::size_t>(i)], type, below);
+        place(bodies[static_cast<std::size_t>(i)], type, below, kHandReach);
         below = &p.scene.bodies.back();
       }
     }
@@ -218,7 +227,7 @@ TampProblem cooking(Builder& b, int n) {
 }
 
 TampProblem table_cleaning(Builder& b, int n) {
-  b.fixture("bin", Fixture::Kind::Bin, {0.32, 0.32, 0.06}, 0.2, 0.46, "bin");
+  b.fixture("bin", Fixture::Kind::Bin, {0.36, 0.36, 0.06}, 0.2, 0.48, "bin");
   for (int i = 0; i < n; ++i) {
     const bool is_food = b.rng.bernoulli(0.5);
     const std::string name = item_name(is_food ? "f" : "b", i);
@@ -307,7 +316,7 @@ TampProblem labeling(Builder& b, int n) {
   pen.name = "pen";
   pen.kind = Body::Kind::Cylinder;
   pen.extents = {0.014, 0.014, 0.1};
-  b.place(pen, "pen");
+  b.place(pen, "pen", nullptr, kHandReach);
   for (int i = 0; i < n; ++i)
     b.goal("labeled", {item_name("b", i)});
   return b.p;

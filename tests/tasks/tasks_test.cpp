@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <set>
 #include <string>
 
 #include "core/error.h"
@@ -50,11 +49,6 @@ TEST(Tasks, GeneratorsAreDeterministicAndGoalsStartFalse) {
 // The oracle solves 10 problems at every object count with plans the validator accepts.
 class OracleGrid : public ::testing::TestWithParam<std::string> {};
 
-// The grid's known failures (2 of 960), open in the twelve-tasks issue: grasps next to a tall
-// tower and in a crowded sink. The test insists that every other problem is solved and that these
-// still fail, so that a fix (or a new failure) shows here and this list is kept true.
-const std::set<std::string> kKnownFailures = {"stacking n=8 seed=4", "cooking n=7 seed=0"};
-
 TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
   const TaskInfo& info = find_task(GetParam());
   for (int n = info.min_objects; n <= info.max_objects; ++n) {
@@ -63,7 +57,7 @@ TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
           run_oracle_problem(info.name, n, static_cast<std::uint64_t>(seed), 30.0);
       const std::string id =
           info.name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed);
-      EXPECT_EQ(o.success && o.valid_plan, !kKnownFailures.contains(id)) << id << ": " << o.reason;
+      EXPECT_TRUE(o.success && o.valid_plan) << id << ": " << o.reason;
     }
   }
 }
