@@ -1,17 +1,21 @@
 include(GoogleTest)
 
-# di_add_test(NAME SOURCES ... LIBS ...): one GoogleTest program, labelled "unit" for ctest -L unit.
+# di_add_test(NAME SOURCES ... LIBS ... [LABEL slow]): one GoogleTest program, its tests labelled
+# "unit" (ctest -L unit: the fast suite, also run under the sanitizers) or LABEL when given.
 # Tests find shipped data under DI_SOURCE_DIR and the developers' shared data under DI_SHARED_DIR
 # (absent for users: such tests skip, saying so).
 function(di_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DI_SOURCE_DIR="${DI_SOURCE_DIR}"
                                              DI_SHARED_DIR="${DI_SHARED_DIR}"
                                              DI_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  set(labels unit ${ARG_LABELS})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  # One label: gtest_discover_tests would split a list of them into separate properties.
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(layer core pddl planner world motion tamp tasks demo inference experiments cli)

@@ -86,12 +86,12 @@ int run_inference_bench(InferenceBenchFlags& flags) {
   if (flags.json) {
     fmt::print("{}\n", out.dump());
   } else {
-    fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>7} {:>6} {:>9}  {}\n", "task", "method",
-               "solved", "size", "queries", "planner", "tests", "fresh", "domain set");
+    fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>8} {:>7} {:>6} {:>9}  {}\n", "task", "method",
+               "solved", "size", "queries", "memoized", "planner", "tests", "fresh", "domain set");
     for (const auto& r : rows) {
-      fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>7} {:>6} {:>4}/{:<4}  {}\n", r.task,
+      fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>8} {:>7} {:>6} {:>4}/{:<4}  {}\n", r.task,
                  inference::to_string(r.method), r.solved ? "yes" : "no", r.size, r.motion_queries,
-                 r.planner_calls, r.tests, r.fresh_solved, r.fresh_tried,
+                 r.memoized_motion_queries, r.planner_calls, r.tests, r.fresh_solved, r.fresh_tried,
                  r.solved ? r.domain_set : r.failure);
     }
     for (const auto& [task, ratio] : out["ratios"].items())
@@ -153,6 +153,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   inference_cmd->add_option("--validation", inference_flags->options.validation, "|Q_v|");
   inference_cmd->add_option("--noise", inference_flags->options.noise, "Score noise sigma");
   inference_cmd->add_option("--seed", inference_flags->options.seed, "Seed");
+  inference_cmd->add_flag("--memoize", inference_flags->options.memoize,
+                          "Answer steps asked again in an identical situation from a memo");
   inference_cmd->callback([inference_flags, &exit_code] {
     exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
   });

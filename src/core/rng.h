@@ -28,6 +28,9 @@ class Rng {
 
   std::mt19937_64& engine() { return engine_; }
 
+  // Same state: both will draw the same numbers.
+  bool operator==(const Rng&) const = default;
+
  private:
   std::mt19937_64 engine_;
 };

@@ -24,6 +24,20 @@ std::vector<tamp::TampProblem> generated(const std::string& task, int objects, i
   return out;
 }
 
+// Whether `set` solves Q_v and no single element of it can go.
+bool minimal_for(const DomainBuilder& builder, const DomainSet& set,
+                 const std::vector<tamp::TampProblem>& validation) {
+  TampTester tester(validation, {}, true);
+  auto solves = [&](const DomainSet& s) { return tester.test(s, builder.build(s).domain).solved; };
+  if (!solves(set))
+    return false;
+  for (const Element e : set.elements()) {
+    if (solves(set.without(e)))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options) {
@@ -63,8 +77,10 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       validation.push_back(
           tasks::generate(info.name, n, options.seed + 1000 + static_cast<std::uint64_t>(i)));
     }
+    const DomainSet oracle_set = domain_set_of(signature, oracle);
+    const bool oracle_minimal = minimal_for(builder, oracle_set, validation);
     for (Method method : options.methods) {
-      TampTester tester(validation);
+      TampTester tester(validation, {}, options.memoize);
       SearchOptions search_options;
       search_options.method = method;
       search_options.seed = options.seed;
@@ -77,10 +93,13 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       row.size = result.size;
       row.domain_set = to_string(signature, result.domain_set);
       row.motion_queries = result.motion_queries;
+      row.memoized_motion_queries = result.memoized_motion_queries;
       row.planner_calls = result.planner_calls;
       row.tests = result.tests;
       row.time_s = result.time_s;
       row.failure = result.failure;
+      row.oracle_minimal = oracle_minimal;
+      row.equals_oracle = result.domain_set == oracle_set;
       if (result.solved) {
         for (int n = info.min_objects; n <= info.max_objects; ++n) {
           TampTester fresh(generated(info.name, n, options.fresh_per_count, options.seed + 5000));
@@ -109,17 +128,22 @@ Json to_json(const std::vector<InferenceBenchRow>& rows) {
                            {"size", r.size},
                            {"domain_set", r.domain_set},
                            {"motion_queries", r.motion_queries},
+                           {"memoized_motion_queries", r.memoized_motion_queries},
                            {"planner_calls", r.planner_calls},
                            {"tests", r.tests},
                            {"time_s", r.time_s},
                            {"failure", r.failure},
                            {"fresh_solved", r.fresh_solved},
                            {"fresh_tried", r.fresh_tried},
-                           {"fresh_failure", r.fresh_failure}});
+                           {"fresh_failure", r.fresh_failure},
+                           {"oracle_minimal", r.oracle_minimal},
+                           {"equals_oracle", r.equals_oracle}});
+    // The paper's count: every query asked, memoized or not.
+    const std::int64_t asked = r.motion_queries + r.memoized_motion_queries;
     if (r.method == Method::kOurs && r.solved)
-      ours[r.task] = r.motion_queries;
+      ours[r.task] = asked;
     if (r.method == Method::kContraction && r.solved)
-      contraction[r.task] = r.motion_queries;
+      contraction[r.task] = asked;
   }
   for (const auto& [task, q] : ours) {
     auto c = contraction.find(task);

@@ -23,6 +23,9 @@ struct InferenceBenchOptions {
   double noise = 0.1;          // σ of the scores around 0.85 (oracle) and 0.15 (others)
   int fresh_per_count = 2;     // fresh problems per object count for the success rate
   std::uint64_t seed = 0;
+  // Answer steps asked again in an identical situation from a memo (counted as memoized queries;
+  // the paper's count is without it).
+  bool memoize = false;
   inference::Budget budget{.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
 };
 
@@ -32,7 +35,8 @@ struct InferenceBenchRow {
   bool solved = false;
   int size = 0;
   std::string domain_set;
-  std::int64_t motion_queries = 0;
+  std::int64_t motion_queries = 0;  // posed to the motion planner
+  std::int64_t memoized_motion_queries = 0;
   std::int64_t planner_calls = 0;
   std::int64_t tests = 0;
   double time_s = 0;
@@ -40,10 +44,16 @@ struct InferenceBenchRow {
   int fresh_solved = 0;  // fresh problems with min..max objects solved by the domain found
   int fresh_tried = 0;
   std::string fresh_failure;  // why the first unsolved fresh problem failed; empty if none
+  // The oracle's elements, built from the same demonstrations: whether they solve Q_v with no
+  // element to spare (then a minimal search result must be exactly them), and whether the domain
+  // found is them.
+  bool oracle_minimal = false;
+  bool equals_oracle = false;
 };
 
 std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options);
-// {"rows": [...], "ratios": {"stacking": ours/contraction queries, ...}}
+// {"rows": [...], "ratios": {"stacking": ours/contraction queries, ...}}; the ratios compare the
+// paper's count (queries posed plus memoized).
 Json to_json(const std::vector<InferenceBenchRow>& rows);
 
 }  // namespace di::experiments

@@ -129,8 +129,12 @@ void run_ours(Run& run, const Scores& scores) {
 void run_contraction(Run& run, Rng& rng) {
   DomainSet d = DomainSet::full(run.signature());
   run.current = d;
-  if (!run.test(d, "initial", "").solved) {
-    run.result.failure = "the full domain P ∪ A does not solve Q_v, so no subset does";
+  if (const TestOutcome o = run.test(d, "initial", ""); !o.solved) {
+    // Not a proof that no subset does: over all of P, an action's precondition also keeps atoms
+    // that held by coincidence in every demonstrated instance.
+    run.result.failure =
+        "the full domain P ∪ A does not solve Q_v, so contraction has no domain to start from: " +
+        o.failure;
     return;
   }
   std::vector<Element> order = d.elements();

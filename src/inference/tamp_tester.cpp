@@ -2,10 +2,14 @@
 
 namespace di::inference {
 
-TampTester::TampTester(std::vector<tamp::TampProblem> problems, tamp::SolveOptions options)
-    : problems_(std::move(problems)), options_(std::move(options)) {
+TampTester::TampTester(std::vector<tamp::TampProblem> problems, tamp::SolveOptions options,
+                       bool memoize)
+    : problems_(std::move(problems)),
+      options_(std::move(options)),
+      memo_(memoize ? std::make_unique<tamp::SkillMemo>() : nullptr) {
   options_.replans = 0;
   options_.keep_trajectory = false;
+  options_.memo = memo_.get();
 }
 
 TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domain,
@@ -19,6 +23,7 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
     tamp::SolveResult r = solver_.solve(domain, problem, options_);
     ++outcome.problems_tried;
     outcome.motion_queries += r.motion_queries;
+    outcome.memoized_motion_queries += r.memoized_motion_queries;
     outcome.planner_calls += r.planner_calls;
     if (r.success) {
       ++outcome.problems_solved;

@@ -1,4 +1,4 @@
 # The vocabulary (P with classifiers, A with skills), abstraction and the TAMP solver.
-add_library(di_tamp STATIC vocabulary.cpp solver.cpp)
+add_library(di_tamp STATIC vocabulary.cpp solver.cpp skill_memo.cpp)
 target_include_directories(di_tamp PUBLIC ${DI_SOURCE_DIR}/src)
 target_link_libraries(di_tamp PUBLIC di_motion di_world di_planner di_pddl di_core)

@@ -78,6 +78,29 @@ std::string step_text(const std::string& action, const std::vector<std::string>&
   return s + ")";
 }
 
+// One step's skill, from the memo when it has the answer.
+motion::SkillResult run_step(const motion::SkillLibrary& skills, const std::string& action,
+                             const world::Scene& scene, const std::vector<std::string>& args,
+                             motion::SkillContext& context, Rng& rng, SkillMemo* memo,
+                             SolveResult& result) {
+  if (!memo) {
+    motion::SkillResult r = skills.run(action, scene, args, context);
+    result.motion_s += r.milliseconds / 1e3;
+    return r;
+  }
+  const std::string key = SkillMemo::key(scene, action, args);
+  if (const SkillMemo::Answer* answer = memo->find(key, rng)) {
+    result.memoized_motion_queries += answer->result.queries;
+    rng = answer->rng_after;
+    return answer->result;
+  }
+  const Rng before = rng;
+  motion::SkillResult r = skills.run(action, scene, args, context);
+  result.motion_s += r.milliseconds / 1e3;
+  memo->add(key, before, r, rng);
+  return r;
+}
+
 }  // namespace
 
 void check_domain(const pddl::Domain& domain) {
@@ -253,8 +276,9 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
       std::vector<std::string> args;
       for (const pddl::ObjectId o : step.args)
         args.push_back(task.objects[static_cast<std::size_t>(o)].name);
-      const motion::SkillResult r = v.skills().run(action.name, scene, args, context);
-      result.motion_s += r.milliseconds / 1e3;
+      const motion::SkillResult r =
+          run_step(v.skills(), action.name, scene, args, context, rng,
+                   options.keep_trajectory ? nullptr : options.memo, result);
       if (!r.ok()) {
         if (result.replans < options.replans) {
           ++result.replans;

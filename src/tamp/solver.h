@@ -19,6 +19,7 @@
 #include "pddl/model.h"
 #include "planner/planner.h"
 #include "tamp/problem.h"
+#include "tamp/skill_memo.h"
 #include "world/robot.h"
 
 namespace di::tamp {
@@ -36,6 +37,9 @@ struct SolveOptions {
   }();
   motion::PlannerOptions motion{.time_limit = 0.5};
   planner::SearchKind search = planner::SearchKind::kGbfsFF;
+  // Answers skills from this memo when it has seen the step (not owned; ignored with
+  // keep_trajectory, as the memo keeps no trajectories).
+  SkillMemo* memo = nullptr;
 };
 
 struct ExecutedStep {
@@ -52,8 +56,9 @@ struct SolveResult {
   // The same steps over the domain's actions and the problem's objects in TampProblem::objects
   // order (the object ids of build_planning_problem), for the plan validator.
   pddl::Plan executed;
-  std::vector<ExecutedStep> steps;  // with keep_trajectory
-  long long motion_queries = 0;
+  std::vector<ExecutedStep> steps;        // with keep_trajectory
+  long long motion_queries = 0;           // posed to the motion planner
+  long long memoized_motion_queries = 0;  // answered from SolveOptions::memo instead
   int planner_calls = 0;
   int replans = 0;
   double time_s = 0.0;

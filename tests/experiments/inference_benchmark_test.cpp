@@ -21,7 +21,13 @@ TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLarge
   const auto rows = run_inference_benchmark(options);
   ASSERT_EQ(rows.size(), 9u);  // the basic tasks
   const auto& sig = tamp::Vocabulary::standard().signature();
+  int oracle_minimal = 0;
   for (const auto& r : rows) {
+    // Where the oracle's elements solve Q_v with none to spare, the search finds exactly them.
+    if (r.oracle_minimal) {
+      ++oracle_minimal;
+      EXPECT_TRUE(r.equals_oracle) << r.task << " " << r.domain_set;
+    }
     EXPECT_TRUE(r.solved) << r.task << ": " << r.failure;
     EXPECT_GT(r.motion_queries, 0) << r.task;
     EXPECT_EQ(r.fresh_solved, r.fresh_tried) << r.task << " " << r.domain_set;
@@ -30,6 +36,9 @@ TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLarge
     auto oracle = inference::domain_set_of(sig, tasks::oracle_domain(r.task));
     EXPECT_LE(r.size, oracle.size()) << r.task << " " << r.domain_set;
   }
+  // Unstacking, cooking, painting and Hanoi; the others' oracles keep an element (on-table) that
+  // no validation problem needs.
+  EXPECT_GE(oracle_minimal, 4);
 }
 
 TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {

@@ -67,12 +67,20 @@ TEST(TampTester, UnstackingWithoutClearFailsInExecution) {
   EXPECT_NE(without.failure.find("covered"), std::string::npos) << without.failure;
 }
 
-TEST(TampSearch, AlgorithmOneInfersTheStackingDomainFromOneDemonstration) {
+// The shipped stacking demonstration (3 blocks) and noisy scores around the stacking oracle.
+DomainBuilder shipped_stacking_demonstration() {
   demo::Demonstration d =
       demo::load_demonstration(std::string(DI_SOURCE_DIR) + "/data/demos/stacking-n3-s0.json");
-  DomainBuilder builder(signature(), {demo::logical_trajectory(d)});
+  return DomainBuilder(signature(), {demo::logical_trajectory(d)});
+}
+Scores stacking_scores() {
   DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("stacking"));
-  Scores scores = scores_around(signature(), oracle, 0.85, 0.15, 0.1, 3);
+  return scores_around(signature(), oracle, 0.85, 0.15, 0.1, 3);
+}
+
+TEST(TampSearch, AlgorithmOneInfersTheStackingDomainFromOneDemonstration) {
+  const DomainBuilder builder = shipped_stacking_demonstration();
+  const Scores scores = stacking_scores();
   TampTester tester(problems("stacking", 3, 3, 300));
   SearchOptions options;
   options.method = Method::kOurs;
@@ -84,6 +92,26 @@ TEST(TampSearch, AlgorithmOneInfersTheStackingDomainFromOneDemonstration) {
   TestOutcome outcome = fresh.test(result.domain_set, result.domain);
   EXPECT_TRUE(outcome.solved) << outcome.failure << "\n"
                               << to_string(signature(), result.domain_set);
+}
+
+TEST(TampSearch, MemoizedQueriesChangeNothingButTheCount) {
+  const DomainBuilder builder = shipped_stacking_demonstration();
+  const Scores scores = stacking_scores();
+  SearchOptions options;
+  options.method = Method::kOurs;
+  TampTester plain_tester(problems("stacking", 3, 3, 300));
+  TampTester memo_tester(problems("stacking", 3, 3, 300), {}, true);
+  const SearchResult plain = search(builder, &scores, plain_tester, options);
+  const SearchResult memo = search(builder, &scores, memo_tester, options);
+  ASSERT_TRUE(plain.solved) << plain.failure;
+  EXPECT_EQ(memo.solved, plain.solved);
+  EXPECT_EQ(memo.domain_set, plain.domain_set);
+  ASSERT_EQ(memo.trace.size(), plain.trace.size());
+  for (std::size_t i = 0; i < plain.trace.size(); ++i)
+    EXPECT_EQ(memo.trace[i].outcome.solved, plain.trace[i].outcome.solved) << i;
+  EXPECT_EQ(plain.memoized_motion_queries, 0);
+  EXPECT_GT(memo.memoized_motion_queries, 0);
+  EXPECT_EQ(memo.motion_queries + memo.memoized_motion_queries, plain.motion_queries);
 }
 
 }  // namespace
