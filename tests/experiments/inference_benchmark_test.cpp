@@ -41,6 +41,36 @@ TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLarge
   EXPECT_GE(oracle_minimal, 4);
 }
 
+TEST(InferenceBenchmark, ContractionFromOneDemonstrationFindsTheSameMinimalDomains) {
+  InferenceBenchOptions options;
+  options.methods = {Method::kOurs, Method::kContraction};
+  options.demos = 1;
+  options.fresh_per_count = 1;
+  options.memoize = true;  // exact, and Contraction asks the same queries many times
+  const auto rows = run_inference_benchmark(options);
+  std::map<std::string, const InferenceBenchRow*> ours;
+  for (const auto& r : rows)
+    if (r.method == Method::kOurs)
+      ours[r.task] = &r;
+  int solved = 0;
+  for (const auto& r : rows) {
+    if (r.method != Method::kContraction)
+      continue;
+    if (!r.solved) {
+      // Over all of P, a precondition keeps atoms that held by coincidence in every demonstrated
+      // instance; then the full domain plans nothing and there is nothing to contract.
+      EXPECT_NE(r.failure.find("the full domain P ∪ A does not solve Q_v"), std::string::npos)
+          << r.task << ": " << r.failure;
+      continue;
+    }
+    ++solved;
+    EXPECT_EQ(r.domain_set, ours.at(r.task)->domain_set) << r.task;
+    EXPECT_EQ(r.fresh_solved, r.fresh_tried) << r.task;
+    EXPECT_GT(r.memoized_motion_queries, 0) << r.task;
+  }
+  EXPECT_GE(solved, 7);  // all but stacking and sorting
+}
+
 TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {
   InferenceBenchOptions options;
   options.methods = {Method::kOurs, Method::kContraction};
