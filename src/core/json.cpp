@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "core/error.h"
+#include "core/files.h"
 
 namespace di {
 
@@ -26,9 +29,52 @@ void check_format(const Json& json, const std::string& kind, int version,
 Json parse_json(const std::string& text, const std::string& source) {
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // also a number out of range: "1e999"
     throw InputError(source + ": invalid JSON: " + e.what());
   }
 }
+
+Json read_json_file(const std::string& path) {
+  return parse_json(read_file(path), path);
+}
+
+void write_json_file(const std::string& path, const Json& json, int indent) {
+  write_file_atomically(path, json.dump(indent) + "\n");
+}
+
+namespace field {
+
+void fail(const std::string& where, const std::string& what) {
+  throw InputError(fmt::format("{}: {}", where, what));
+}
+
+const Json& member(const Json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key))
+    fail(where, fmt::format("missing field '{}'", key));
+  return j[key];
+}
+
+double number(const Json& j, const std::string& where) {
+  if (!j.is_number())
+    fail(where, "expected a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v))
+    fail(where, "not a finite number");
+  return v;
+}
+
+std::string text(const Json& j, const std::string& where) {
+  if (!j.is_string())
+    fail(where, "expected a string");
+  return j.get<std::string>();
+}
+
+int integer(const Json& j, const std::string& where) {
+  if (!j.is_number_integer())
+    fail(where, "expected an integer");
+  return j.get<int>();
+}
+
+}  // namespace field
 
 }  // namespace di

@@ -6,7 +6,6 @@
 #include <set>
 
 #include "core/error.h"
-#include "core/files.h"
 #include "motion/skills.h"
 #include "tamp/vocabulary.h"
 #include "world/scene_io.h"
@@ -18,36 +17,11 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw InputError(fmt::format("{}: {}", where, what));
-}
-
-const Json& member(const Json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key))
-    fail(where, fmt::format("missing field '{}'", key));
-  return j[key];
-}
-
-double number(const Json& j, const std::string& where) {
-  if (!j.is_number())
-    fail(where, "expected a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v))
-    fail(where, "not a finite number");
-  return v;
-}
-
-std::string text(const Json& j, const std::string& where) {
-  if (!j.is_string())
-    fail(where, "expected a string");
-  return j.get<std::string>();
-}
-
-int integer(const Json& j, const std::string& where) {
-  if (!j.is_number_integer())
-    fail(where, "expected an integer");
-  return j.get<int>();
-}
+using field::fail;
+using field::integer;
+using field::member;
+using field::number;
+using field::text;
 
 Eigen::Vector3d vec3(const Json& j, const std::string& where) {
   if (!j.is_array() || j.size() != 3)
@@ -346,11 +320,11 @@ Demonstration demonstration_from_json(const Json& json, const std::string& sourc
 }
 
 Demonstration load_demonstration(const std::string& path) {
-  return demonstration_from_json(parse_json(read_file(path), path), path);
+  return demonstration_from_json(read_json_file(path), path);
 }
 
 void save_demonstration(const Demonstration& d, const std::string& path) {
-  write_file_atomically(path, demonstration_to_json(d).dump(1) + "\n");
+  write_json_file(path, demonstration_to_json(d));
 }
 
 world::Scene scene_at(const Demonstration& d, int frame, const world::Robot& robot) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 #include "core/error.h"
 #include "core/rng.h"
 
@@ -25,6 +28,43 @@ TEST(Json, SyntaxErrorIsAnInputErrorNamingTheSource) {
     EXPECT_NE(std::string(e.what()).find("broken.json"), std::string::npos);
   }
   EXPECT_EQ(di::parse_json("{\"a\": 1}", "x")["a"], 1);
+}
+
+TEST(Json, NumberOutOfRangeIsAnInputError) {
+  try {
+    di::parse_json("{\"x\": 1e999}", "huge.json");
+    FAIL() << "expected an InputError";
+  } catch (const di::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.json: invalid JSON"), std::string::npos) << e.what();
+  }
+}
+
+// what field::... throws for j ("" when it does not).
+std::string field_error(const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const di::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Json, FieldReadersNameTheField) {
+  const di::Json j = {{"n", 1.5}, {"i", 3}, {"s", "x"}, {"nan", NAN}};
+  EXPECT_EQ(di::field::number(di::field::member(j, "n", "f.json"), "f.json: n"), 1.5);
+  EXPECT_EQ(di::field::integer(j["i"], "f.json: i"), 3);
+  EXPECT_EQ(di::field::text(j["s"], "f.json: s"), "x");
+  EXPECT_EQ(field_error([&] { di::field::member(j, "m", "f.json"); }), "f.json: missing field 'm'");
+  EXPECT_EQ(field_error([&] { di::field::member(di::Json::array(), "m", "f.json"); }),
+            "f.json: missing field 'm'");
+  EXPECT_EQ(field_error([&] { di::field::number(j["s"], "f.json: s"); }),
+            "f.json: s: expected a number");
+  EXPECT_EQ(field_error([&] { di::field::number(j["nan"], "f.json: nan"); }),
+            "f.json: nan: not a finite number");
+  EXPECT_EQ(field_error([&] { di::field::integer(j["n"], "f.json: n"); }),
+            "f.json: n: expected an integer");
+  EXPECT_EQ(field_error([&] { di::field::text(j["i"], "f.json: i"); }),
+            "f.json: i: expected a string");
 }
 
 TEST(Rng, SameSeedSameSequenceDifferentSeedDifferentSequence) {
