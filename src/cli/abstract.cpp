@@ -5,6 +5,7 @@
 #include "cli/command.h"
 #include "core/json.h"
 #include "demo/demonstration.h"
+#include "tamp/problem_io.h"
 
 namespace di::cli {
 
@@ -12,12 +13,8 @@ namespace {
 
 std::vector<std::string> atoms(const demo::LogicalState& s) {
   std::vector<std::string> out;
-  for (const demo::NamedAtom& a : s) {
-    std::string t = "(" + a.predicate;
-    for (const std::string& x : a.args)
-      t += " " + x;
-    out.push_back(t + ")");
-  }
+  for (const demo::NamedAtom& a : s)
+    out.push_back(tamp::atom_to_text(a));
   return out;
 }
 

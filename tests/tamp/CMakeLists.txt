@@ -1,3 +1,3 @@
 di_add_test(tamp_test
-  SOURCES vocabulary_test.cpp solver_test.cpp
+  SOURCES vocabulary_test.cpp solver_test.cpp problem_io_test.cpp
   LIBS di_tasks di_tamp)
