@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "pddl/parser.h"
+#include "tamp/problem_io.h"
 #include "world/robot.h"
 
 #ifndef DI_DATA_DIR
@@ -268,19 +269,21 @@ TampProblem hanoi(Builder& b, int n) {
   for (int i = 1; i < n; ++i)
     b.goal("on", {item_name("d", i), item_name("d", i + 1)});
   b.goal("on", {item_name("d", n), "peg3"});
-  b.p.rules.push_back(
-      {"no disc on a smaller disc", [](const Scene& s) -> std::optional<std::string> {
-         for (std::size_t i = 0; i < s.bodies.size(); ++i) {
-           for (const int j : world::bodies_on(s, static_cast<int>(i))) {
-             const Body& top = s.bodies[static_cast<std::size_t>(j)];
-             if (top.extents.x() > s.bodies[i].extents.x() + 1e-6) {
-               return fmt::format("{} rests on the smaller {}", top.name, s.bodies[i].name);
-             }
-           }
-         }
-         return std::nullopt;
-       }});
   return b.p;
+}
+
+std::vector<tamp::TaskRule> hanoi_rules() {
+  return {{"no disc on a smaller disc", [](const Scene& s) -> std::optional<std::string> {
+             for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+               for (const int j : world::bodies_on(s, static_cast<int>(i))) {
+                 const Body& top = s.bodies[static_cast<std::size_t>(j)];
+                 if (top.extents.x() > s.bodies[i].extents.x() + 1e-6) {
+                   return fmt::format("{} rests on the smaller {}", top.name, s.bodies[i].name);
+                 }
+               }
+             }
+             return std::nullopt;
+           }}};
 }
 
 TampProblem unpack_and_cook(Builder& b, int n) {
@@ -323,10 +326,12 @@ TampProblem labeling(Builder& b, int n) {
 }
 
 using Generator = TampProblem (*)(Builder&, int);
+using Rules = std::vector<tamp::TaskRule> (*)();
 
 struct Entry {
   TaskInfo info;
   Generator generate;
+  Rules rules = nullptr;  // none when null
 };
 
 const std::vector<Entry>& entries() {
@@ -343,7 +348,8 @@ const std::vector<Entry>& entries() {
        table_cleaning},
       {{"painting", "basic", 2, 9, "paint every block"}, painting},
       {{"hanoi", "basic", 2, 9, "move the tower of discs from peg1 to peg3, one disc at a time"},
-       hanoi},
+       hanoi,
+       hanoi_rules},
       {{"unpack-and-cook", "composed", 2, 9, "unstack the piles of food and cook every item"},
        unpack_and_cook},
       {{"cook-and-plate", "composed", 2, 9,
@@ -388,7 +394,26 @@ TampProblem generate(std::string_view task, int objects, std::uint64_t seed) {
                                  e.info.min_objects, e.info.max_objects, objects));
   }
   Builder b(task, objects, seed);
-  return e.generate(b, objects);
+  TampProblem p = e.generate(b, objects);
+  p.rules = task_rules(e.info.name);
+  return p;
+}
+
+std::vector<tamp::TaskRule> task_rules(std::string_view task) {
+  const Entry& e = find_entry(task);
+  return e.rules ? e.rules() : std::vector<tamp::TaskRule>{};
+}
+
+TampProblem load_problem(const std::string& path) {
+  TampProblem p = tamp::load_problem_file(path);
+  if (!p.task.empty()) {
+    try {
+      p.rules = task_rules(p.task);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: task: {}", path, e.what()));
+    }
+  }
+  return p;
 }
 
 std::string oracle_domain_path(std::string_view task) {

@@ -32,6 +32,14 @@ const TaskInfo& find_task(std::string_view name);
 // unknown task or an object count outside the task's range.
 tamp::TampProblem generate(std::string_view task, int objects, std::uint64_t seed);
 
+// The rules every scene of the task's executions must meet (Hanoi: never a larger disc on a
+// smaller one); most tasks have none. Throws InputError naming the known tasks for an unknown one.
+std::vector<tamp::TaskRule> task_rules(std::string_view task);
+
+// A tamp-problem@1 file with the rules of its task attached (none when the file names no task).
+// Throws InputError naming the file and the field, also for a task that is not one of task_list().
+tamp::TampProblem load_problem(const std::string& path);
+
 // The shipped oracle domain (parsed once and kept).
 std::string oracle_domain_path(std::string_view task);
 const pddl::Domain& oracle_domain(std::string_view task);

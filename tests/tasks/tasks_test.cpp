@@ -1,10 +1,15 @@
 #include "tasks/tasks.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
+#include "core/files.h"
+#include "tamp/problem_io.h"
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/benchmark.h"
@@ -44,6 +49,70 @@ TEST(Tasks, GeneratorsAreDeterministicAndGoalsStartFalse) {
       EXPECT_TRUE(tamp::resolve(a.scene, o.name)) << o.name;
     }
   }
+}
+
+TEST(Tasks, OnlyHanoiHasRules) {
+  for (const TaskInfo& t : task_list()) {
+    EXPECT_EQ(task_rules(t.name).size(), t.name == "hanoi" ? 1u : 0u) << t.name;
+    EXPECT_EQ(generate(t.name, 3, 0).rules.size(), task_rules(t.name).size()) << t.name;
+  }
+  try {
+    task_rules("juggling");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown task 'juggling' (known: stacking, unstacking"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("di-tasks-" + std::to_string(::getpid()) + "-" + name))
+      .string();
+}
+
+TEST(Tasks, LoadedHanoiProblemGetsItsRule) {
+  const tamp::TampProblem p = generate("hanoi", 3, 0);
+  const std::string path = temp_path("hanoi.json");
+  tamp::save_problem_file(p, path);
+  const tamp::TampProblem back = load_problem(path);
+  ASSERT_EQ(back.rules.size(), 1u);
+  EXPECT_EQ(back.rules[0].name, p.rules[0].name);
+  EXPECT_FALSE(back.rules[0].violated(back.scene));  // the tower starts largest at the bottom
+  // Swap the sizes of the bottom disc (d3) and the top one (d1): larger discs on smaller ones.
+  world::Scene wrong = back.scene;
+  const int d1 = wrong.find_body("d1");
+  const int d3 = wrong.find_body("d3");
+  ASSERT_GE(d1, 0);
+  ASSERT_GE(d3, 0);
+  std::swap(wrong.bodies[static_cast<std::size_t>(d1)].extents,
+            wrong.bodies[static_cast<std::size_t>(d3)].extents);
+  const auto why = back.rules[0].violated(wrong);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("rests on the smaller"), std::string::npos) << *why;
+  std::filesystem::remove(path);
+}
+
+TEST(Tasks, LoadedProblemsOfNoTaskHaveNoRulesAndUnknownTasksAreRefused) {
+  const std::string path = temp_path("task.json");
+  Json j = tamp::problem_to_json(generate("hanoi", 2, 0));
+  j.erase("task");
+  write_file_atomically(path, j.dump());
+  const tamp::TampProblem own = load_problem(path);
+  EXPECT_TRUE(own.rules.empty());
+  EXPECT_EQ(own.task, "");
+  j["task"] = "juggling";
+  write_file_atomically(path, j.dump());
+  try {
+    load_problem(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": task: unknown task 'juggling' (known: stacking"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 // The oracle solves 10 problems at every object count with plans the validator accepts.
