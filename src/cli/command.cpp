@@ -24,4 +24,12 @@ int guarded(const std::function<int()>& body) {
   }
 }
 
+CLI::Option* add_generator_options(CLI::App& cmd, GeneratorFlags& flags,
+                                   const std::string& seed_help) {
+  CLI::Option* task = cmd.add_option("--task", flags.task, "Task name (see `domain-infer tasks`)");
+  cmd.add_option("--objects", flags.objects, "Number of task objects");
+  cmd.add_option("--seed", flags.seed, seed_help);
+  return task;
+}
+
 }  // namespace di::cli

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <string>
 
 namespace di::cli {
 
@@ -17,6 +19,17 @@ inline constexpr int kExitLimit = 3;
 // any other exception prints "internal error: ..." and gives 2 too, never a crash.
 int guarded(const std::function<int()>& body);
 
+// A generated problem of a task (tasks::generate).
+struct GeneratorFlags {
+  std::string task;
+  int objects = 3;
+  std::uint64_t seed = 0;
+};
+
+// Adds --task, --objects and --seed (described by `seed_help`) to `cmd`; returns --task.
+CLI::Option* add_generator_options(CLI::App& cmd, GeneratorFlags& flags,
+                                   const std::string& seed_help = "Problem seed");
+
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
@@ -27,5 +40,6 @@ void add_vocabulary_command(CLI::App& app, int& exit_code);
 void add_solve_command(CLI::App& app, int& exit_code);
 void add_record_command(CLI::App& app, int& exit_code);
 void add_abstract_command(CLI::App& app, int& exit_code);
+void add_generate_command(CLI::App& app, int& exit_code);
 
 }  // namespace di::cli

@@ -13,9 +13,7 @@ namespace di::cli {
 namespace {
 
 struct RecordFlags {
-  std::string task;
-  int objects = 3;
-  std::uint64_t seed = 0;
+  GeneratorFlags problem;
   std::string output;
   int frames_per_action = 8;
   double time_limit = 30;
@@ -23,12 +21,13 @@ struct RecordFlags {
 };
 
 int run_record(const RecordFlags& f) {
-  const tamp::TampProblem problem = tasks::generate(f.task, f.objects, f.seed);
+  const tamp::TampProblem problem =
+      tasks::generate(f.problem.task, f.problem.objects, f.problem.seed);
   tamp::SolveOptions options;
-  options.seed = f.seed;
+  options.seed = f.problem.seed;
   options.time_limit = f.time_limit;
   options.keep_trajectory = true;
-  const tamp::SolveResult r = tamp::solve(tasks::oracle_domain(f.task), problem, options);
+  const tamp::SolveResult r = tamp::solve(tasks::oracle_domain(f.problem.task), problem, options);
   if (!r.success) {
     fmt::print(stderr, "record: the oracle solve of {} failed: {}\n", problem.name, r.reason);
     return r.limit_hit ? kExitLimit : kExitNegative;
@@ -56,9 +55,7 @@ void add_record_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<RecordFlags>();
   CLI::App* cmd = app.add_subcommand(
       "record", "Solve a generated problem with the oracle domain and write a demonstration");
-  cmd->add_option("--task", f->task, "Task name (see `domain-infer tasks`)")->required();
-  cmd->add_option("--objects", f->objects, "Number of task objects");
-  cmd->add_option("--seed", f->seed, "Problem seed");
+  add_generator_options(*cmd, f->problem)->required();
   cmd->add_option("-o,--output", f->output, "demonstration@1 JSON file to write")->required();
   cmd->add_option("--frames-per-action", f->frames_per_action, "Frames sampled per action");
   cmd->add_option("--time-limit", f->time_limit, "Seconds for the solve");

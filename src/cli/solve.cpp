@@ -1,5 +1,6 @@
-// domain-infer solve --task T --objects N --seed S [--domain oracle|FILE]: one TAMP solve of a
-// generated problem (task planner, skills, motion planner, execution, goal check).
+// domain-infer solve (--task T --objects N --seed S | --problem F [--seed S]) [--domain
+// oracle|FILE]: one TAMP solve of a generated problem or of a tamp-problem@1 file (task planner,
+// skills, motion planner, execution, goal check).
 #include <fmt/core.h>
 
 #include "cli/command.h"
@@ -16,9 +17,9 @@ namespace di::cli {
 namespace {
 
 struct SolveFlags {
-  std::string task;
-  int objects = 3;
-  std::uint64_t seed = 0;
+  GeneratorFlags generated;
+  std::string problem;  // a tamp-problem@1 file instead of --task/--objects
+  bool objects_given = false;
   std::string domain = "oracle";
   int replans = 0;
   double time_limit = 30;
@@ -26,10 +27,29 @@ struct SolveFlags {
   std::string render;
 };
 
+// Exactly one of the two ways to name the problem.
+tamp::TampProblem problem_of(const SolveFlags& f) {
+  if (!f.problem.empty()) {
+    if (!f.generated.task.empty() || f.objects_given)
+      throw InputError("give either --problem F or --task T [--objects N], not both");
+    return tasks::load_problem(f.problem);
+  }
+  const GeneratorFlags& g = f.generated;
+  if (g.task.empty())
+    throw InputError("give the problem: --task T [--objects N] [--seed S], or --problem F");
+  return tasks::generate(g.task, g.objects, g.seed);
+}
+
 int run_solve(const SolveFlags& f) {
-  const tamp::TampProblem problem = tasks::generate(f.task, f.objects, f.seed);
+  const tamp::TampProblem problem = problem_of(f);
+  if (f.domain == "oracle" && problem.task.empty()) {
+    throw InputError(
+        fmt::format("{}: the problem names no task, so it has no oracle domain: give "
+                    "--domain FILE",
+                    f.problem));
+  }
   const pddl::Domain domain =
-      f.domain == "oracle" ? tasks::oracle_domain(f.task) : pddl::load_domain(f.domain);
+      f.domain == "oracle" ? tasks::oracle_domain(problem.task) : pddl::load_domain(f.domain);
   if (f.replans < 0)
     throw InputError("--replans must be >= 0");
   if (!(f.time_limit > 0))
@@ -37,7 +57,7 @@ int run_solve(const SolveFlags& f) {
   tamp::SolveOptions options;
   options.replans = f.replans;
   options.time_limit = f.time_limit;
-  options.seed = f.seed;
+  options.seed = f.generated.seed;
   options.keep_trajectory = !f.render.empty();
   const tamp::SolveResult r = tamp::solve(domain, problem, options);
   if (!f.render.empty()) {
@@ -93,17 +113,21 @@ int run_solve(const SolveFlags& f) {
 void add_solve_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<SolveFlags>();
   CLI::App* cmd =
-      app.add_subcommand("solve", "TAMP-solve a generated problem of a task with a domain");
-  cmd->add_option("--task", f->task, "Task name (see `domain-infer tasks`)")->required();
-  cmd->add_option("--objects", f->objects, "Number of task objects");
-  cmd->add_option("--seed", f->seed, "Problem seed (also seeds the skills' sampling)");
+      app.add_subcommand("solve", "TAMP-solve a generated problem or a problem file with a domain");
+  add_generator_options(*cmd, f->generated,
+                        "Problem seed (also seeds the skills' sampling; with --problem only that)");
+  cmd->add_option("--problem", f->problem,
+                  "tamp-problem@1 file to solve, instead of --task/--objects");
   cmd->add_option("--domain", f->domain, "`oracle` (data/domains/<task>.pddl) or a PDDL file");
   cmd->add_option("--replans", f->replans,
                   "Replans allowed after a failed skill (0: strict, the failure ends the solve)");
   cmd->add_option("--time-limit", f->time_limit, "Seconds for the whole solve");
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->add_option("--render", f->render, "Write a PNG strip of the execution");
-  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_solve(*f); }); });
+  cmd->callback([f, cmd, &exit_code] {
+    f->objects_given = cmd->count("--objects") > 0;
+    exit_code = guarded([&] { return run_solve(*f); });
+  });
 }
 
 }  // namespace di::cli

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/files.h"
 #include "core/json.h"
@@ -153,6 +154,135 @@ TEST(Cli, BenchPlannerJsonListsCases) {
   EXPECT_EQ(j["cases"][0]["solved"], true);
   EXPECT_EQ(j["cases"][0]["length"], 7);
   EXPECT_GT(j["cases"][0]["median_ms"].get<double>(), 0.0);
+}
+
+std::string shipped(const std::string& rel) {
+  return std::string(DI_SOURCE_DIR) + "/data/" + rel;
+}
+
+void expect_usage_error(const std::string& args, const std::string& fragment) {
+  const Outcome r = run(args);
+  EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+  EXPECT_NE(r.err.find("error: "), std::string::npos) << args << ": " << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << ": " << r.err;
+}
+
+TEST(Cli, GenerateWritesAProblemFile) {
+  const std::string path = temp_path("sorting.json");
+  const Outcome g = run("generate --task sorting --objects 4 --seed 5 -o " + path + " --json");
+  ASSERT_EQ(g.status, 0) << g.err;
+  const di::Json out = di::parse_json(g.out, "stdout");
+  EXPECT_EQ(out["problem"], "sorting-n4-s5");
+  EXPECT_EQ(out["objects"], 6);  // four blocks and two zones
+  EXPECT_EQ(out["goal"], 4);
+  const di::Json j = di::parse_json(di::read_file(path), path);
+  EXPECT_EQ(j["format"], "domain-infer/tamp-problem@1");
+  EXPECT_EQ(j["task"], "sorting");
+  EXPECT_EQ(j["goal"].size(), 4u);
+  std::filesystem::remove(path);
+  EXPECT_EQ(run("generate --help").status, 0);
+  expect_usage_error("generate --task juggling -o " + path, "unknown task 'juggling'");
+  expect_usage_error("generate --task stacking --objects 12 -o " + path, "2 to 9 objects");
+  EXPECT_EQ(run("generate --task stacking").status, 2);  // no -o
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// A saved problem solves exactly as the generated one (with the same seed for the skills).
+TEST(Cli, SolveProblemFileMatchesSolveTask) {
+  for (const std::string task : {"stacking", "hanoi"}) {
+    const std::string path = temp_path(task + "-problem.json");
+    ASSERT_EQ(run("generate --task " + task + " --objects 3 --seed 2 -o " + path).status, 0);
+    const Outcome a = run("solve --task " + task + " --objects 3 --seed 2 --json");
+    const Outcome b = run("solve --problem " + path + " --seed 2 --json");
+    ASSERT_EQ(a.status, 0) << a.err;
+    ASSERT_EQ(b.status, 0) << b.err;
+    const di::Json ja = di::parse_json(a.out, "stdout");
+    const di::Json jb = di::parse_json(b.out, "stdout");
+    EXPECT_EQ(jb["success"], true) << task;
+    EXPECT_EQ(jb["problem"], task + "-n3-s2");
+    for (const char* key : {"success", "problem", "plan", "motion_queries", "planner_calls"})
+      EXPECT_EQ(ja[key], jb[key]) << task << ": " << key;
+    EXPECT_GT(jb["plan"].size(), 0u);
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(Cli, SolveTakesTheTaskOrAProblemFileNotBoth) {
+  const std::string path = temp_path("both.json");
+  ASSERT_EQ(run("generate --task stacking --objects 2 -o " + path).status, 0);
+  expect_usage_error("solve --problem " + path + " --task stacking", "not both");
+  expect_usage_error("solve --problem " + path + " --objects 2", "not both");
+  expect_usage_error("solve", "give the problem");
+  expect_usage_error("solve --objects 3 --seed 1", "give the problem");
+  expect_usage_error("solve --problem /no/such/problem.json", "/no/such/problem.json");
+  // A problem of no task has no oracle domain.
+  di::Json j = di::parse_json(di::read_file(path), path);
+  j.erase("task");
+  di::write_file_atomically(path, j.dump());
+  expect_usage_error("solve --problem " + path, "names no task");
+  const Outcome own =
+      run("solve --problem " + path + " --domain " + shipped("domains/stacking.pddl") + " --json");
+  EXPECT_EQ(own.status, 0) << own.err;
+  j["task"] = "juggling";
+  di::write_file_atomically(path, j.dump());
+  expect_usage_error("solve --problem " + path, path + ": task: unknown task 'juggling'");
+  di::write_file_atomically(path, "{\"format\": ");
+  expect_usage_error("solve --problem " + path, path + ": invalid JSON");
+  std::filesystem::remove(path);
+}
+
+std::string infer_args(const std::string& validation, const std::string& output) {
+  return "infer --demo " + shipped("demos/stacking-n3-s0.json") + " --scores " +
+         shipped("scores/stacking.json") + " " + validation + " -o " + output + " --json";
+}
+
+// The validation problems the generator makes, given as files, give the same search.
+TEST(Cli, InferWithValidationFilesMatchesTheGenerator) {
+  std::string files;
+  std::vector<std::string> paths;
+  for (int seed = 1000; seed < 1003; ++seed) {
+    paths.push_back(temp_path("validation-" + std::to_string(seed) + ".json"));
+    ASSERT_EQ(run("generate --task stacking --objects 3 --seed " + std::to_string(seed) + " -o " +
+                  paths.back())
+                  .status,
+              0);
+    files += " --validation-file " + paths.back();
+  }
+  const std::string from_files = temp_path("inferred-files.pddl");
+  const std::string generated = temp_path("inferred-generated.pddl");
+  const Outcome a = run(infer_args(files, from_files));
+  const Outcome b = run(infer_args("--task stacking --validation 3", generated));
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const di::Json ja = di::parse_json(a.out, "stdout");
+  const di::Json jb = di::parse_json(b.out, "stdout");
+  EXPECT_EQ(ja["solved"], true);
+  for (const char* key : {"solved", "predicates", "actions", "size", "tests", "motion_queries"})
+    EXPECT_EQ(ja[key], jb[key]) << key;
+  const std::string domain = di::read_file(from_files);
+  EXPECT_NE(domain.find("(define (domain"), std::string::npos);
+  EXPECT_NE(domain.find("(:action stack"), std::string::npos) << domain;
+  EXPECT_EQ(domain, di::read_file(generated));
+  for (const std::string& p : paths)
+    std::filesystem::remove(p);
+  std::filesystem::remove(from_files);
+  std::filesystem::remove(generated);
+}
+
+TEST(Cli, InferTakesTheTaskOrValidationFilesNotBoth) {
+  const std::string path = temp_path("validation.json");
+  const std::string out = temp_path("never.pddl");
+  ASSERT_EQ(run("generate --task stacking --objects 2 -o " + path).status, 0);
+  const std::string file = "--validation-file " + path;
+  expect_usage_error(infer_args(file + " --task stacking", out), "not both");
+  expect_usage_error(infer_args(file + " --validation 2", out), "not both");
+  expect_usage_error(infer_args(file + " --validation-objects 3", out), "not both");
+  expect_usage_error(infer_args(file + " --validation-seed 7", out), "not both");
+  expect_usage_error(infer_args("", out), "give the validation problems");
+  expect_usage_error(infer_args("--validation 2", out), "give the validation problems");
+  expect_usage_error(infer_args("--validation-file /no/such/file.json", out), "/no/such/file.json");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(path);
 }
 
 }  // namespace
