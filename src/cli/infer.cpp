@@ -37,6 +37,7 @@ struct InferFlags {
   std::int64_t max_queries = -1;
   double time_limit = 0;  // 0: none
   double problem_time_limit = 30;
+  bool memoize = false;
   bool json = false;
 };
 
@@ -64,10 +65,7 @@ std::vector<tamp::TampProblem> validation_problems(const InferFlags& flags) {
                     : std::min(task.max_objects, std::max(task.min_objects, 3));
   if (flags.validation < 1)
     throw InputError("--validation must be at least 1");
-  for (int i = 0; i < flags.validation; ++i)
-    problems.push_back(
-        tasks::generate(task.name, objects, flags.validation_seed + static_cast<std::uint64_t>(i)));
-  return problems;
+  return tasks::generate_many(task.name, objects, flags.validation, flags.validation_seed);
 }
 
 int run_infer(const InferFlags& flags) {
@@ -83,7 +81,7 @@ int run_infer(const InferFlags& flags) {
 
   tamp::SolveOptions solve_options;
   solve_options.time_limit = flags.problem_time_limit;
-  inference::TampTester tester(std::move(problems), solve_options);
+  inference::TampTester tester(std::move(problems), solve_options, flags.memoize);
 
   std::optional<inference::Scores> scores;
   if (!flags.scores.empty())
@@ -108,6 +106,9 @@ int run_infer(const InferFlags& flags) {
                inference::to_string(signature, result.domain_set));
     fmt::print("  {} tests, {} motion-planner queries, {} planner calls, {:.2f} s\n", result.tests,
                result.motion_queries, result.planner_calls, result.time_s);
+    if (flags.memoize)
+      fmt::print("  {} motion-planner queries answered from the memo\n",
+                 result.memoized_motion_queries);
     if (!result.unbuilt_actions.empty())
       fmt::print("  actions without demonstrations: {}\n", fmt::join(result.unbuilt_actions, ", "));
     if (!result.failure.empty())
@@ -146,6 +147,9 @@ void add_infer_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-limit", flags->time_limit, "Budget: seconds of search");
   cmd->add_option("--problem-time-limit", flags->problem_time_limit,
                   "Seconds per validation problem");
+  cmd->add_flag("--memoize", flags->memoize,
+                "Answer steps asked again in an identical situation from a memo (exact; counted "
+                "as memoized_motion_queries)");
   cmd->add_flag("--json", flags->json, "Print one JSON object");
   cmd->callback([flags, generator, &exit_code] {
     flags->generator_flags_given = std::any_of(generator.begin(), generator.end(),

@@ -16,14 +16,6 @@ using namespace di::inference;
 
 namespace {
 
-std::vector<tamp::TampProblem> generated(const std::string& task, int objects, int count,
-                                         std::uint64_t seed) {
-  std::vector<tamp::TampProblem> out;
-  for (int i = 0; i < count; ++i)
-    out.push_back(tasks::generate(task, objects, seed + static_cast<std::uint64_t>(i)));
-  return out;
-}
-
 // Whether `set` solves Q_v and no single element of it can go.
 bool minimal_for(const DomainBuilder& builder, const DomainSet& set,
                  const std::vector<tamp::TampProblem>& validation) {
@@ -102,7 +94,8 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       row.equals_oracle = result.domain_set == oracle_set;
       if (result.solved) {
         for (int n = info.min_objects; n <= info.max_objects; ++n) {
-          TampTester fresh(generated(info.name, n, options.fresh_per_count, options.seed + 5000));
+          TampTester fresh(
+              tasks::generate_many(info.name, n, options.fresh_per_count, options.seed + 5000));
           TestOptions all;
           all.stop_at_first_failure = false;
           TestOutcome o = fresh.test(result.domain_set, result.domain, all);

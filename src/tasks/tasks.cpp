@@ -399,6 +399,14 @@ TampProblem generate(std::string_view task, int objects, std::uint64_t seed) {
   return p;
 }
 
+std::vector<TampProblem> generate_many(std::string_view task, int objects, int count,
+                                       std::uint64_t first_seed) {
+  std::vector<TampProblem> out;
+  for (int i = 0; i < count; ++i)
+    out.push_back(generate(task, objects, first_seed + static_cast<std::uint64_t>(i)));
+  return out;
+}
+
 std::vector<tamp::TaskRule> task_rules(std::string_view task) {
   const Entry& e = find_entry(task);
   return e.rules ? e.rules() : std::vector<tamp::TaskRule>{};

@@ -31,6 +31,9 @@ const TaskInfo& find_task(std::string_view name);
 // pen of labeling come on top). Deterministic for (task, objects, seed). Throws InputError for an
 // unknown task or an object count outside the task's range.
 tamp::TampProblem generate(std::string_view task, int objects, std::uint64_t seed);
+// `count` problems with seeds first_seed, first_seed + 1, ...
+std::vector<tamp::TampProblem> generate_many(std::string_view task, int objects, int count,
+                                             std::uint64_t first_seed);
 
 // The rules every scene of the task's executions must meet (Hanoi: never a larger disc on a
 // smaller one); most tasks have none. Throws InputError naming the known tasks for an unknown one.

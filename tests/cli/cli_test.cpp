@@ -269,6 +269,26 @@ TEST(Cli, InferWithValidationFilesMatchesTheGenerator) {
   std::filesystem::remove(generated);
 }
 
+TEST(Cli, InferWithMemoizeFindsTheSameDomainPosingFewerQueries) {
+  const std::string plain_out = temp_path("inferred-plain.pddl");
+  const std::string memo_out = temp_path("inferred-memo.pddl");
+  const Outcome plain = run(infer_args("--task stacking --validation 3", plain_out));
+  const Outcome memo = run(infer_args("--task stacking --validation 3 --memoize", memo_out));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  ASSERT_EQ(memo.status, 0) << memo.err;
+  const di::Json jp = di::parse_json(plain.out, "stdout");
+  const di::Json jm = di::parse_json(memo.out, "stdout");
+  for (const char* key : {"solved", "predicates", "actions", "size", "tests"})
+    EXPECT_EQ(jm[key], jp[key]) << key;
+  EXPECT_EQ(jp["memoized_motion_queries"], 0);
+  EXPECT_GT(jm["memoized_motion_queries"].get<long long>(), 0);
+  EXPECT_EQ(jm["motion_queries"].get<long long>() + jm["memoized_motion_queries"].get<long long>(),
+            jp["motion_queries"].get<long long>());
+  EXPECT_EQ(di::read_file(memo_out), di::read_file(plain_out));
+  std::filesystem::remove(plain_out);
+  std::filesystem::remove(memo_out);
+}
+
 TEST(Cli, InferTakesTheTaskOrValidationFilesNotBoth) {
   const std::string path = temp_path("validation.json");
   const std::string out = temp_path("never.pddl");

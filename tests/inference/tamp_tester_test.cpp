@@ -14,21 +14,13 @@
 namespace di::inference {
 namespace {
 
-std::vector<tamp::TampProblem> problems(const std::string& task, int objects, int count,
-                                        std::uint64_t seed) {
-  std::vector<tamp::TampProblem> out;
-  for (int i = 0; i < count; ++i)
-    out.push_back(tasks::generate(task, objects, seed + static_cast<std::uint64_t>(i)));
-  return out;
-}
-
 const tamp::Signature& signature() {
   return tamp::Vocabulary::standard().signature();
 }
 
 TEST(TampTester, OracleDomainSolvesValidationProblemsAndCountsTheirCost) {
   const pddl::Domain& oracle = tasks::oracle_domain("stacking");
-  TampTester tester(problems("stacking", 3, 3, 100));
+  TampTester tester(tasks::generate_many("stacking", 3, 3, 100));
   TestOutcome outcome = tester.test(domain_set_of(signature(), oracle), oracle);
   EXPECT_TRUE(outcome.solved) << outcome.failure;
   EXPECT_EQ(outcome.problems_solved, 3);
@@ -53,7 +45,7 @@ TEST(TampTester, UnstackingWithoutClearFailsInExecution) {
   DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("unstacking"));
   Element clear = Element::predicate(*signature().find_predicate("clear"));
   ASSERT_TRUE(oracle.contains(clear));
-  TampTester tester(problems("unstacking", 4, 5, 200));
+  TampTester tester(tasks::generate_many("unstacking", 4, 5, 200));
   TestOptions all;
   all.stop_at_first_failure = false;
   TestOutcome with = tester.test(oracle, builder.build(oracle).domain, all);
@@ -81,14 +73,14 @@ Scores stacking_scores() {
 TEST(TampSearch, AlgorithmOneInfersTheStackingDomainFromOneDemonstration) {
   const DomainBuilder builder = shipped_stacking_demonstration();
   const Scores scores = stacking_scores();
-  TampTester tester(problems("stacking", 3, 3, 300));
+  TampTester tester(tasks::generate_many("stacking", 3, 3, 300));
   SearchOptions options;
   options.method = Method::kOurs;
   SearchResult result = search(builder, &scores, tester, options);
   ASSERT_TRUE(result.solved) << result.failure;
   EXPECT_GT(result.motion_queries, 0);
   // The inferred domain solves fresh, larger problems.
-  TampTester fresh(problems("stacking", 6, 5, 400));
+  TampTester fresh(tasks::generate_many("stacking", 6, 5, 400));
   TestOutcome outcome = fresh.test(result.domain_set, result.domain);
   EXPECT_TRUE(outcome.solved) << outcome.failure << "\n"
                               << to_string(signature(), result.domain_set);
@@ -99,8 +91,8 @@ TEST(TampSearch, MemoizedQueriesChangeNothingButTheCount) {
   const Scores scores = stacking_scores();
   SearchOptions options;
   options.method = Method::kOurs;
-  TampTester plain_tester(problems("stacking", 3, 3, 300));
-  TampTester memo_tester(problems("stacking", 3, 3, 300), {}, true);
+  TampTester plain_tester(tasks::generate_many("stacking", 3, 3, 300));
+  TampTester memo_tester(tasks::generate_many("stacking", 3, 3, 300), {}, true);
   const SearchResult plain = search(builder, &scores, plain_tester, options);
   const SearchResult memo = search(builder, &scores, memo_tester, options);
   ASSERT_TRUE(plain.solved) << plain.failure;
