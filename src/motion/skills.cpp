@@ -463,7 +463,8 @@ SkillResult pick(const Scene& scene, std::string_view name, SkillContext& c) {
     }
     const auto& [q_pre, q_grasp] = *q;
     SkillBuilder attempt(b);
-    if (scene.robot.gripper < open.robot.gripper) {
+    // The descent is checked with the opening the grasp configurations were found for.
+    if (scene.robot.gripper != open.robot.gripper) {
       attempt.set_gripper(open.robot.gripper, "open");
     }
     if (!attempt.move_to(q_pre, "approach")) {
