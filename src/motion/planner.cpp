@@ -274,20 +274,26 @@ MotionResult MotionPlanner::plan(const world::CollisionChecker& checker, const J
   planner->setProblemDefinition(pdef);
   planner->setup();
 
+  // Ends the search after max_iterations evaluations of the condition (RRT-Connect evaluates it
+  // once per iteration, so the count is a property of the query, not of the machine), or at the
+  // time limit. Either way the answer is the same "no path" with the same words, so that a result
+  // read by a test or an experiment does not depend on which of the two came first.
   const double deadline = options_.time_limit;
+  long long& iterations = record.iterations;
+  const ob::PlannerTerminationCondition stop(
+      [&] { return ++iterations > options_.max_iterations || clock.seconds() >= deadline; });
+  auto no_path = [&] {
+    return finish(QueryOutcome::NoPath,
+                  fmt::format("no collision-free path found ({} RRT-Connect iterations or "
+                              "{:.3g} s)",
+                              options_.max_iterations, options_.time_limit));
+  };
   while (true) {
-    const double left = deadline - clock.seconds();
-    if (left <= 0) {
-      return finish(
-          QueryOutcome::NoPath,
-          fmt::format("no collision-free path found within {:.3g} s", options_.time_limit));
-    }
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(left));
-    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-      return finish(
-          QueryOutcome::NoPath,
-          fmt::format("no collision-free path found within {:.3g} s", options_.time_limit));
-    }
+    if (iterations >= options_.max_iterations || clock.seconds() >= deadline)
+      return no_path();
+    const ob::PlannerStatus status = planner->solve(stop);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION)
+      return no_path();
     const auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
     Path path;
     for (std::size_t i = 0; i < solution.getStateCount(); ++i) {

@@ -24,6 +24,7 @@ struct QueryRecord {
   double milliseconds = 0.0;
   QueryOutcome outcome = QueryOutcome::NoPath;
   bool straight_line = false;  // solved by the direct connection, without sampling
+  long long iterations = 0;    // RRT-Connect iterations (0 for the direct connection)
 };
 
 struct QueryStats {
@@ -37,6 +38,12 @@ struct QueryStats {
 };
 
 struct PlannerOptions {
+  // RRT-Connect iterations per query (one iteration grows both trees once). This is the budget
+  // that ends a query, so that its outcome depends only on the query and its seed, never on how
+  // loaded the machine is; `time_limit` stays as a safety net, and a feasible query it cuts short
+  // is the only kind that is not reproducible. On the twelve tasks' oracle solves (2-9 objects),
+  // every solved query that needed RRT-Connect took at most 11 iterations (bench tasks, 2026-12).
+  long long max_iterations = 100;
   double time_limit = 1.0;  // seconds per query
   // Largest motion of any point of the robot (or the grasped body) between two checked states of
   // a returned path, metres.
@@ -59,7 +66,8 @@ class MotionPlanner {
   explicit MotionPlanner(PlannerOptions options = {});
 
   // One query: a collision-free path from start to goal under `checker` (its scene, gripper and
-  // grasped body). Deterministic for the rng's state unless the time limit cuts the search short.
+  // grasped body). Deterministic for the rng's state unless the time limit cuts the search short
+  // before max_iterations does.
   MotionResult plan(const world::CollisionChecker& checker, const JointVector& start,
                     const JointVector& goal, Rng& rng);
 

@@ -102,8 +102,33 @@ TEST_F(PlannerTest, TimeLimitEndsTheSearch) {
   Rng rng(1);
   const MotionResult r = planner.plan(checker, left, right, rng);
   EXPECT_EQ(r.outcome, QueryOutcome::NoPath);
-  EXPECT_NE(r.detail.find("within"), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find("no collision-free path"), std::string::npos) << r.detail;
   EXPECT_EQ(planner.stats().queries, 1);
+}
+
+// The iteration budget, not the clock, ends a search: with the time limit out of the way the same
+// query gives the same answer, path and iteration count whatever the limit is.
+TEST_F(PlannerTest, IterationBudgetEndsTheSearchTheSameWayEveryTime) {
+  add_wall();
+  world::CollisionChecker checker(robot, scene);
+  MotionPlanner none({.max_iterations = 0, .time_limit = 100});
+  Rng r0(1);
+  const MotionResult empty = none.plan(checker, left, right, r0);
+  EXPECT_EQ(empty.outcome, QueryOutcome::NoPath);
+  EXPECT_NE(empty.detail.find("0 RRT-Connect iterations"), std::string::npos) << empty.detail;
+  EXPECT_EQ(none.stats().records[0].iterations, 0);
+
+  MotionPlanner a({.max_iterations = 100, .time_limit = 100});
+  MotionPlanner b({.max_iterations = 100, .time_limit = 50});
+  Rng ra(1), rb(1);
+  const MotionResult x = a.plan(checker, left, right, ra);
+  const MotionResult y = b.plan(checker, left, right, rb);
+  ASSERT_TRUE(x.ok() && y.ok());
+  EXPECT_EQ(x.path, y.path);
+  EXPECT_EQ(a.stats().records[0].iterations, b.stats().records[0].iterations);
+  EXPECT_GT(a.stats().records[0].iterations, 0);
+  // The default budget is far above what this detour needs.
+  EXPECT_LT(a.stats().records[0].iterations, MotionPlanner().options().max_iterations / 4);
 }
 
 }  // namespace
