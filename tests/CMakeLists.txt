@@ -18,7 +18,7 @@ function(di_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(layer core pddl planner world motion tamp tasks demo inference experiments cli)
+foreach(layer core pddl planner world motion tamp tasks demo inference learning experiments cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND (TARGET di_${layer} OR layer STREQUAL "cli"))
     add_subdirectory(${layer})
   endif()

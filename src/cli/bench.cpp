@@ -7,6 +7,7 @@
 #include "cli/bench_tasks.h"
 #include "cli/command.h"
 #include "core/json.h"
+#include "experiments/estimator_benchmark.h"
 #include "experiments/inference_benchmark.h"
 #include "planner/benchmarks.h"
 
@@ -100,6 +101,34 @@ int run_inference_bench(InferenceBenchFlags& flags) {
   return kExitSuccess;
 }
 
+struct EstimatorBenchFlags {
+  bool json = false;
+  experiments::EstimatorBenchOptions options;
+  bool no_retrain = false;
+};
+
+int run_estimator_bench(EstimatorBenchFlags& flags) {
+  flags.options.retrain = !flags.no_retrain;
+  const experiments::EstimatorBenchResult r = experiments::run_estimator_benchmark(flags.options);
+  if (flags.json) {
+    fmt::print("{}\n", experiments::to_json(r).dump());
+    return kExitSuccess;
+  }
+  fmt::print("{:<16} {:<9} {:>8} {:>10} {:>10} {:>9} {:>7}  {}\n", "task", "kind", "problems",
+             "top=oracle", "from demo", "precision", "recall", "most often wrong");
+  for (const auto& row : r.rows) {
+    fmt::print(
+        "{:<16} {:<9} {:>8} {:>10.3f} {:>10.3f} {:>9.3f} {:>7.3f}  {}\n", row.task, row.kind,
+        row.problems, row.top_equals_oracle, row.top_equals_oracle_demo, row.precision, row.recall,
+        row.worst_count > 0 ? fmt::format("{} ({})", row.worst_element, row.worst_count) : "-");
+  }
+  fmt::print("model {}; prediction {:.3f} ms (median, model loaded)\n", r.model_path, r.predict_ms);
+  if (r.train_s >= 0)
+    fmt::print("dataset {:.1f} s, training {:.1f} s; retrained model {} the model file\n",
+               r.dataset_s, r.train_s, r.retrained_equals_model ? "equals" : "differs from");
+  return kExitSuccess;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
@@ -157,6 +186,29 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                           "Answer steps asked again in an identical situation from a memo");
   inference_cmd->callback([inference_flags, &exit_code] {
     exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
+  });
+
+  auto estimator_flags = std::make_shared<EstimatorBenchFlags>();
+  CLI::App* estimator_cmd = bench->add_subcommand(
+      "estimator",
+      "Relevance estimators on fresh problems: omega_top = oracle per task, precision and recall, "
+      "dataset, training and prediction times");
+  estimator_cmd->add_flag("--json", estimator_flags->json, "Print one JSON object");
+  estimator_cmd->add_option("--model", estimator_flags->options.model_path,
+                            "Model file (default: data/models/relevance.pt)");
+  estimator_cmd->add_option("--task", estimator_flags->options.tasks,
+                            "Tasks (default: all twelve)");
+  estimator_cmd
+      ->add_option("--per-count", estimator_flags->options.per_count,
+                   "Fresh problems per task and object count")
+      ->capture_default_str();
+  estimator_cmd
+      ->add_option("--seed", estimator_flags->options.seed, "First seed of the fresh problems")
+      ->capture_default_str();
+  estimator_cmd->add_flag("--no-retrain", estimator_flags->no_retrain,
+                          "Do not time dataset generation and training");
+  estimator_cmd->callback([estimator_flags, &exit_code] {
+    exit_code = guarded([&] { return run_estimator_bench(*estimator_flags); });
   });
 }
 

@@ -13,6 +13,7 @@
 #include "inference/scores.h"
 #include "inference/search.h"
 #include "inference/tamp_tester.h"
+#include "learning/relevance_model.h"
 #include "pddl/writer.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
@@ -30,6 +31,7 @@ struct InferFlags {
   int validation_objects = 0;  // 0: the task's smallest count that is at least 3
   std::uint64_t validation_seed = 1000;
   std::string scores;
+  std::string model;
   std::string method = "ours";
   std::uint64_t seed = 0;
   std::string output;
@@ -76,18 +78,30 @@ int run_infer(const InferFlags& flags) {
   std::vector<demo::LogicalTrajectory> trajectories;
   for (const auto& path : flags.demos)
     trajectories.push_back(demo::logical_trajectory(demo::load_demonstration(path)));
+
+  // Relevance scores: a scores@1 file when given, else the estimators' prediction from the
+  // demonstrations (the blind baselines need none).
+  inference::SearchOptions options;
+  options.method = inference::parse_method(flags.method);
+  std::optional<inference::Scores> scores;
+  Json scores_source = nullptr;
+  if (!flags.scores.empty()) {
+    if (!flags.model.empty())
+      throw InputError("give either --scores F or --model F, not both");
+    scores = inference::load_scores(flags.scores, signature);
+    scores_source = {{"kind", "file"}, {"path", flags.scores}};
+  } else if (options.method == inference::Method::kOurs) {
+    const std::string path = flags.model.empty() ? learning::default_model_path() : flags.model;
+    scores = learning::RelevanceModel::load(path, signature).predict(trajectories);
+    scores_source = {{"kind", "model"}, {"path", path}};
+  }
+
   inference::DomainBuilder builder(signature, std::move(trajectories), {},
                                    fmt::format("{}", fmt::join(flags.demos, ", ")));
-
   tamp::SolveOptions solve_options;
   solve_options.time_limit = flags.problem_time_limit;
   inference::TampTester tester(std::move(problems), solve_options, flags.memoize);
 
-  std::optional<inference::Scores> scores;
-  if (!flags.scores.empty())
-    scores = inference::load_scores(flags.scores, signature);
-  inference::SearchOptions options;
-  options.method = inference::parse_method(flags.method);
   options.seed = flags.seed;
   options.budget.max_tests = flags.max_tests;
   options.budget.max_motion_queries = flags.max_queries;
@@ -99,8 +113,21 @@ int run_infer(const InferFlags& flags) {
   if (!flags.output.empty())
     write_file_atomically(flags.output, pddl::write_domain(result.domain));
   if (flags.json) {
-    fmt::print("{}\n", inference::to_json(signature, result).dump());
+    Json out = inference::to_json(signature, result);
+    out["scores_source"] = scores_source;
+    if (scores)
+      out["scores"] = inference::scores_to_json(signature, *scores);
+    fmt::print("{}\n", out.dump());
   } else {
+    if (scores) {
+      const inference::DomainSet top = inference::top_domain_set(signature, *scores);
+      fmt::print("scores from the {} {}; omega_top:", scores_source["kind"].get<std::string>(),
+                 scores_source["path"].get<std::string>());
+      for (const inference::Element e :
+           inference::by_descending_score(signature, *scores, top.elements()))
+        fmt::print(" {} {:.2f}", inference::element_name(signature, e), scores->of(e));
+      fmt::print("\n");
+    }
     fmt::print("{}: {} with {} elements {}\n", inference::to_string(result.method),
                result.solved ? "solved" : "not solved", result.size,
                inference::to_string(signature, result.domain_set));
@@ -137,7 +164,11 @@ void add_infer_command(CLI::App& app, int& exit_code) {
       cmd->add_option("--validation-seed", flags->validation_seed, "Seed of the first one")};
   cmd->add_option("--validation-file", flags->validation_files,
                   "Validation problem (tamp-problem@1), instead of --task; repeatable");
-  cmd->add_option("--scores", flags->scores, "Relevance scores (scores@1); required by ours");
+  cmd->add_option("--scores", flags->scores,
+                  "Relevance scores (scores@1) for ours, instead of the estimators' prediction");
+  cmd->add_option("--model", flags->model,
+                  "Estimators that predict the scores from the demonstrations (default: "
+                  "data/models/relevance.pt)");
   cmd->add_option("--method", flags->method, "ours, rib, contraction or hill-climbing")
       ->check(CLI::IsMember({"ours", "rib", "contraction", "hill-climbing"}));
   cmd->add_option("--seed", flags->seed, "Seed of the randomized baselines");

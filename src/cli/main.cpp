@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   di::cli::add_record_command(app, exit_code);
   di::cli::add_abstract_command(app, exit_code);
   di::cli::add_generate_command(app, exit_code);
+  di::cli::add_dataset_command(app, exit_code);
+  di::cli::add_train_command(app, exit_code);
+  di::cli::add_predict_command(app, exit_code);
 
   app.parse_complete_callback([&] { di::setup_logging(verbosity); });
   try {

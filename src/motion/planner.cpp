@@ -205,8 +205,10 @@ Path densify(const world::CollisionChecker& checker, const Path& path, double st
 }
 
 MotionPlanner::MotionPlanner(PlannerOptions options) : options_(options) {
+  // OMPL's own messages (e.g. "unable to sample any valid states for goal tree" when the budget
+  // ends a search during its set-up) say nothing the query's outcome and detail do not.
   static const bool quiet = [] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     return true;
   }();
   (void)quiet;

@@ -1,0 +1,90 @@
+// domain-infer train: the relevance estimators from a dataset@1 file, written as a model file.
+#include <fmt/core.h>
+
+#include "cli/command.h"
+#include "core/timer.h"
+#include "learning/relevance_model.h"
+#include "tamp/vocabulary.h"
+
+namespace di::cli {
+
+namespace {
+
+struct TrainFlags {
+  std::string dataset;
+  std::string output;
+  std::uint64_t seed = 0;
+  learning::Hyperparameters hyper;
+  bool quiet = false;
+  bool json = false;
+};
+
+int run_train(const TrainFlags& f) {
+  const tamp::Signature& signature = tamp::Vocabulary::standard().signature();
+  const learning::Dataset dataset = learning::load_dataset(f.dataset, signature);
+  learning::TrainOptions options;
+  options.hyperparameters = f.hyper;
+  options.seed = f.seed;
+  if (!f.quiet) {
+    options.on_epoch = [](const learning::EpochReport& r) {
+      fmt::print(stderr,
+                 "epoch {:4}  train loss {:.4f}  held-out loss {:.4f}  accuracy {:.4f}  exact "
+                 "{:.3f}\n",
+                 r.epoch, r.train_loss, r.held_out_loss, r.held_out_accuracy, r.held_out_exact);
+    };
+  }
+  const Stopwatch clock;
+  const learning::RelevanceModel model =
+      learning::train_relevance_model(dataset, signature, options);
+  const double seconds = clock.seconds();
+  model.save(f.output);
+  const learning::TrainingSummary& s = model.summary();
+  if (f.json) {
+    Json out = learning::to_json(s);
+    out["output"] = f.output;
+    out["time_s"] = seconds;
+    out["hyperparameters"] = learning::to_json(model.hyperparameters());
+    fmt::print("{}\n", out.dump());
+  } else {
+    fmt::print(
+        "trained on {} problems ({} held out) in {:.1f} s, {} epochs; kept epoch {}: held-out "
+        "loss {:.4f}, element accuracy {:.4f}, exact sets {:.3f} -> {}\n",
+        s.train_problems, s.held_out_problems, seconds, s.epochs, s.best_epoch,
+        s.best.held_out_loss, s.best.held_out_accuracy, s.best.held_out_exact, f.output);
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, int& exit_code) {
+  auto f = std::make_shared<TrainFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Train the predicate and action relevance estimators (GAT) on a dataset@1 file");
+  cmd->add_option("--dataset", f->dataset, "dataset@1 file (domain-infer dataset)")->required();
+  cmd->add_option("-o,--output", f->output, "Model file to write")->required();
+  cmd->add_option("--seed", f->seed, "Seed of the weights, the split and the batch order")
+      ->capture_default_str();
+  learning::Hyperparameters& h = f->hyper;
+  cmd->add_option("--epochs", h.epochs, "Epochs at most")->capture_default_str();
+  cmd->add_option("--patience", h.patience, "Epochs without a better held-out loss before stopping")
+      ->capture_default_str();
+  cmd->add_option("--layers", h.layers, "GATConv layers per encoder")->capture_default_str();
+  cmd->add_option("--hidden", h.hidden, "Channels per attention head")->capture_default_str();
+  cmd->add_option("--heads", h.heads, "Attention heads")->capture_default_str();
+  cmd->add_option("--mlp-hidden", h.mlp_hidden, "Width of the MLP")->capture_default_str();
+  cmd->add_option("--dropout", h.dropout, "Dropout on the attention coefficients")
+      ->capture_default_str();
+  cmd->add_option("--min-delta", h.min_delta, "Held-out loss decrease that counts as better")
+      ->capture_default_str();
+  cmd->add_option("--weight-decay", h.weight_decay, "L2 penalty in Adam")->capture_default_str();
+  cmd->add_option("--batch-size", h.batch_size, "Samples per step")->capture_default_str();
+  cmd->add_option("--learning-rate", h.learning_rate, "Adam's step size")->capture_default_str();
+  cmd->add_option("--held-out", h.held_out, "Fraction of the problems held out")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", f->quiet, "No progress on stderr");
+  cmd->add_flag("--json", f->json, "Print one JSON object");
+  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_train(*f); }); });
+}
+
+}  // namespace di::cli

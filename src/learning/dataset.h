@@ -1,0 +1,100 @@
+// The training set of the relevance estimators and the behaviour-cloning policies (paper Section
+// IV-B and V-D): sampled problems of known tasks, each kept only if its task's oracle domain solves
+// it with the strict TAMP solver, labelled 1 for the elements of that oracle domain and 0 for the
+// rest. Each problem also keeps the oracle's executed plan as state–action pairs (the logical
+// state and the objects' continuous states before every step), for behaviour cloning.
+//
+// File format dataset@1 (docs/formats.md):
+//   {"format": "domain-infer/dataset@1",
+//    "vocabulary": {"predicates": ["on", …], "actions": ["pick", …]},
+//    "options": {"tasks": [...], "per_task": 30, "min_objects": 2, "max_objects": 4, "seed": 0},
+//    "problems": [{"name", "task", "seed", "objects": [{"name", "type"}], "initial": ["(on b1 b0)",
+//      …], "goal": [...], "final": [...], "labels": {"predicates": {"on": 1, …}, "actions": {…}},
+//      "steps": [{"action", "args", "state": [...], "gripper", "objects": [{"name", "fixture",
+//      "position": [x, y, z], "orientation": [w, x, y, z], "size": [x, y, z], "properties":
+//      {…}}]}]}]}
+// Loading checks every field (InputError naming the file and field), and that the vocabulary's
+// names are exactly the current signature's (a dataset made for another vocabulary is refused).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "demo/logical.h"
+#include "tamp/signature.h"
+
+namespace di::learning {
+
+// The continuous state of one object (a body or a fixture) of a scene.
+struct ObjectState {
+  std::string name;
+  bool fixture = false;
+  std::array<double, 3> position{};
+  std::array<double, 4> orientation{1, 0, 0, 0};  // quaternion w, x, y, z
+  std::array<double, 3> size{};                   // full extents
+  std::map<std::string, double> properties;
+  bool operator==(const ObjectState&) const = default;
+};
+
+// One state–action pair of an oracle solve: the state when the step was triggered.
+struct DatasetStep {
+  std::string action;
+  std::vector<std::string> args;
+  demo::LogicalState state;
+  double gripper = 0;                // opening of the fingers, metres
+  std::vector<ObjectState> objects;  // in DatasetProblem::objects order
+  bool operator==(const DatasetStep&) const = default;
+};
+
+struct DatasetProblem {
+  std::string name;  // e.g. "stacking-n3-s7"
+  std::string task;
+  std::uint64_t seed = 0;  // the generator's
+  std::vector<demo::ObjectDecl> objects;
+  demo::LogicalState initial;           // over all of P
+  std::vector<demo::NamedAtom> goal;    // the task's goal atoms
+  demo::LogicalState final;             // over all of P, after the oracle's plan
+  std::vector<float> predicate_labels;  // per Signature::predicates: 1 in the oracle domain
+  std::vector<float> action_labels;     // per Signature::actions
+  std::vector<DatasetStep> steps;
+  bool operator==(const DatasetProblem&) const = default;
+};
+
+struct DatasetOptions {
+  std::vector<std::string> tasks;  // empty: the basic tasks
+  int per_task = 30;
+  int min_objects = 2;
+  int max_objects = 4;
+  std::uint64_t seed = 0;  // problem i of a task is tried with generator seeds seed + i, … (below)
+  double time_limit = 30;  // seconds per oracle solve
+  int threads = 0;         // 0: all cores (oneTBB); the result does not depend on it
+  bool operator==(const DatasetOptions&) const = default;
+};
+
+struct Dataset {
+  DatasetOptions options;
+  std::vector<DatasetProblem> problems;  // tasks in order, each task's problems by seed
+  bool operator==(const Dataset&) const = default;
+};
+
+// Candidate k of a task (k = 0, 1, …) has min_objects + k mod (max − min + 1) objects and generator
+// seed options.seed + k; the first per_task candidates the oracle solves are kept, so the same
+// options give the same dataset (byte for byte once written) on any number of threads. Composed
+// tasks are refused (the estimators must never see them). `progress(done, total)` is called from
+// the calling thread.
+Dataset generate_dataset(const DatasetOptions& options,
+                         const std::function<void(int, int)>& progress = {});
+
+Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature);
+Dataset dataset_from_json(const Json& json, const tamp::Signature& signature,
+                          const std::string& source);
+Dataset load_dataset(const std::string& path, const tamp::Signature& signature);
+void save_dataset(const Dataset& dataset, const tamp::Signature& signature,
+                  const std::string& path);
+
+}  // namespace di::learning

@@ -1,0 +1,145 @@
+// The relevance estimators of paper Section IV-A, trained (IV-B) and saved as one model file:
+// a predicate estimator and an action estimator, each a RelevanceNet (learning/nn.h: GATConv
+// layers over the scene graph of the initial state and over that of the goal, mean ‖ max readout
+// of each, an MLP, a sigmoid per element). They see only the two graphs, never a task's name.
+//
+// Training (train_relevance_model): every dataset problem gives two samples with the same labels,
+// its initial state with the task's goal atoms, and its initial state with the goal its oracle
+// solve demonstrated (learning::demonstrated_goal: the atoms its final state added), because a
+// prediction is made from a tamp-problem's goal or from a demonstration's first and last frames.
+// Binary cross-entropy with a positive-class weight per element (neg/pos of the training split,
+// at most 20: a task uses ~5 of the 30 elements), Adam, mini-batches in a seeded order, and a
+// held-out split of the problems (never the test seeds) for early stopping on its loss; the best
+// epoch's weights are kept. Deterministic: one libtorch thread, torch::manual_seed(seed), the
+// dataset's fixed order, so the same dataset and seed give the same model file.
+//
+// Model file (relevance-model@1, libtorch serialization): the two networks' float32 parameters and
+// a "meta" JSON string: format tag, the vocabulary signature (types, predicates and actions with
+// parameter types), the feature layout's column names, the hyperparameters, the seed and the
+// training summary. Loading refuses (InputError, exit 2 in the CLI) a file that libtorch cannot
+// read (truncated, corrupt, not a model), another format, another vocabulary or layout, and
+// parameters whose shapes do not match the hyperparameters.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/json.h"
+#include "demo/logical.h"
+#include "inference/scores.h"
+#include "learning/dataset.h"
+#include "learning/scene_graph.h"
+#include "tamp/problem.h"
+#include "tamp/signature.h"
+
+namespace di::learning {
+
+struct Hyperparameters {
+  int layers = 2;   // GATConv layers per encoder
+  int hidden = 32;  // channels per head
+  int heads = 4;
+  int mlp_hidden = 64;
+  double dropout = 0.1;  // on the attention coefficients
+  int epochs = 100;      // at most
+  // Early stopping: an epoch improves when its held-out loss is below the best so far minus
+  // min_delta; training stops after `patience` epochs without an improvement. The labels are
+  // separable, so the loss would otherwise creep towards 0 for hundreds of epochs, saturating the
+  // scores and spending minutes for nothing.
+  int patience = 10;
+  double min_delta = 1e-3;
+  int batch_size = 32;
+  double learning_rate = 3e-3;
+  double weight_decay = 1e-4;  // L2, in Adam
+  double held_out = 0.2;       // fraction of the problems held out for early stopping
+  bool operator==(const Hyperparameters&) const = default;
+};
+Json to_json(const Hyperparameters& h);
+
+struct EpochReport {
+  int epoch = 0;
+  double train_loss = 0;
+  double held_out_loss = 0;
+  double held_out_accuracy = 0;  // elements whose thresholded score equals the label
+  double held_out_exact = 0;     // samples whose ω_top (u > 0.5) equals the labelled set
+  bool operator==(const EpochReport&) const = default;
+};
+
+struct TrainingSummary {
+  int train_problems = 0;
+  int held_out_problems = 0;
+  int epochs = 0;      // run
+  int best_epoch = 0;  // whose weights were kept
+  EpochReport best;    // its figures
+  bool operator==(const TrainingSummary&) const = default;
+};
+Json to_json(const TrainingSummary& s);
+
+struct TrainOptions;
+
+class RelevanceModel {
+ public:
+  RelevanceModel(RelevanceModel&&) noexcept;
+  RelevanceModel& operator=(RelevanceModel&&) noexcept;
+  ~RelevanceModel();
+
+  // A freshly initialised (untrained) model: torch::manual_seed(seed) before the weights.
+  static RelevanceModel untrained(const tamp::Signature& signature, const Hyperparameters& h,
+                                  std::uint64_t seed);
+  static RelevanceModel load(const std::string& path, const tamp::Signature& signature);
+  // The same from the bytes of a model file; `source` names them in errors.
+  static RelevanceModel from_bytes(std::string_view bytes, const tamp::Signature& signature,
+                                   const std::string& source);
+  std::string to_bytes() const;
+  void save(const std::string& path) const;  // atomic
+
+  // Scores for one problem: its objects, its initial logical state over P and its goal atoms.
+  inference::Scores predict(std::span<const demo::ObjectDecl> objects,
+                            const demo::LogicalState& initial,
+                            const demo::LogicalState& goal) const;
+  // From a TAMP problem: the scene abstracted over all of P, and the problem's goal.
+  inference::Scores predict(const tamp::TampProblem& problem) const;
+  // From demonstrations: each one's first and last frame (initial state and demonstrated_goal),
+  // the scores averaged over the demonstrations. Throws InputError when there is none.
+  inference::Scores predict(std::span<const demo::LogicalTrajectory> demonstrations) const;
+  // Many problems at once (one batched forward pass); entries as in the first overload.
+  struct Query {
+    std::span<const demo::ObjectDecl> objects;
+    const demo::LogicalState* initial = nullptr;
+    const demo::LogicalState* goal = nullptr;
+  };
+  std::vector<inference::Scores> predict_batch(std::span<const Query> queries) const;
+
+  const FeatureLayout& layout() const;
+  const Hyperparameters& hyperparameters() const;
+  std::uint64_t seed() const;
+  const TrainingSummary& summary() const;
+  // The model file's "meta" object.
+  Json metadata() const;
+
+ private:
+  struct Impl;
+  explicit RelevanceModel(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+  friend RelevanceModel train_relevance_model(const Dataset&, const tamp::Signature&,
+                                              const TrainOptions&);
+};
+
+struct TrainOptions {
+  Hyperparameters hyperparameters;
+  std::uint64_t seed = 0;
+  std::function<void(const EpochReport&)> on_epoch;  // progress, after every epoch
+};
+
+// Throws InputError when the dataset has fewer than 2 problems (nothing to hold out).
+RelevanceModel train_relevance_model(const Dataset& dataset, const tamp::Signature& signature,
+                                     const TrainOptions& options = {});
+
+// data/models/relevance.pt of the data directory ($DI_DATA_DIR, else the source tree's data/).
+std::string default_model_path();
+
+}  // namespace di::learning
