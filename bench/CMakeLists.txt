@@ -6,3 +6,7 @@ set_target_properties(planner_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 add_executable(motion_micro_bench motion_bench.cpp)
 target_link_libraries(motion_micro_bench PRIVATE di_motion di_world benchmark::benchmark)
 set_target_properties(motion_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(learning_micro_bench learning_bench.cpp)
+target_link_libraries(learning_micro_bench PRIVATE di_learning di_tasks torch benchmark::benchmark)
+set_target_properties(learning_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

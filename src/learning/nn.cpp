@@ -40,38 +40,50 @@ GatConvImpl::GatConvImpl(const GatConvOptions& options) : options_(options) {
     bias = register_parameter("bias", torch::zeros({options.concat ? h * c : c}));
 }
 
+std::pair<torch::Tensor, torch::Tensor> with_self_loops(const torch::Tensor& edge_index,
+                                                        const torch::Tensor& edge_attr,
+                                                        int64_t nodes) {
+  torch::Tensor src = edge_index[0];
+  torch::Tensor dst = edge_index[1];
+  torch::Tensor attr = edge_attr;
+  if (src.numel() > 0) {
+    const torch::Tensor keep = src != dst;
+    src = src.index({keep});
+    dst = dst.index({keep});
+    if (attr.defined())
+      attr = attr.index({keep});
+  }
+  const torch::Tensor loop = torch::arange(nodes, src.options());
+  if (attr.defined()) {
+    // fill_value "mean": the mean of the features of the edges entering each node.
+    const torch::Tensor sum =
+        torch::zeros({nodes, attr.size(1)}, attr.options()).index_add(0, dst, attr);
+    const torch::Tensor count = torch::zeros({nodes}, attr.options())
+                                    .index_add(0, dst, torch::ones({dst.size(0)}, attr.options()));
+    attr = torch::cat({attr, sum / count.clamp_min(1).unsqueeze(1)}, 0);
+  }
+  return {torch::stack({torch::cat({src, loop}), torch::cat({dst, loop})}), attr};
+}
+
 torch::Tensor GatConvImpl::forward(const torch::Tensor& x, const torch::Tensor& edge_index,
                                    const torch::Tensor& edge_attr) {
+  const auto [looped, attr] =
+      with_self_loops(edge_index, options_.edge_dim > 0 ? edge_attr : torch::Tensor(), x.size(0));
+  return propagate(x, looped, attr);
+}
+
+torch::Tensor GatConvImpl::propagate(const torch::Tensor& x, const torch::Tensor& edge_index,
+                                     const torch::Tensor& edge_attr) {
   const int64_t n = x.size(0);
   const int64_t heads = options_.heads;
   const int64_t c = options_.out_channels;
   const torch::Tensor h = torch::matmul(x, lin.t()).view({n, heads, c});
   const torch::Tensor a_src = (h * att_src).sum(-1);  // [N, H]
   const torch::Tensor a_dst = (h * att_dst).sum(-1);
-
-  // Remove self-loops, then add one per node (PyG's remove_self_loops + add_self_loops).
-  torch::Tensor src = edge_index[0];
-  torch::Tensor dst = edge_index[1];
+  const torch::Tensor src = edge_index[0];
+  const torch::Tensor dst = edge_index[1];
   const bool edges = options_.edge_dim > 0 && edge_attr.defined();
-  torch::Tensor attr = edge_attr;
-  if (src.numel() > 0) {
-    const torch::Tensor keep = src != dst;
-    src = src.index({keep});
-    dst = dst.index({keep});
-    if (edges)
-      attr = attr.index({keep});
-  }
-  const torch::Tensor loop = torch::arange(n, src.options());
-  if (edges) {
-    // fill_value "mean": the mean of the features of the edges entering each node.
-    const torch::Tensor sum =
-        torch::zeros({n, attr.size(1)}, attr.options()).index_add(0, dst, attr);
-    const torch::Tensor count = torch::zeros({n}, attr.options())
-                                    .index_add(0, dst, torch::ones({dst.size(0)}, attr.options()));
-    attr = torch::cat({attr, sum / count.clamp_min(1).unsqueeze(1)}, 0);
-  }
-  src = torch::cat({src, loop});
-  dst = torch::cat({dst, loop});
+  const torch::Tensor& attr = edge_attr;
 
   torch::Tensor logit = a_src.index_select(0, src) + a_dst.index_select(0, dst);  // [E, H]
   if (edges) {
@@ -148,10 +160,11 @@ BatchTensors to_tensors(const GraphBatch& batch, const FeatureLayout& layout) {
   index.reserve(static_cast<std::size_t>(2 * e));
   index.insert(index.end(), batch.sources.begin(), batch.sources.end());
   index.insert(index.end(), batch.targets.begin(), batch.targets.end());
-  t.edge_index = torch::from_blob(index.data(), {2, e}, i64).clone();
-  t.edge_attr = torch::from_blob(const_cast<float*>(batch.edge_features.data()),
-                                 {e, layout.edge_features()}, f32)
-                    .clone();
+  std::tie(t.edge_index, t.edge_attr) =
+      with_self_loops(torch::from_blob(index.data(), {2, e}, i64),
+                      torch::from_blob(const_cast<float*>(batch.edge_features.data()),
+                                       {e, layout.edge_features()}, f32),
+                      batch.nodes);
   std::vector<int64_t> graph(batch.graph_of_node.begin(), batch.graph_of_node.end());
   t.graph_of_node = torch::from_blob(graph.data(), {batch.nodes}, i64).clone();
   for (int g = 0; g < batch.graphs; ++g)
@@ -186,7 +199,7 @@ GraphEncoderImpl::GraphEncoderImpl(const EncoderOptions& options) : options_(opt
 torch::Tensor GraphEncoderImpl::forward(const BatchTensors& batch) {
   torch::Tensor h = batch.x;
   for (std::size_t k = 0; k < layers_.size(); ++k) {
-    h = layers_[k]->forward(h, batch.edge_index, batch.edge_attr);
+    h = layers_[k]->propagate(h, batch.edge_index, batch.edge_attr);
     if (k + 1 < layers_.size())
       h = torch::elu(h);
   }

@@ -46,9 +46,13 @@ class GatConvImpl : public torch::nn::Module {
 
   // x: [N, in]; edge_index: [2, E] int64 (row 0 sources j, row 1 targets i); edge_attr: [E,
   // edge_dim] (an undefined tensor when edge_dim is 0). Self-loops in edge_index are removed and
-  // one per node is added, as PyG does.
+  // one per node is added, as PyG does (with_self_loops), then the layer propagates.
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& edge_index,
                         const torch::Tensor& edge_attr = {});
+  // The same on edges that already hold exactly one self-loop per node (with_self_loops): what a
+  // stack of layers over one graph batch calls, so the loops are made once, not once per layer.
+  torch::Tensor propagate(const torch::Tensor& x, const torch::Tensor& edge_index,
+                          const torch::Tensor& edge_attr = {});
   // x: [B, N, in]; adjacency: [B, N, N] bool, adjacency[b][i][j] for an edge j → i (no diagonal
   // needed); edge_attr: [B, N, N, edge_dim] with edge_attr[b][i][j] the feature of j → i. Padding
   // nodes (rows and columns all false) attend only to themselves; their rows are to be ignored.
@@ -69,11 +73,20 @@ class GatConvImpl : public torch::nn::Module {
 };
 TORCH_MODULE(GatConv);
 
+// PyG's remove_self_loops + add_self_loops(fill_value="mean") for `nodes` nodes: the edges
+// without their self-loops, then one loop per node whose feature is the mean of the features of
+// the edges entering that node (0 where none does). edge_attr may be undefined (no features).
+std::pair<torch::Tensor, torch::Tensor> with_self_loops(const torch::Tensor& edge_index,
+                                                        const torch::Tensor& edge_attr,
+                                                        int64_t nodes);
+
 // The tensors of a GraphBatch.
 struct BatchTensors {
-  torch::Tensor x;              // [N, node features] float
-  torch::Tensor edge_index;     // [2, E] int64
-  torch::Tensor edge_attr;      // [E, edge features] float
+  torch::Tensor x;  // [N, node features] float
+  // [2, E + N] int64 and [E + N, edge features] float: the edges with one self-loop per node
+  // (with_self_loops), made once per batch for all layers.
+  torch::Tensor edge_index;
+  torch::Tensor edge_attr;
   torch::Tensor graph_of_node;  // [N] int64
   torch::Tensor readout_slot;   // [N] int64: graph · max_nodes + position in its graph
   int graphs = 0;

@@ -183,7 +183,7 @@ struct RelevanceModel::Impl {
   // stay in evaluation mode outside training, so concurrent predictions only read them.
   std::pair<torch::Tensor, torch::Tensor> scores(const nn::BatchTensors& init,
                                                  const nn::BatchTensors& goal) {
-    torch::NoGradGuard no_grad;
+    const c10::InferenceMode inference;
     return {torch::sigmoid(predicates->forward(init, goal)),
             torch::sigmoid(actions->forward(init, goal))};
   }

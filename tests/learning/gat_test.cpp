@@ -169,8 +169,8 @@ TEST(GraphEncoder, GradientsMatchFiniteDifferencesThroughTheReadout) {
   RandomGraph b = random_graph(2, 3, 2);
   BatchTensors t;
   t.x = torch::cat({a.x, b.x});
-  t.edge_index = torch::cat({a.edge_index, b.edge_index + 3}, 1);
-  t.edge_attr = torch::cat({a.edge_attr, b.edge_attr});
+  std::tie(t.edge_index, t.edge_attr) = with_self_loops(
+      torch::cat({a.edge_index, b.edge_index + 3}, 1), torch::cat({a.edge_attr, b.edge_attr}), 5);
   t.graph_of_node = torch::tensor({0, 0, 0, 1, 1}, torch::kInt64);
   t.readout_slot = torch::tensor({0, 1, 2, 3, 4}, torch::kInt64);
   t.graphs = 2;
