@@ -28,9 +28,26 @@ struct FingerJoint {
   double upper = 0.04;
 };
 
+// One segment of the chain, for forward kinematics without KDL's Joint::pose: that caches the
+// last rotation in mutable members, so two threads using one Robot race on it (wrong frames, seen
+// as results that changed with the thread count). This is the same arithmetic, with no state.
+struct SegmentModel {
+  bool revolute = false;
+  KDL::Vector origin;  // of the joint axis, in the parent frame
+  KDL::Vector axis;    // unit
+  KDL::Frame tip;      // the child frame in the joint frame (KDL::Segment's f_tip)
+  // KDL::Segment::pose(q): for a revolute joint the joint frame is (Rot2(axis, q), origin).
+  KDL::Frame pose(double q) const {
+    return revolute ? KDL::Frame(KDL::Rotation::Rot2(axis, q), origin) * tip : tip;
+  }
+};
+
 struct Robot::Impl {
   std::string name;
+  // For IK only, and copied for each call: KDL's solvers evaluate its joints, whose pose cache is
+  // not thread-safe (see SegmentModel).
   KDL::Chain chain;
+  std::vector<SegmentModel> segments;
   JointVector lower, upper, home;
   std::vector<RobotLink> links;
   std::vector<FingerJoint> fingers;
@@ -196,6 +213,8 @@ Robot Robot::load(const std::string& urdf_path, const std::string& base_link,
                         j.name, base_link, tcp_link));
     }
     impl->chain.addSegment(KDL::Segment(j.child_link_name, kj, origin));
+    impl->segments.push_back({kj.getType() == KDL::Joint::RotAxis, kj.JointOrigin(), kj.JointAxis(),
+                              kj.pose(0.0).Inverse() * origin});
     add_link(*model->getLink(j.child_link_name), static_cast<int>(k) + 1,
              link_index.at(j.parent_link_name), false);
   }
@@ -336,11 +355,9 @@ void Robot::link_frames(const JointVector& q, double gripper_width,
   frames[0] = Pose::Identity();
   KDL::Frame f = KDL::Frame::Identity();
   int j = 0;
-  const unsigned int segments = m.chain.getNrOfSegments();
-  for (unsigned int k = 0; k < segments; ++k) {
-    const KDL::Segment& s = m.chain.getSegment(k);
-    const double qj = s.getJoint().getType() == KDL::Joint::Fixed ? 0.0 : q[j++];
-    f = f * s.pose(qj);
+  for (std::size_t k = 0; k < m.segments.size(); ++k) {
+    const SegmentModel& s = m.segments[k];
+    f = f * s.pose(s.revolute ? q[j++] : 0.0);
     frames[k + 1] = to_eigen(f);
   }
   const double d =
@@ -355,11 +372,8 @@ void Robot::link_frames(const JointVector& q, double gripper_width,
 Pose Robot::tcp_pose(const JointVector& q) const {
   KDL::Frame f = KDL::Frame::Identity();
   int j = 0;
-  for (unsigned int k = 0; k < impl_->chain.getNrOfSegments(); ++k) {
-    const KDL::Segment& s = impl_->chain.getSegment(k);
-    const double qj = s.getJoint().getType() == KDL::Joint::Fixed ? 0.0 : q[j++];
-    f = f * s.pose(qj);
-  }
+  for (const SegmentModel& s : impl_->segments)
+    f = f * s.pose(s.revolute ? q[j++] : 0.0);
   return to_eigen(f);
 }
 
@@ -381,7 +395,8 @@ std::optional<JointVector> Robot::ik_filtered(const Pose& target, const JointVec
                                               const IkOptions& options) const {
   Eigen::Matrix<double, 6, 1> weights;
   weights << 1.0, 1.0, 1.0, 0.5, 0.5, 0.5;
-  KDL::ChainIkSolverPos_LMA solver(impl_->chain, weights, 1e-6, 200, 1e-15);
+  const KDL::Chain chain = impl_->chain;  // this call's own joint caches (see SegmentModel)
+  KDL::ChainIkSolverPos_LMA solver(chain, weights, 1e-6, 200, 1e-15);
   const KDL::Frame goal = to_kdl(target);
   KDL::JntArray q_init(kArmDof), q_out(kArmDof);
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {

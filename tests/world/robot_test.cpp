@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
 
@@ -121,6 +123,43 @@ TEST(Robot, IkIsDeterministicForASeed) {
   auto qb = r.ik(target, JointVector::Zero(), b);
   ASSERT_TRUE(qa && qb);
   EXPECT_EQ(*qa, *qb);
+}
+
+// One Robot used by two threads at once gives what it gives on one: forward kinematics and IK keep
+// no state between calls (KDL's joints cache their last pose, which raced and changed results
+// with the thread count before).
+TEST(Robot, ConcurrentUseGivesTheSameResultsAsSequential) {
+  const Robot robot = Robot::panda();
+  Rng rng(21);
+  std::vector<JointVector> qs;
+  for (int i = 0; i < 100000; ++i)
+    qs.push_back(robot.random_configuration(rng));
+  auto work = [&](std::size_t begin, std::size_t step, std::vector<Pose>& poses,
+                  std::vector<std::optional<JointVector>>& solutions) {
+    for (std::size_t i = begin; i < qs.size(); i += step) {
+      poses[i] = robot.tcp_pose(qs[i]);
+      if (i % 500 < 2) {
+        Rng local(i);
+        solutions[i] = robot.ik(poses[i], robot.home(), local, {.restarts = 2});
+      }
+    }
+  };
+  std::vector<Pose> alone(qs.size());
+  std::vector<std::optional<JointVector>> alone_ik(qs.size());
+  work(0, 1, alone, alone_ik);
+  std::vector<Pose> shared(qs.size());
+  std::vector<std::optional<JointVector>> shared_ik(qs.size());
+  std::thread a([&] { work(0, 2, shared, shared_ik); });
+  std::thread b([&] { work(1, 2, shared, shared_ik); });
+  a.join();
+  b.join();
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    EXPECT_TRUE(shared[i].matrix() == alone[i].matrix()) << i;
+    ASSERT_EQ(shared_ik[i].has_value(), alone_ik[i].has_value()) << i;
+    if (alone_ik[i]) {
+      EXPECT_TRUE(*shared_ik[i] == *alone_ik[i]) << i;
+    }
+  }
 }
 
 TEST(Robot, IkFailsForUnreachablePose) {
