@@ -35,7 +35,10 @@ struct SolveOptions {
     o.placement_candidates = 128;  // crowded sinks, stoves and bins need more tries
     return o;
   }();
-  motion::PlannerOptions motion{.time_limit = 0.5};
+  // Each query ends at its iteration budget (motion::PlannerOptions::max_iterations), so that a
+  // solve's outcome does not depend on the machine's load; the time limit is a safety net far
+  // above what the budget takes (a failing query spends its 100 iterations in 0.1-0.4 s here).
+  motion::PlannerOptions motion{.max_iterations = 100, .time_limit = 5.0};
   planner::SearchKind search = planner::SearchKind::kGbfsFF;
   // Answers skills from this memo when it has seen the step (not owned; ignored with
   // keep_trajectory, as the memo keeps no trajectories).
