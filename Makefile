@@ -19,13 +19,18 @@ build: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: infer the stacking domain from one shipped demonstration (Algorithm 1, strict TAMP
-# validation), then solve a larger stacking problem with it and draw the result.
+# The main job: infer the domain of cook-and-plate, a composed task the relevance estimators never
+# saw in training, from one shipped demonstration, with the shipped estimators' scores and
+# Algorithm 1 (strict TAMP validation); print the domain; then solve and draw a 9-object problem
+# with it.
 demo: build
-	./$(BUILD)/domain-infer infer --demo data/demos/stacking-n3-s0.json --task stacking \
-	  --scores data/scores/stacking.json --validation 3 -o $(BUILD)/stacking-inferred.pddl
-	./$(BUILD)/domain-infer solve --task stacking --objects 7 --seed 3 \
-	  --domain $(BUILD)/stacking-inferred.pddl --render $(BUILD)/stacking-7.png
+	./$(BUILD)/domain-infer infer --demo data/demos/cook-and-plate-n3-s0.json --task cook-and-plate \
+	  --validation 3 -o $(BUILD)/cook-and-plate-inferred.pddl
+	@echo "--- $(BUILD)/cook-and-plate-inferred.pddl"
+	@cat $(BUILD)/cook-and-plate-inferred.pddl
+	@echo "---"
+	./$(BUILD)/domain-infer solve --task cook-and-plate --objects 9 --seed 3 \
+	  --domain $(BUILD)/cook-and-plate-inferred.pddl --render $(BUILD)/cook-and-plate-9.png
 
 test: test-release test-asan test-fuzz
 

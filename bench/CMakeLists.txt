@@ -8,5 +8,6 @@ target_link_libraries(motion_micro_bench PRIVATE di_motion di_world benchmark::b
 set_target_properties(motion_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(learning_micro_bench learning_bench.cpp)
-target_link_libraries(learning_micro_bench PRIVATE di_learning di_tasks torch benchmark::benchmark)
+target_link_libraries(learning_micro_bench PRIVATE di_learning di_learning_nn di_tasks
+                      benchmark::benchmark)
 set_target_properties(learning_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,20 @@
-# Scene graphs, GATConv, the relevance estimators, datasets, training and model files (libtorch).
-# libtorch stays private: no public header of this layer includes it (learning/nn.h is internal),
-# so the layers and programs that use this one compile without its headers.
-add_library(di_learning STATIC scene_graph.cpp dataset.cpp nn.cpp relevance_model.cpp)
+# Scene graphs, datasets, the relevance estimators and model files; the networks themselves
+# (GATConv, training, libtorch archives) are a module loaded on first use (learning/backend.h), so
+# that programs that never touch a network do not pay libtorch's start-up.
+add_library(di_learning STATIC scene_graph.cpp graph_batch.cpp dataset.cpp relevance_model.cpp
+                               backend.cpp)
 target_link_libraries(di_learning PUBLIC di_inference di_tasks di_demo di_tamp di_core
-                                  PRIVATE torch TBB::tbb)
+                                  PRIVATE TBB::tbb ${CMAKE_DL_LIBS})
+target_compile_definitions(di_learning PRIVATE
+                           DI_LEARNING_BACKEND="$<TARGET_FILE:di_learning_torch>")
+
+# The libtorch code, as objects for the module and for the tests and benchmarks that reach into it.
+add_library(di_learning_nn OBJECT nn.cpp graph_batch.cpp)
+set_target_properties(di_learning_nn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(di_learning_nn PUBLIC ${DI_SOURCE_DIR}/src)
+target_link_libraries(di_learning_nn PUBLIC torch fmt::fmt spdlog::spdlog)
+
+add_library(di_learning_torch MODULE torch_backend.cpp)
+target_link_libraries(di_learning_torch PRIVATE di_learning_nn)
+# Every program that links the layer can load its module.
+add_dependencies(di_learning di_learning_torch)

@@ -147,13 +147,13 @@ torch::Tensor GatConvImpl::forward_dense(const torch::Tensor& x, const torch::Te
   return out;
 }
 
-BatchTensors to_tensors(const GraphBatch& batch, const FeatureLayout& layout) {
+BatchTensors to_tensors(const GraphBatch& batch) {
   BatchTensors t;
   t.graphs = batch.graphs;
   const auto f32 = torch::TensorOptions().dtype(torch::kFloat32);
   const auto i64 = torch::TensorOptions().dtype(torch::kInt64);
   t.x = torch::from_blob(const_cast<float*>(batch.node_features.data()),
-                         {batch.nodes, layout.node_features()}, f32)
+                         {batch.nodes, batch.node_feature_count}, f32)
             .clone();
   const auto e = static_cast<int64_t>(batch.sources.size());
   std::vector<int64_t> index;
@@ -163,7 +163,7 @@ BatchTensors to_tensors(const GraphBatch& batch, const FeatureLayout& layout) {
   std::tie(t.edge_index, t.edge_attr) =
       with_self_loops(torch::from_blob(index.data(), {2, e}, i64),
                       torch::from_blob(const_cast<float*>(batch.edge_features.data()),
-                                       {e, layout.edge_features()}, f32),
+                                       {e, batch.edge_feature_count}, f32),
                       batch.nodes);
   std::vector<int64_t> graph(batch.graph_of_node.begin(), batch.graph_of_node.end());
   t.graph_of_node = torch::from_blob(graph.data(), {batch.nodes}, i64).clone();

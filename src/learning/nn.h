@@ -1,6 +1,7 @@
-// The networks of the learning layer, in libtorch. INTERNAL to src/learning (and its tests): this
-// header includes libtorch, which costs ~30 s per translation unit, so no public header of the
-// layer includes it and nothing outside the layer includes this one.
+// The networks of the learning layer, in libtorch. INTERNAL to the layer's libtorch module
+// (learning/backend.h) and its tests: this header includes libtorch, which costs ~30 s per
+// translation unit, so no public header of the layer includes it and nothing outside the module
+// includes this one.
 //
 // GatConv is GATConv as PyTorch Geometric defines it (torch_geometric.nn.conv.GATConv, with
 // edge_dim, fill_value "mean", no residual): for each head k,
@@ -25,7 +26,7 @@
 #include <torch/nn/pimpl.h>
 #include <torch/types.h>
 
-#include "learning/scene_graph.h"
+#include "learning/graph_batch.h"
 
 namespace di::learning::nn {
 
@@ -92,7 +93,7 @@ struct BatchTensors {
   int graphs = 0;
   int max_nodes = 0;
 };
-BatchTensors to_tensors(const GraphBatch& batch, const FeatureLayout& layout);
+BatchTensors to_tensors(const GraphBatch& batch);
 
 struct EncoderOptions {
   int node_features = 0;

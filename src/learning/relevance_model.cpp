@@ -1,21 +1,16 @@
 #include "learning/relevance_model.h"
 
 #include <fmt/format.h>
-#include <torch/nn/functional/loss.h>
-#include <torch/optim/adam.h>
-#include <torch/serialize/input-archive.h>
-#include <torch/serialize/output-archive.h>
-#include <torch/utils.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rng.h"
-#include "learning/nn.h"
+#include "learning/backend.h"
 #include "planner/benchmarks.h"
 #include "tamp/vocabulary.h"
 
@@ -45,27 +40,30 @@ Json signature_json(const tamp::Signature& signature) {
           {"actions", elements(signature.actions)}};
 }
 
-// The first line of a library's message (libtorch appends a backtrace).
-std::string first_line(const std::exception& e) {
-  const auto* c10 = dynamic_cast<const c10::Error*>(&e);
-  const std::string what = c10 != nullptr ? c10->what_without_backtrace() : e.what();
-  return what.substr(0, what.find('\n'));
-}
-
 Json layout_json(const FeatureLayout& layout) {
   return {{"node_features", layout.node_feature_names()},
           {"edge_features", layout.edge_feature_names()}};
 }
 
-nn::EncoderOptions encoder_options(const FeatureLayout& layout, const Hyperparameters& h) {
-  nn::EncoderOptions o;
-  o.node_features = layout.node_features();
-  o.edge_features = layout.edge_features();
-  o.hidden = h.hidden;
-  o.heads = h.heads;
-  o.layers = h.layers;
-  o.dropout = h.dropout;
-  return o;
+backend::RelevanceShape shape_of(const FeatureLayout& layout, const Hyperparameters& h) {
+  backend::RelevanceShape shape;
+  shape.node_features = layout.node_features();
+  shape.edge_features = layout.edge_features();
+  shape.predicates = static_cast<int>(layout.signature().predicates.size());
+  shape.actions = static_cast<int>(layout.signature().actions.size());
+  shape.hyper = h;
+  return shape;
+}
+
+// Runs `body`; the backend's std::invalid_argument (bad bytes) becomes an InputError naming
+// `source`.
+template <typename F>
+auto reading(const std::string& source, F&& body) {
+  try {
+    return body();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: {}", source, e.what()));
+  }
 }
 
 void check_hyperparameters(const Hyperparameters& h, const std::string& where) {
@@ -158,42 +156,13 @@ Json to_json(const TrainingSummary& s) {
 
 struct RelevanceModel::Impl {
   Impl(const tamp::Signature& signature, const Hyperparameters& h, std::uint64_t s)
-      : layout(signature), hyper(h), seed(s) {
-    nn::use_one_thread();
-    torch::manual_seed(seed);
-    const nn::EncoderOptions e = encoder_options(layout, hyper);
-    predicates =
-        nn::RelevanceNet(e, hyper.mlp_hidden, static_cast<int>(signature.predicates.size()));
-    actions = nn::RelevanceNet(e, hyper.mlp_hidden, static_cast<int>(signature.actions.size()));
-    predicates->eval();
-    actions->eval();
-  }
-
-  // The parameters of both networks by their names in the model file.
-  std::vector<std::pair<std::string, torch::Tensor>> named_parameters() const {
-    std::vector<std::pair<std::string, torch::Tensor>> out;
-    for (const auto& p : predicates->named_parameters())
-      out.emplace_back("predicates." + p.key(), p.value());
-    for (const auto& p : actions->named_parameters())
-      out.emplace_back("actions." + p.key(), p.value());
-    return out;
-  }
-
-  // Sigmoid scores [G, |P|] and [G, |A|] for a batch of (init, goal) graph pairs. The networks
-  // stay in evaluation mode outside training, so concurrent predictions only read them.
-  std::pair<torch::Tensor, torch::Tensor> scores(const nn::BatchTensors& init,
-                                                 const nn::BatchTensors& goal) {
-    const c10::InferenceMode inference;
-    return {torch::sigmoid(predicates->forward(init, goal)),
-            torch::sigmoid(actions->forward(init, goal))};
-  }
+      : layout(signature), hyper(h), seed(s) {}
 
   FeatureLayout layout;
   Hyperparameters hyper;
   std::uint64_t seed = 0;
   TrainingSummary summary;
-  nn::RelevanceNet predicates{nullptr};
-  nn::RelevanceNet actions{nullptr};
+  std::unique_ptr<backend::RelevanceNetworks> networks;
 };
 
 RelevanceModel::RelevanceModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -204,7 +173,9 @@ RelevanceModel::~RelevanceModel() = default;
 RelevanceModel RelevanceModel::untrained(const tamp::Signature& signature, const Hyperparameters& h,
                                          std::uint64_t seed) {
   check_hyperparameters(h, "hyperparameters");
-  return RelevanceModel(std::make_unique<Impl>(signature, h, seed));
+  auto impl = std::make_unique<Impl>(signature, h, seed);
+  impl->networks = backend::get().create(shape_of(impl->layout, h), seed);
+  return RelevanceModel(std::move(impl));
 }
 
 const FeatureLayout& RelevanceModel::layout() const {
@@ -230,13 +201,7 @@ Json RelevanceModel::metadata() const {
 }
 
 std::string RelevanceModel::to_bytes() const {
-  torch::serialize::OutputArchive archive;
-  archive.write("meta", c10::IValue(metadata().dump()));
-  for (const auto& [name, tensor] : impl_->named_parameters())
-    archive.write(name, tensor.detach().to(torch::kFloat32).contiguous());
-  std::ostringstream out;
-  archive.save_to(out);
-  return std::move(out).str();
+  return impl_->networks->save(metadata().dump());
 }
 
 void RelevanceModel::save(const std::string& path) const {
@@ -249,21 +214,8 @@ RelevanceModel RelevanceModel::load(const std::string& path, const tamp::Signatu
 
 RelevanceModel RelevanceModel::from_bytes(std::string_view bytes, const tamp::Signature& signature,
                                           const std::string& source) {
-  nn::use_one_thread();
-  torch::serialize::InputArchive archive;
-  std::string meta_text;
-  try {
-    archive.load_from(bytes.data(), bytes.size());
-    c10::IValue meta;
-    if (!archive.try_read("meta", meta) || !meta.isString())
-      throw InputError(source + ": not a domain-infer model file (no \"meta\" record)");
-    meta_text = meta.toStringRef();
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {  // c10::Error, and std::out_of_range from its readers
-    throw InputError(fmt::format("{}: not a readable model file (truncated or corrupt?): {}",
-                                 source, first_line(e)));
-  }
+  const backend::Backend& torch = backend::get();
+  const std::string meta_text = reading(source, [&] { return torch.read_meta(bytes); });
   const Json meta = parse_json(meta_text, source + ": meta");
   check_format(meta, kModelKind, kModelVersion, source + ": meta");
   const Json& sig = field::member(meta, "signature", source + ": meta");
@@ -293,28 +245,8 @@ RelevanceModel RelevanceModel::from_bytes(std::string_view bytes, const tamp::Si
       field::integer(field::member(training, "best_epoch", tw), tw + ".best_epoch");
   impl->summary.best = report_from(field::member(training, "best", tw), tw + ".best");
 
-  torch::NoGradGuard no_grad;
-  for (auto& [name, parameter] : impl->named_parameters()) {
-    torch::Tensor stored;
-    try {
-      if (!archive.try_read(name, stored))
-        throw InputError(fmt::format("{}: parameter '{}' is missing", source, name));
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw InputError(
-          fmt::format("{}: parameter '{}' cannot be read: {}", source, name, first_line(e)));
-    }
-    if (stored.scalar_type() != torch::kFloat32 || stored.sizes() != parameter.sizes())
-      throw InputError(fmt::format("{}: parameter '{}' has shape {} ({}), expected {} (float)",
-                                   source, name, fmt::join(stored.sizes(), "×"),
-                                   std::string(c10::toString(stored.scalar_type())),
-                                   fmt::join(parameter.sizes(), "×")));
-    if (!torch::isfinite(stored).all().item<bool>())
-      throw InputError(
-          fmt::format("{}: parameter '{}' holds a value that is not finite", source, name));
-    parameter.copy_(stored);
-  }
+  impl->networks =
+      reading(source, [&] { return torch.load(bytes, shape_of(impl->layout, impl->hyper)); });
   return RelevanceModel(std::move(impl));
 }
 
@@ -325,12 +257,13 @@ const demo::LogicalState& empty_state() {
   return empty;
 }
 
-inference::Scores to_scores(const torch::Tensor& p, const torch::Tensor& a, int64_t row) {
+inference::Scores row_of(const std::vector<float>& p, const std::vector<float>& a, std::size_t row,
+                         std::size_t np, std::size_t na) {
   inference::Scores s;
-  const torch::Tensor pr = p[row].to(torch::kFloat64).contiguous();
-  const torch::Tensor ar = a[row].to(torch::kFloat64).contiguous();
-  s.predicates.assign(pr.data_ptr<double>(), pr.data_ptr<double>() + pr.numel());
-  s.actions.assign(ar.data_ptr<double>(), ar.data_ptr<double>() + ar.numel());
+  s.predicates.assign(p.begin() + static_cast<std::ptrdiff_t>(row * np),
+                      p.begin() + static_cast<std::ptrdiff_t>((row + 1) * np));
+  s.actions.assign(a.begin() + static_cast<std::ptrdiff_t>(row * na),
+                   a.begin() + static_cast<std::ptrdiff_t>((row + 1) * na));
   return s;
 }
 
@@ -353,11 +286,14 @@ std::vector<inference::Scores> RelevanceModel::predict_batch(std::span<const Que
     init.push_back(&graphs[i]);
     goal.push_back(&graphs[i + 1]);
   }
-  const auto [p, a] = impl_->scores(nn::to_tensors(batch(init, impl_->layout), impl_->layout),
-                                    nn::to_tensors(batch(goal, impl_->layout), impl_->layout));
+  std::vector<float> p;
+  std::vector<float> a;
+  impl_->networks->predict(batch(init, impl_->layout), batch(goal, impl_->layout), p, a);
+  const std::size_t np = impl_->layout.signature().predicates.size();
+  const std::size_t na = impl_->layout.signature().actions.size();
   std::vector<inference::Scores> out;
   for (std::size_t i = 0; i < queries.size(); ++i)
-    out.push_back(to_scores(p, a, static_cast<int64_t>(i)));
+    out.push_back(row_of(p, a, i, np, na));
   return out;
 }
 
@@ -403,22 +339,6 @@ inference::Scores RelevanceModel::predict(
 
 // --- training -------------------------------------------------------------------------------
 
-namespace {
-
-struct Sample {
-  std::size_t init;  // index into the graph store
-  std::size_t goal;
-  std::size_t labels;  // row into the label tensors
-};
-
-struct Split {
-  std::vector<Sample> samples;
-  torch::Tensor predicate_labels;  // [samples, |P|]
-  torch::Tensor action_labels;     // [samples, |A|]
-};
-
-}  // namespace
-
 RelevanceModel train_relevance_model(const Dataset& dataset, const tamp::Signature& signature,
                                      const TrainOptions& options) {
   const Hyperparameters& h = options.hyperparameters;
@@ -438,154 +358,40 @@ RelevanceModel train_relevance_model(const Dataset& dataset, const tamp::Signatu
   const std::size_t held = std::clamp<std::size_t>(
       static_cast<std::size_t>(std::ceil(h.held_out * static_cast<double>(n))), 1, n - 1);
 
-  std::vector<SceneGraph> graphs;
-  graphs.reserve(3 * n);
-  Split train;
-  Split held_out;
-  std::vector<float> train_p, train_a, held_p, held_a;
+  // Each problem gives two samples with its labels: its initial state with its goal atoms, and
+  // with the goal its oracle solve demonstrated.
+  backend::TrainingSet set;
+  set.graphs.reserve(3 * n);
   for (std::size_t rank = 0; rank < n; ++rank) {
     const DatasetProblem& p = dataset.problems[order[rank]];
     if (p.predicate_labels.size() != signature.predicates.size() ||
         p.action_labels.size() != signature.actions.size())
       throw InputError(fmt::format("train: problem {} has labels for another vocabulary", p.name));
-    const std::size_t init = graphs.size();
-    graphs.push_back(scene_graph(layout, p.objects, p.initial));
-    graphs.push_back(scene_graph(layout, p.objects, std::span<const demo::NamedAtom>(p.goal)));
+    const std::size_t init = set.graphs.size();
+    set.graphs.push_back(scene_graph(layout, p.objects, p.initial));
+    set.graphs.push_back(scene_graph(layout, p.objects, std::span<const demo::NamedAtom>(p.goal)));
     demo::LogicalTrajectory view;
     view.initial = p.initial;
     view.final = p.final;
-    graphs.push_back(scene_graph(layout, p.objects, demonstrated_goal(view)));
-    Split& split = rank < held ? held_out : train;
-    std::vector<float>& lp = rank < held ? held_p : train_p;
-    std::vector<float>& la = rank < held ? held_a : train_a;
-    for (std::size_t view_graph : {init + 1, init + 2}) {
-      split.samples.push_back({init, view_graph, split.samples.size()});
+    set.graphs.push_back(scene_graph(layout, p.objects, demonstrated_goal(view)));
+    const bool held_out = rank < held;
+    auto& samples = held_out ? set.held_out : set.train;
+    auto& lp = held_out ? set.held_out_predicate_labels : set.train_predicate_labels;
+    auto& la = held_out ? set.held_out_action_labels : set.train_action_labels;
+    for (std::size_t goal : {init + 1, init + 2}) {
+      samples.push_back({init, goal});
       lp.insert(lp.end(), p.predicate_labels.begin(), p.predicate_labels.end());
       la.insert(la.end(), p.action_labels.begin(), p.action_labels.end());
     }
   }
-  auto label_tensor = [](std::vector<float>& v, std::size_t rows, std::size_t cols) {
-    return torch::from_blob(v.data(), {static_cast<int64_t>(rows), static_cast<int64_t>(cols)},
-                            torch::kFloat32)
-        .clone();
-  };
-  train.predicate_labels = label_tensor(train_p, train.samples.size(), signature.predicates.size());
-  train.action_labels = label_tensor(train_a, train.samples.size(), signature.actions.size());
-  held_out.predicate_labels =
-      label_tensor(held_p, held_out.samples.size(), signature.predicates.size());
-  held_out.action_labels = label_tensor(held_a, held_out.samples.size(), signature.actions.size());
-
-  // Positive-class weight per element: neg / pos over the training split, in [1, 20].
-  auto pos_weight = [](const torch::Tensor& labels) {
-    const torch::Tensor pos = labels.sum(0);
-    const torch::Tensor neg = labels.size(0) - pos;
-    return torch::where(pos > 0, neg / pos.clamp_min(1), torch::ones_like(pos)).clamp(1, 20);
-  };
-  const torch::Tensor weight_p = pos_weight(train.predicate_labels);
-  const torch::Tensor weight_a = pos_weight(train.action_labels);
-
-  auto tensors_of = [&](const std::vector<Sample>& samples, std::size_t begin, std::size_t end) {
-    std::vector<const SceneGraph*> init;
-    std::vector<const SceneGraph*> goal;
-    std::vector<int64_t> rows;
-    for (std::size_t i = begin; i < end; ++i) {
-      init.push_back(&graphs[samples[i].init]);
-      goal.push_back(&graphs[samples[i].goal]);
-      rows.push_back(static_cast<int64_t>(samples[i].labels));
-    }
-    return std::tuple{nn::to_tensors(batch(init, layout), layout),
-                      nn::to_tensors(batch(goal, layout), layout),
-                      torch::tensor(rows, torch::kInt64)};
-  };
-  namespace F = torch::nn::functional;
-  auto loss_of = [&](const torch::Tensor& logits_p, const torch::Tensor& logits_a,
-                     const torch::Tensor& labels_p, const torch::Tensor& labels_a) {
-    return F::binary_cross_entropy_with_logits(
-               logits_p, labels_p,
-               F::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(weight_p)) +
-           F::binary_cross_entropy_with_logits(
-               logits_a, labels_a,
-               F::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(weight_a));
-  };
-
-  std::vector<torch::Tensor> parameters;
-  for (const auto& [name, t] : impl->named_parameters())
-    parameters.push_back(t);
-  torch::optim::Adam adam(parameters,
-                          torch::optim::AdamOptions(h.learning_rate).weight_decay(h.weight_decay));
-  const auto [held_init, held_goal, held_rows] =
-      tensors_of(held_out.samples, 0, held_out.samples.size());
-
-  std::vector<torch::Tensor> best_state;
-  EpochReport best;
-  best.held_out_loss = std::numeric_limits<double>::infinity();
-  int since_best = 0;
-  int epochs = 0;
-  for (int epoch = 1; epoch <= h.epochs; ++epoch) {
-    epochs = epoch;
-    impl->predicates->train();
-    impl->actions->train();
-    std::shuffle(train.samples.begin(), train.samples.end(), rng.engine());
-    double total = 0;
-    for (std::size_t begin = 0; begin < train.samples.size();
-         begin += static_cast<std::size_t>(h.batch_size)) {
-      const std::size_t end =
-          std::min(train.samples.size(), begin + static_cast<std::size_t>(h.batch_size));
-      const auto [init, goal, rows] = tensors_of(train.samples, begin, end);
-      adam.zero_grad();
-      const torch::Tensor loss = loss_of(
-          impl->predicates->forward(init, goal), impl->actions->forward(init, goal),
-          train.predicate_labels.index_select(0, rows), train.action_labels.index_select(0, rows));
-      loss.backward();
-      adam.step();
-      total += loss.item<double>() * static_cast<double>(end - begin);
-    }
-    EpochReport report;
-    report.epoch = epoch;
-    report.train_loss = total / static_cast<double>(train.samples.size());
-    {
-      torch::NoGradGuard no_grad;
-      impl->predicates->eval();
-      impl->actions->eval();
-      const torch::Tensor lp = impl->predicates->forward(held_init, held_goal);
-      const torch::Tensor la = impl->actions->forward(held_init, held_goal);
-      const torch::Tensor yp = held_out.predicate_labels.index_select(0, held_rows);
-      const torch::Tensor ya = held_out.action_labels.index_select(0, held_rows);
-      report.held_out_loss = loss_of(lp, la, yp, ya).item<double>();
-      const torch::Tensor right_p = (lp > 0).to(torch::kFloat32) == yp;
-      const torch::Tensor right_a = (la > 0).to(torch::kFloat32) == ya;
-      report.held_out_accuracy = torch::cat({right_p.flatten(), right_a.flatten()})
-                                     .to(torch::kFloat64)
-                                     .mean()
-                                     .item<double>();
-      report.held_out_exact =
-          (right_p.all(1) & right_a.all(1)).to(torch::kFloat64).mean().item<double>();
-    }
-    if (options.on_epoch)
-      options.on_epoch(report);
-    if (report.held_out_loss < best.held_out_loss - h.min_delta) {
-      best = report;
-      best_state.clear();
-      for (const auto& [name, t] : impl->named_parameters())
-        best_state.push_back(t.detach().clone());
-      since_best = 0;
-    } else if (++since_best >= h.patience) {
-      break;
-    }
-  }
-  {
-    torch::NoGradGuard no_grad;
-    std::size_t i = 0;
-    for (auto& [name, t] : impl->named_parameters())
-      t.copy_(best_state[i++]);
-  }
-  impl->predicates->eval();
-  impl->actions->eval();
+  impl->networks = backend::get().create(shape_of(layout, h), options.seed);
+  const backend::TrainingOutcome outcome =
+      impl->networks->train(set, rng.engine()(), options.on_epoch);
   impl->summary.train_problems = static_cast<int>(n - held);
   impl->summary.held_out_problems = static_cast<int>(held);
-  impl->summary.epochs = epochs;
-  impl->summary.best_epoch = best.epoch;
-  impl->summary.best = best;
+  impl->summary.epochs = outcome.epochs;
+  impl->summary.best_epoch = outcome.best.epoch;
+  impl->summary.best = outcome.best;
   return RelevanceModel(std::move(impl));
 }
 

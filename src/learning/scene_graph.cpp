@@ -17,6 +17,7 @@ FeatureLayout::FeatureLayout(const tamp::Signature& signature) : signature_(sign
   const std::size_t n = signature_.predicates.size();
   node_column_.assign(n, -1);
   edge_column_.assign(n, -1);
+  inverse_column_.assign(n, -1);
   for (std::size_t p = 0; p < n; ++p) {
     if (signature_.predicates[p].parameter_types.size() == 1) {
       node_column_[p] = static_cast<int>(node_names_.size());
@@ -33,6 +34,12 @@ FeatureLayout::FeatureLayout(const tamp::Signature& signature) : signature_(sign
     if (signature_.predicates[p].parameter_types.size() >= 2) {
       edge_column_[p] = static_cast<int>(edge_names_.size());
       edge_names_.push_back("edge:" + signature_.predicates[p].name);
+    }
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    if (edge_column_[p] >= 0) {
+      inverse_column_[p] = static_cast<int>(edge_names_.size());
+      edge_names_.push_back("inverse:" + signature_.predicates[p].name);
     }
   }
 }
@@ -107,8 +114,10 @@ SceneGraph build(const FeatureLayout& layout, std::span<const demo::ObjectDecl> 
       for (const std::string& a : atom.args)
         nodes.push_back(node(a, atom));
       for (std::size_t i = 0; i < nodes.size(); ++i)
-        for (std::size_t j = i + 1; j < nodes.size(); ++j)
+        for (std::size_t j = i + 1; j < nodes.size(); ++j) {
           set_edge(nodes[i], nodes[j], layout.edge_column(*p));
+          set_edge(nodes[j], nodes[i], layout.inverse_column(*p));
+        }
     }
   }
   if (any_global) {
@@ -144,28 +153,7 @@ demo::LogicalState demonstrated_goal(const demo::LogicalTrajectory& trajectory) 
 }
 
 GraphBatch batch(std::span<const SceneGraph* const> graphs, const FeatureLayout& layout) {
-  GraphBatch b;
-  b.graphs = static_cast<int>(graphs.size());
-  b.offsets.push_back(0);
-  const std::size_t nf = static_cast<std::size_t>(layout.node_features());
-  const std::size_t ef = static_cast<std::size_t>(layout.edge_features());
-  for (int gi = 0; gi < b.graphs; ++gi) {
-    const SceneGraph& g = *graphs[static_cast<std::size_t>(gi)];
-    if (g.node_features.size() != static_cast<std::size_t>(g.nodes) * nf ||
-        g.edge_features.size() != g.sources.size() * ef)
-      throw InputError("scene graph batch: a graph was built for another feature layout");
-    const int offset = b.nodes;
-    b.node_features.insert(b.node_features.end(), g.node_features.begin(), g.node_features.end());
-    for (int e = 0; e < g.edges(); ++e) {
-      b.sources.push_back(g.sources[static_cast<std::size_t>(e)] + offset);
-      b.targets.push_back(g.targets[static_cast<std::size_t>(e)] + offset);
-    }
-    b.edge_features.insert(b.edge_features.end(), g.edge_features.begin(), g.edge_features.end());
-    b.graph_of_node.insert(b.graph_of_node.end(), static_cast<std::size_t>(g.nodes), gi);
-    b.nodes += g.nodes;
-    b.offsets.push_back(b.nodes);
-  }
-  return b;
+  return batch(graphs, layout.node_features(), layout.edge_features());
 }
 
 }  // namespace di::learning

@@ -6,11 +6,20 @@
 //   - one 0/1 bit per unary predicate of P (signature order): the atom p(node) is in the state;
 //   - one 0/1 bit per nullary predicate of P (e.g. hand-empty), the same on every node: a fact
 //     about the whole scene is seen by every node, so attention and readout can use it.
-// A directed edge u → v for every ordered pair with some true atom among the "edge predicates":
-// the binary predicates of P and those of arity ≥ 3. Its feature has one 0/1 bit per edge
-// predicate (signature order); several true predicates between one pair share one edge. An atom
-// of arity ≥ 3, p(a1 … ak), sets p's bit on the pairwise edges ai → aj for every i < j (argument
-// order). Atoms naming an object outside the graph, or a predicate outside P, are refused.
+// Edges come from the "edge predicates": the binary predicates of P and those of arity ≥ 3. A
+// true atom p(u, v) sets p's bit on the directed edge u → v and p's inverse bit on v → u, so an
+// edge's feature has two 0/1 bits per edge predicate (first every "p", then every "inverse p", in
+// signature order) and several true predicates between one pair share one edge. An atom of arity
+// ≥ 3, p(a1 … ak), does the same for every pair ai, aj with i < j (argument order). Atoms naming
+// an object outside the graph, or a predicate outside P, are refused.
+//
+// Why both directions: with p(u, v) only as u → v, a place that many items are in (a bin with nine
+// blocks in the goal) gathers nine messages and its own self-loop's share of the attention drops
+// with their number, so the graph's readout drifts with the object count. Trained on 2–4 objects,
+// estimators without the inverse edges read a 9-block table-cleaning goal as stacking (1 of 40
+// fresh problems, for every training seed tried); with them, 0 of 720 (bench estimator, 2026-12).
+// Messages then also reach the items from their places, as in relational GNNs (R-GCN's inverse
+// relations).
 //
 // The layout is derived from the Signature alone, never written per task: adding a predicate to
 // the vocabulary changes the layout and nothing else, and a model file records the layout's names
@@ -22,6 +31,7 @@
 #include <vector>
 
 #include "demo/logical.h"
+#include "learning/graph_batch.h"
 #include "tamp/signature.h"
 
 namespace di::learning {
@@ -33,37 +43,29 @@ class FeatureLayout {
   int node_features() const { return static_cast<int>(node_names_.size()); }
   int edge_features() const { return static_cast<int>(edge_names_.size()); }
   // Human-readable name of every feature column: "type:block", "unary:clear", "global:hand-empty",
-  // "edge:on". Two layouts are the same iff these lists are.
+  // "edge:on", "inverse:on". Two layouts are the same iff these lists are.
   const std::vector<std::string>& node_feature_names() const { return node_names_; }
   const std::vector<std::string>& edge_feature_names() const { return edge_names_; }
 
   const tamp::Signature& signature() const { return signature_; }
 
   // Column of a type, of a unary or nullary predicate among the node features, and of an edge
-  // predicate among the edge features; -1 when the predicate is not of that kind.
+  // predicate (and of its inverse) among the edge features; -1 when the predicate is not of that
+  // kind.
   int type_column(int type) const { return type; }
   int node_column(int predicate) const { return node_column_[static_cast<std::size_t>(predicate)]; }
   int edge_column(int predicate) const { return edge_column_[static_cast<std::size_t>(predicate)]; }
+  int inverse_column(int predicate) const {
+    return inverse_column_[static_cast<std::size_t>(predicate)];
+  }
 
  private:
   tamp::Signature signature_;
   std::vector<std::string> node_names_;
   std::vector<std::string> edge_names_;
-  std::vector<int> node_column_;  // per predicate
-  std::vector<int> edge_column_;  // per predicate
-};
-
-struct SceneGraph {
-  int nodes = 0;
-  std::vector<float> node_features;  // nodes × layout.node_features(), row-major
-  // Edges as PyTorch Geometric's edge_index: sources[e] → targets[e] (message from source to
-  // target), no duplicates, no self-loops, sorted by (source, target).
-  std::vector<int> sources;
-  std::vector<int> targets;
-  std::vector<float> edge_features;  // edges × layout.edge_features(), row-major
-
-  int edges() const { return static_cast<int>(sources.size()); }
-  bool operator==(const SceneGraph&) const = default;
+  std::vector<int> node_column_;     // per predicate
+  std::vector<int> edge_column_;     // per predicate
+  std::vector<int> inverse_column_;  // per predicate
 };
 
 // The graph of `state` (any set of true atoms: a full logical state, or only a goal's atoms) over
@@ -80,19 +82,7 @@ SceneGraph scene_graph(const FeatureLayout& layout, std::span<const demo::Object
 // was for (the estimators are trained on this view as well as on the problems' own goals).
 demo::LogicalState demonstrated_goal(const demo::LogicalTrajectory& trajectory);
 
-// Many graphs as one, the way PyTorch Geometric batches them: nodes concatenated (graph g's nodes
-// at offsets[g] … offsets[g + 1] − 1), edges renumbered, `graph_of_node` naming each node's graph.
-struct GraphBatch {
-  int graphs = 0;
-  int nodes = 0;
-  std::vector<float> node_features;
-  std::vector<int> sources;
-  std::vector<int> targets;
-  std::vector<float> edge_features;
-  std::vector<int> graph_of_node;
-  std::vector<int> offsets;  // graphs + 1 entries
-};
-
+// batch() with the layout's feature counts.
 GraphBatch batch(std::span<const SceneGraph* const> graphs, const FeatureLayout& layout);
 
 }  // namespace di::learning

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -231,9 +232,105 @@ TEST(Cli, SolveTakesTheTaskOrAProblemFileNotBoth) {
   std::filesystem::remove(path);
 }
 
+// With no --scores, infer predicts them from the demonstration with the shipped estimators.
 std::string infer_args(const std::string& validation, const std::string& output) {
-  return "infer --demo " + shipped("demos/stacking-n3-s0.json") + " --scores " +
-         shipped("scores/stacking.json") + " " + validation + " -o " + output + " --json";
+  return "infer --demo " + shipped("demos/stacking-n3-s0.json") + " " + validation + " -o " +
+         output + " --json";
+}
+
+TEST(Cli, InferWithTheShippedModelSolvesStackingFromTheShippedDemonstration) {
+  const std::string out = temp_path("inferred-model.pddl");
+  const Outcome r = run(infer_args("--task stacking --validation 3", out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const di::Json j = di::parse_json(r.out, "stdout");
+  EXPECT_EQ(j["solved"], true);
+  EXPECT_EQ(j["scores_source"]["kind"], "model");
+  EXPECT_NE(j["scores_source"]["path"].get<std::string>().find("data/models/relevance.pt"),
+            std::string::npos);
+  // The predicted scores put exactly the stacking oracle's elements above 0.5.
+  std::vector<std::string> top;
+  for (const auto& [name, u] : j["scores"]["predicates"].items())
+    if (u.get<double>() > 0.5)
+      top.push_back(name);
+  for (const auto& [name, u] : j["scores"]["actions"].items())
+    if (u.get<double>() > 0.5)
+      top.push_back(name);
+  std::sort(top.begin(), top.end());
+  EXPECT_EQ(top, (std::vector<std::string>{"clear", "hand-empty", "holding", "on", "on-table",
+                                           "pick", "stack"}));
+  EXPECT_NE(di::read_file(out).find("(:action stack"), std::string::npos);
+  std::filesystem::remove(out);
+  expect_usage_error("infer --demo " + shipped("demos/stacking-n3-s0.json") +
+                         " --task stacking --scores x.json --model y.pt -o " + out,
+                     "not both");
+}
+
+TEST(Cli, PredictWritesScoresFromDemonstrationsOrAProblem) {
+  const std::string scores = temp_path("scores.json");
+  const Outcome d = run("predict --demo " + shipped("demos/hanoi-n3-s0.json") + " -o " + scores);
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_NE(d.out.find("omega_top {on, clear, smaller | move}"), std::string::npos) << d.out;
+  const di::Json j = di::read_json_file(scores);
+  EXPECT_EQ(j["format"], "domain-infer/scores@1");
+  EXPECT_GT(j["actions"]["move"].get<double>(), 0.5);
+  const std::string problem = temp_path("predict-problem.json");
+  ASSERT_EQ(run("generate --task painting --objects 5 --seed 11 -o " + problem).status, 0);
+  const Outcome p = run("predict --problem " + problem + " --json");
+  ASSERT_EQ(p.status, 0) << p.err;
+  const di::Json jp = di::parse_json(p.out, "stdout");
+  EXPECT_GT(jp["predicates"]["painted"].get<double>(), 0.5);
+  EXPECT_LT(jp["actions"]["pick"].get<double>(), 0.5);
+  expect_usage_error("predict", "either --demo");
+  expect_usage_error(
+      "predict --problem " + problem + " --demo " + shipped("demos/hanoi-n3-s0.json"),
+      "either --demo");
+  std::filesystem::remove(scores);
+  std::filesystem::remove(problem);
+}
+
+// A truncated model file, a file that is no model, and a dataset with a bad field are exit 2 with
+// the file named; never a crash.
+TEST(Cli, BadModelAndDatasetFilesAreUsageErrors) {
+  const std::string truncated = temp_path("truncated.pt");
+  const std::string model = di::read_file(shipped("models/relevance.pt"));
+  di::write_file_atomically(truncated, model.substr(0, model.size() / 2));
+  const std::string problem = temp_path("bad-model-problem.json");
+  ASSERT_EQ(run("generate --task painting --objects 2 -o " + problem).status, 0);
+  expect_usage_error("predict --problem " + problem + " --model " + truncated, truncated);
+  const std::string text = temp_path("text.pt");
+  di::write_file_atomically(text, "hello");
+  expect_usage_error("predict --problem " + problem + " --model " + text, "not a readable model");
+  expect_usage_error("infer --demo " + shipped("demos/stacking-n3-s0.json") +
+                         " --task stacking --model " + truncated,
+                     truncated);
+  const std::string dataset = temp_path("bad-dataset.json");
+  di::write_file_atomically(dataset, R"({"format": "domain-infer/dataset@1", "vocabulary": 3})");
+  expect_usage_error("train --dataset " + dataset + " -o " + temp_path("never.pt"), dataset);
+  for (const std::string& p : {truncated, problem, text, dataset})
+    std::filesystem::remove(p);
+}
+
+// dataset -> train -> predict with the trained model, on a small set.
+TEST(Cli, DatasetTrainPredict) {
+  const std::string dataset = temp_path("dataset.json");
+  const std::string model = temp_path("model.pt");
+  const Outcome d = run("dataset --tasks painting sorting --per-task 3 --objects 2-3 --seed 5 -o " +
+                        dataset + " --json");
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(di::parse_json(d.out, "stdout")["problems"], 6);
+  const Outcome t = run("train --dataset " + dataset + " --epochs 3 --hidden 4 --heads 1 -o " +
+                        model + " --json");
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_EQ(di::parse_json(t.out, "stdout")["epochs"], 3);
+  EXPECT_NE(t.err.find("epoch    1"), std::string::npos) << t.err;
+  const Outcome p = run("predict --demo " + shipped("demos/stacking-n3-s0.json") + " --model " +
+                        model + " --json");
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_EQ(di::parse_json(p.out, "stdout")["format"], "domain-infer/scores@1");
+  expect_usage_error("dataset --tasks cook-and-plate -o " + dataset, "basic tasks only");
+  expect_usage_error("dataset --objects 2-x -o " + dataset, "--objects");
+  std::filesystem::remove(dataset);
+  std::filesystem::remove(model);
 }
 
 // The validation problems the generator makes, given as files, give the same search.

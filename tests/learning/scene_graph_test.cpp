@@ -39,12 +39,14 @@ TEST(FeatureLayout, ComesFromTheSignatureInItsOrder) {
     edges += p.parameter_types.size() >= 2;
   }
   EXPECT_EQ(layout.node_features(), static_cast<int>(sig.types.types.size()) + unary + nullary);
-  EXPECT_EQ(layout.edge_features(), edges);
+  EXPECT_EQ(layout.edge_features(), 2 * edges);  // each edge predicate and its inverse
   EXPECT_EQ(layout.node_feature_names().front(), "type:object");
   EXPECT_EQ(layout.edge_feature_names().front(), "edge:on");
   EXPECT_EQ(layout.node_column(*sig.find_predicate("hand-empty")),
             column(layout.node_feature_names(), "global:hand-empty"));
   EXPECT_EQ(layout.edge_column(*sig.find_predicate("clear")), -1);
+  EXPECT_EQ(layout.inverse_column(*sig.find_predicate("on")),
+            column(layout.edge_feature_names(), "inverse:on"));
 }
 
 TEST(FeatureLayout, AnotherPredicateChangesOnlyTheLayout) {
@@ -54,7 +56,7 @@ TEST(FeatureLayout, AnotherPredicateChangesOnlyTheLayout) {
   sig.predicates.push_back({"between", {"item", "item", "item"}});
   const FeatureLayout after(sig);
   EXPECT_EQ(after.node_features(), before.node_features() + 1);
-  EXPECT_EQ(after.edge_features(), before.edge_features() + 1);
+  EXPECT_EQ(after.edge_features(), before.edge_features() + 2);
   EXPECT_NE(after.node_feature_names(), before.node_feature_names());
 }
 
@@ -82,21 +84,26 @@ TEST(SceneGraph, HandBuiltState) {
   // The nullary atom on every node.
   for (int v = 0; v < 3; ++v)
     EXPECT_EQ(feature(g, layout, v, "global:hand-empty"), 1.0f);
-  // Edges: b1 -> b0 with both "on" and "smaller" (one edge, two ones), b0 -> sink with "in".
-  ASSERT_EQ(g.edges(), 2);
-  EXPECT_EQ(g.sources, (std::vector<int>{0, 1}));
-  EXPECT_EQ(g.targets, (std::vector<int>{2, 0}));
+  // Edges: b1 -> b0 with both "on" and "smaller" (one edge, two ones), b0 -> sink with "in", and
+  // the inverse of each.
+  ASSERT_EQ(g.edges(), 4);
+  EXPECT_EQ(g.sources, (std::vector<int>{0, 0, 1, 2}));
+  EXPECT_EQ(g.targets, (std::vector<int>{1, 2, 0, 0}));
   const int ef = layout.edge_features();
   auto edge = [&](int e, const std::string& name) {
     return g.edge_features[static_cast<std::size_t>(e * ef +
                                                     column(layout.edge_feature_names(), name))];
   };
-  EXPECT_EQ(edge(0, "edge:in"), 1.0f);
+  EXPECT_EQ(edge(0, "inverse:on"), 1.0f);
+  EXPECT_EQ(edge(0, "inverse:smaller"), 1.0f);
   EXPECT_EQ(edge(0, "edge:on"), 0.0f);
-  EXPECT_EQ(edge(1, "edge:on"), 1.0f);
-  EXPECT_EQ(edge(1, "edge:smaller"), 1.0f);
-  EXPECT_EQ(edge(1, "edge:in"), 0.0f);
-  EXPECT_EQ(std::count(g.edge_features.begin(), g.edge_features.end(), 1.0f), 3);
+  EXPECT_EQ(edge(1, "edge:in"), 1.0f);
+  EXPECT_EQ(edge(1, "edge:on"), 0.0f);
+  EXPECT_EQ(edge(2, "edge:on"), 1.0f);
+  EXPECT_EQ(edge(2, "edge:smaller"), 1.0f);
+  EXPECT_EQ(edge(2, "edge:in"), 0.0f);
+  EXPECT_EQ(edge(3, "inverse:in"), 1.0f);
+  EXPECT_EQ(std::count(g.edge_features.begin(), g.edge_features.end(), 1.0f), 6);
 }
 
 TEST(SceneGraph, AtomsOfArityThreeArePairwiseEdgesSharingTheirFeature) {
@@ -106,12 +113,17 @@ TEST(SceneGraph, AtomsOfArityThreeArePairwiseEdgesSharingTheirFeature) {
   const std::vector<demo::ObjectDecl> objects{{"a", "block"}, {"b", "block"}, {"c", "block"}};
   const demo::LogicalState state{NamedAtom{"between", {"b", "a", "c"}}};
   const SceneGraph g = scene_graph(layout, objects, state);
-  // b->a, b->c, a->c (argument order), sorted by (source, target).
-  EXPECT_EQ(g.sources, (std::vector<int>{0, 1, 1}));
-  EXPECT_EQ(g.targets, (std::vector<int>{2, 0, 2}));
-  const int col = column(layout.edge_feature_names(), "edge:between");
-  for (int e = 0; e < 3; ++e)
-    EXPECT_EQ(g.edge_features[static_cast<std::size_t>(e * layout.edge_features() + col)], 1.0f);
+  // b->a, b->c, a->c (argument order) and their inverses, sorted by (source, target).
+  EXPECT_EQ(g.sources, (std::vector<int>{0, 0, 1, 1, 2, 2}));
+  EXPECT_EQ(g.targets, (std::vector<int>{1, 2, 0, 2, 0, 1}));
+  const int forward = column(layout.edge_feature_names(), "edge:between");
+  const int inverse = column(layout.edge_feature_names(), "inverse:between");
+  const std::vector<int> expected{inverse, forward, forward, forward, inverse, inverse};
+  for (int e = 0; e < 6; ++e) {
+    for (int c = 0; c < layout.edge_features(); ++c)
+      EXPECT_EQ(g.edge_features[static_cast<std::size_t>(e * layout.edge_features() + c)],
+                c == expected[static_cast<std::size_t>(e)] ? 1.0f : 0.0f);
+  }
 }
 
 TEST(SceneGraph, BadAtomsAreInputErrors) {
@@ -148,8 +160,8 @@ TEST(GraphBatch, ConcatenatesAndRenumbers) {
   EXPECT_EQ(batched.nodes, 5);
   EXPECT_EQ(batched.offsets, (std::vector<int>{0, 2, 5}));
   EXPECT_EQ(batched.graph_of_node, (std::vector<int>{0, 0, 1, 1, 1}));
-  EXPECT_EQ(batched.sources, (std::vector<int>{1, 2}));
-  EXPECT_EQ(batched.targets, (std::vector<int>{0, 4}));
+  EXPECT_EQ(batched.sources, (std::vector<int>{0, 1, 2, 4}));
+  EXPECT_EQ(batched.targets, (std::vector<int>{1, 0, 4, 2}));
   EXPECT_EQ(batched.node_features.size(), static_cast<std::size_t>(5 * layout.node_features()));
 }
 

@@ -1,0 +1,301 @@
+// The learning layer's libtorch module (learning/backend.h): the relevance estimators' networks,
+// their training loop and model archives.
+#include <fmt/format.h>
+#include <torch/nn/functional/loss.h>
+#include <torch/optim/adam.h>
+#include <torch/serialize/input-archive.h>
+#include <torch/serialize/output-archive.h>
+#include <torch/utils.h>
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/rng.h"
+#include "learning/backend.h"
+#include "learning/nn.h"
+
+namespace di::learning::backend {
+
+namespace {
+
+// The first line of a library's message (libtorch appends a backtrace).
+std::string first_line(const std::exception& e) {
+  const auto* c10 = dynamic_cast<const c10::Error*>(&e);
+  const std::string what = c10 != nullptr ? c10->what_without_backtrace() : e.what();
+  return what.substr(0, what.find('\n'));
+}
+
+nn::EncoderOptions encoder_options(const RelevanceShape& shape) {
+  nn::EncoderOptions o;
+  o.node_features = shape.node_features;
+  o.edge_features = shape.edge_features;
+  o.hidden = shape.hyper.hidden;
+  o.heads = shape.hyper.heads;
+  o.layers = shape.hyper.layers;
+  o.dropout = shape.hyper.dropout;
+  return o;
+}
+
+torch::Tensor matrix(const std::vector<float>& values, std::size_t rows, int cols) {
+  return torch::from_blob(const_cast<float*>(values.data()),
+                          {static_cast<int64_t>(rows), static_cast<int64_t>(cols)}, torch::kFloat32)
+      .clone();
+}
+
+void copy_rows(const torch::Tensor& t, std::vector<float>& out) {
+  const torch::Tensor c = t.contiguous();
+  out.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+class TorchRelevanceNetworks final : public RelevanceNetworks {
+ public:
+  TorchRelevanceNetworks(const RelevanceShape& shape, std::uint64_t seed) : shape_(shape) {
+    nn::use_one_thread();
+    torch::manual_seed(seed);
+    const nn::EncoderOptions e = encoder_options(shape);
+    predicates_ = nn::RelevanceNet(e, shape.hyper.mlp_hidden, shape.predicates);
+    actions_ = nn::RelevanceNet(e, shape.hyper.mlp_hidden, shape.actions);
+    predicates_->eval();
+    actions_->eval();
+  }
+
+  // The parameters of both networks by their names in the model file.
+  std::vector<std::pair<std::string, torch::Tensor>> named_parameters() const {
+    std::vector<std::pair<std::string, torch::Tensor>> out;
+    for (const auto& p : predicates_->named_parameters())
+      out.emplace_back("predicates." + p.key(), p.value());
+    for (const auto& p : actions_->named_parameters())
+      out.emplace_back("actions." + p.key(), p.value());
+    return out;
+  }
+
+  // The networks stay in evaluation mode outside training, so concurrent predictions only read.
+  void predict(const GraphBatch& init, const GraphBatch& goal, std::vector<float>& predicates,
+               std::vector<float>& actions) const override {
+    const c10::InferenceMode inference;
+    const nn::BatchTensors i = nn::to_tensors(init);
+    const nn::BatchTensors g = nn::to_tensors(goal);
+    // forward() is not const in libtorch; in evaluation and inference mode it only reads.
+    copy_rows(torch::sigmoid(predicates_.ptr()->forward(i, g)), predicates);
+    copy_rows(torch::sigmoid(actions_.ptr()->forward(i, g)), actions);
+  }
+
+  TrainingOutcome train(const TrainingSet& set, std::uint64_t seed,
+                        const std::function<void(const EpochReport&)>& on_epoch) override;
+
+  std::string save(const std::string& meta) const override {
+    torch::serialize::OutputArchive archive;
+    archive.write("meta", c10::IValue(meta));
+    for (const auto& [name, tensor] : named_parameters())
+      archive.write(name, tensor.detach().to(torch::kFloat32).contiguous());
+    std::ostringstream out;
+    archive.save_to(out);
+    return std::move(out).str();
+  }
+
+ private:
+  RelevanceShape shape_;
+  nn::RelevanceNet predicates_{nullptr};
+  nn::RelevanceNet actions_{nullptr};
+};
+
+TrainingOutcome TorchRelevanceNetworks::train(
+    const TrainingSet& set, std::uint64_t seed,
+    const std::function<void(const EpochReport&)>& on_epoch) {
+  namespace F = torch::nn::functional;
+  const Hyperparameters& h = shape_.hyper;
+  std::vector<TrainingSet::Sample> order = set.train;
+  const torch::Tensor train_p =
+      matrix(set.train_predicate_labels, set.train.size(), shape_.predicates);
+  const torch::Tensor train_a = matrix(set.train_action_labels, set.train.size(), shape_.actions);
+  const torch::Tensor held_p =
+      matrix(set.held_out_predicate_labels, set.held_out.size(), shape_.predicates);
+  const torch::Tensor held_a =
+      matrix(set.held_out_action_labels, set.held_out.size(), shape_.actions);
+
+  // Positive-class weight per element: neg / pos over the training split, in [1, 20].
+  auto pos_weight = [](const torch::Tensor& labels) {
+    const torch::Tensor pos = labels.sum(0);
+    const torch::Tensor neg = labels.size(0) - pos;
+    return torch::where(pos > 0, neg / pos.clamp_min(1), torch::ones_like(pos)).clamp(1, 20);
+  };
+  const torch::Tensor weight_p = pos_weight(train_p);
+  const torch::Tensor weight_a = pos_weight(train_a);
+  auto loss_of = [&](const torch::Tensor& logits_p, const torch::Tensor& logits_a,
+                     const torch::Tensor& labels_p, const torch::Tensor& labels_a) {
+    return F::binary_cross_entropy_with_logits(
+               logits_p, labels_p,
+               F::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(weight_p)) +
+           F::binary_cross_entropy_with_logits(
+               logits_a, labels_a,
+               F::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(weight_a));
+  };
+  // Graph batches of samples [begin, end) and the rows of their labels.
+  auto tensors_of = [&](const std::vector<TrainingSet::Sample>& samples, std::size_t begin,
+                        std::size_t end) {
+    std::vector<const SceneGraph*> init;
+    std::vector<const SceneGraph*> goal;
+    for (std::size_t i = begin; i < end; ++i) {
+      init.push_back(&set.graphs[samples[i].init]);
+      goal.push_back(&set.graphs[samples[i].goal]);
+    }
+    return std::pair{nn::to_tensors(batch(init, shape_.node_features, shape_.edge_features)),
+                     nn::to_tensors(batch(goal, shape_.node_features, shape_.edge_features))};
+  };
+
+  std::vector<torch::Tensor> parameters;
+  for (const auto& [name, t] : named_parameters())
+    parameters.push_back(t);
+  torch::optim::Adam adam(parameters,
+                          torch::optim::AdamOptions(h.learning_rate).weight_decay(h.weight_decay));
+  const auto [held_init, held_goal] = tensors_of(set.held_out, 0, set.held_out.size());
+  // Each training sample's row of labels, by its position in set.train (order is shuffled).
+  std::vector<int64_t> row_of(set.train.size());
+  Rng rng(seed);
+  std::vector<std::size_t> positions(set.train.size());
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    positions[i] = i;
+
+  std::vector<torch::Tensor> best_state;
+  TrainingOutcome outcome;
+  outcome.best.held_out_loss = std::numeric_limits<double>::infinity();
+  int since_best = 0;
+  for (int epoch = 1; epoch <= h.epochs; ++epoch) {
+    outcome.epochs = epoch;
+    predicates_->train();
+    actions_->train();
+    std::shuffle(positions.begin(), positions.end(), rng.engine());
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      order[i] = set.train[positions[i]];
+    double total = 0;
+    for (std::size_t begin = 0; begin < order.size();
+         begin += static_cast<std::size_t>(h.batch_size)) {
+      const std::size_t end =
+          std::min(order.size(), begin + static_cast<std::size_t>(h.batch_size));
+      const auto [init, goal] = tensors_of(order, begin, end);
+      std::vector<int64_t> rows;
+      for (std::size_t i = begin; i < end; ++i)
+        rows.push_back(static_cast<int64_t>(positions[i]));
+      const torch::Tensor r = torch::tensor(rows, torch::kInt64);
+      adam.zero_grad();
+      const torch::Tensor loss =
+          loss_of(predicates_->forward(init, goal), actions_->forward(init, goal),
+                  train_p.index_select(0, r), train_a.index_select(0, r));
+      loss.backward();
+      adam.step();
+      total += loss.item<double>() * static_cast<double>(end - begin);
+    }
+    EpochReport report;
+    report.epoch = epoch;
+    report.train_loss = total / static_cast<double>(order.size());
+    {
+      torch::NoGradGuard no_grad;
+      predicates_->eval();
+      actions_->eval();
+      const torch::Tensor lp = predicates_->forward(held_init, held_goal);
+      const torch::Tensor la = actions_->forward(held_init, held_goal);
+      report.held_out_loss = loss_of(lp, la, held_p, held_a).item<double>();
+      const torch::Tensor right_p = (lp > 0).to(torch::kFloat32) == held_p;
+      const torch::Tensor right_a = (la > 0).to(torch::kFloat32) == held_a;
+      report.held_out_accuracy = torch::cat({right_p.flatten(), right_a.flatten()})
+                                     .to(torch::kFloat64)
+                                     .mean()
+                                     .item<double>();
+      report.held_out_exact =
+          (right_p.all(1) & right_a.all(1)).to(torch::kFloat64).mean().item<double>();
+    }
+    if (on_epoch)
+      on_epoch(report);
+    if (report.held_out_loss < outcome.best.held_out_loss - h.min_delta) {
+      outcome.best = report;
+      best_state.clear();
+      for (const auto& [name, t] : named_parameters())
+        best_state.push_back(t.detach().clone());
+      since_best = 0;
+    } else if (++since_best >= h.patience) {
+      break;
+    }
+  }
+  {
+    torch::NoGradGuard no_grad;
+    std::size_t i = 0;
+    for (auto& [name, t] : named_parameters())
+      t.copy_(best_state[i++]);
+  }
+  predicates_->eval();
+  actions_->eval();
+  return outcome;
+}
+
+void load_archive(torch::serialize::InputArchive& archive, std::string_view bytes) {
+  try {
+    archive.load_from(bytes.data(), bytes.size());
+  } catch (const std::exception& e) {  // c10::Error, and std::out_of_range from its readers
+    throw std::invalid_argument("not a readable model file (truncated or corrupt?): " +
+                                first_line(e));
+  }
+}
+
+class TorchBackend final : public Backend {
+ public:
+  std::unique_ptr<RelevanceNetworks> create(const RelevanceShape& shape,
+                                            std::uint64_t seed) const override {
+    return std::make_unique<TorchRelevanceNetworks>(shape, seed);
+  }
+
+  std::string read_meta(std::string_view bytes) const override {
+    nn::use_one_thread();
+    torch::serialize::InputArchive archive;
+    load_archive(archive, bytes);
+    c10::IValue meta;
+    try {
+      if (!archive.try_read("meta", meta) || !meta.isString())
+        throw std::invalid_argument("not a domain-infer model file (no \"meta\" record)");
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("not a readable model file: " + first_line(e));
+    }
+    return meta.toStringRef();
+  }
+
+  std::unique_ptr<RelevanceNetworks> load(std::string_view bytes,
+                                          const RelevanceShape& shape) const override {
+    torch::serialize::InputArchive archive;
+    load_archive(archive, bytes);
+    auto networks = std::make_unique<TorchRelevanceNetworks>(shape, 0);
+    torch::NoGradGuard no_grad;
+    for (auto& [name, parameter] : networks->named_parameters()) {
+      torch::Tensor stored;
+      try {
+        if (!archive.try_read(name, stored))
+          throw std::invalid_argument("parameter '" + name + "' is missing");
+      } catch (const std::invalid_argument&) {
+        throw;
+      } catch (const std::exception& e) {
+        throw std::invalid_argument("parameter '" + name + "' cannot be read: " + first_line(e));
+      }
+      if (stored.scalar_type() != torch::kFloat32 || stored.sizes() != parameter.sizes())
+        throw std::invalid_argument(fmt::format(
+            "parameter '{}' has shape {} ({}), expected {} (float)", name,
+            fmt::join(stored.sizes(), "×"), std::string(c10::toString(stored.scalar_type())),
+            fmt::join(parameter.sizes(), "×")));
+      if (!torch::isfinite(stored).all().item<bool>())
+        throw std::invalid_argument("parameter '" + name + "' holds a value that is not finite");
+      parameter.copy_(stored);
+    }
+    return networks;
+  }
+};
+
+}  // namespace
+
+}  // namespace di::learning::backend
+
+extern "C" __attribute__((visibility("default"))) const di::learning::backend::Backend*
+di_learning_backend_v1() {
+  static const di::learning::backend::TorchBackend backend;
+  return &backend;
+}
