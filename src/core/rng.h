@@ -2,8 +2,11 @@
 // run is reproducible from its seed.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <random>
+#include <span>
+#include <utility>
 
 namespace di {
 
@@ -23,6 +26,13 @@ class Rng {
     return std::normal_distribution<double>(mean, stddev)(engine_);
   }
   bool bernoulli(double p) { return std::bernoulli_distribution(p)(engine_); }
+  // Fisher-Yates with uniform_int, so the order depends on the seed alone.
+  template <class T>
+  void shuffle(std::span<T> v) {
+    for (std::size_t i = v.size(); i > 1; --i)
+      std::swap(v[i - 1],
+                v[static_cast<std::size_t>(uniform_int(0, static_cast<std::int64_t>(i) - 1))]);
+  }
   // A new independent generator derived from this one (for sub-tasks that must not disturb it).
   Rng split() { return Rng(engine_()); }
 

@@ -29,7 +29,7 @@ Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Opt
 
   clock.restart();
   SearchLimits limits{deadline, options.limits.memory_mb * 1024 * 1024,
-                      options.limits.max_expansions};
+                      options.limits.max_expansions, options.tie_breaking_seed};
   SearchResult found;
   try {
     found = options.search == SearchKind::kAstar

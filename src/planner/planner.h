@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "pddl/model.h"
@@ -28,6 +29,13 @@ struct Options {
   SearchKind search = SearchKind::kGbfsFF;
   AdmissibleHeuristic admissible = AdmissibleHeuristic::kLmCut;  // used by A*
   Limits limits;
+  // Off (nullopt, the default): the successors of an expanded state are generated in the
+  // grounding's operator order, so ties between equally good states always break the same way.
+  // A seed: they are generated in a seeded random order, a different one per expansion, so the
+  // search returns one of the plans it could have returned under another tie-breaking. The TAMP
+  // tester uses it to tell a domain that solves a problem from one that does so by the order of
+  // its operators (inference/tamp_tester.h).
+  std::optional<std::uint64_t> tie_breaking_seed;
 };
 
 enum class Status {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <queue>
 
+#include "core/rng.h"
 #include "planner/heuristics.h"
 #include "planner/state_registry.h"
 #include "planner/successor_generator.h"
@@ -24,6 +25,8 @@ class SearchSpace {
         successors_(task),
         heuristics_(task) {
     buffer_.resize(registry_.words());
+    if (limits.tie_breaking_seed)
+      tie_breaking_.emplace(*limits.tie_breaking_seed);
   }
   ~SearchSpace() { stats_.states = static_cast<std::int64_t>(registry_.size()); }
   SearchSpace(const SearchSpace&) = delete;
@@ -89,7 +92,13 @@ class SearchSpace {
   }
 
   StateView state(StateId id) const { return registry_.get(id); }
-  const SuccessorGenerator& successors() const { return successors_; }
+  // The operators applicable in `s`, in the order its successors are generated: the grounding's,
+  // or a seeded random one (SearchLimits::tie_breaking_seed).
+  void applicable(StateId s, std::vector<OperatorId>& out) {
+    successors_.applicable(registry_.get(s), out);
+    if (tie_breaking_)
+      tie_breaking_->shuffle(std::span(out));
+  }
   RelaxedHeuristics& heuristics() { return heuristics_; }
   Statistics& stats() { return stats_; }
 
@@ -118,6 +127,7 @@ class SearchSpace {
   std::vector<std::uint64_t> buffer_;
   std::vector<StateId> parent_;
   std::vector<OperatorId> creator_;
+  std::optional<Rng> tie_breaking_;
 };
 
 // Open list of states by integer key, first in first out within a key.
@@ -187,7 +197,7 @@ SearchResult greedy_best_first_search(const GroundTask& task, const SearchLimits
                                    (regular.size() + boosted.size()) * 8))
       return {*hit, {}};
 
-    space.successors().applicable(space.state(s), applicable);
+    space.applicable(s, applicable);
     auto slot = static_cast<std::size_t>(pref_slot[static_cast<std::size_t>(s)]);
     for (int i = preferred_begin[slot]; i < preferred_begin[slot + 1]; ++i)
       is_preferred[static_cast<std::size_t>(preferred_ops[static_cast<std::size_t>(i)])] = 1;
@@ -262,7 +272,7 @@ SearchResult astar_search(const GroundTask& task, AdmissibleHeuristic heuristic,
     closed[si] = 1;
     if (auto hit = space.limit_hit(open.size() * sizeof(Entry) + g.capacity() * 9))
       return {*hit, {}};
-    space.successors().applicable(space.state(e.s), applicable);
+    space.applicable(e.s, applicable);
     for (OperatorId op : applicable) {
       bool fresh = false;
       StateId t = space.successor(e.s, op, &fresh);

@@ -2,6 +2,8 @@
 // sequence; both fill the shared statistics. The facade in planner.h picks one by Options.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/timer.h"
@@ -14,6 +16,7 @@ struct SearchLimits {
   Deadline deadline;
   std::size_t memory_bytes = 0;  // 0: unlimited
   std::int64_t max_expansions = -1;
+  std::optional<std::uint64_t> tie_breaking_seed;  // Options::tie_breaking_seed
 };
 
 struct SearchResult {

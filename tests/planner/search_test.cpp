@@ -136,6 +136,33 @@ TEST(Search, GeneratedProblemsOfGrowingSizeGiveValidPlans) {
   }
 }
 
+// Gripper: every ball is interchangeable with every other, so the order of the successors decides
+// which of many equally good plans the search returns.
+TEST(Search, SeededTieBreakingGivesValidPlansThatDependOnTheSeedAlone) {
+  auto i = parse(shipped_domain("gripper"), gripper_problem(6));
+  for (auto kind : {SearchKind::kGbfsFF, SearchKind::kAstar}) {
+    Options fixed = search_options(kind);
+    const Result plain = solve_and_validate(i, fixed);
+    ASSERT_TRUE(plain.solved());
+    // Off by default: the same plan every time.
+    EXPECT_EQ(solve_and_validate(i, fixed).plan, plain.plan);
+    int differ = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      Options seeded = fixed;
+      seeded.tie_breaking_seed = seed;
+      const Result a = solve_and_validate(i, seeded);
+      const Result b = solve_and_validate(i, seeded);
+      ASSERT_TRUE(a.solved()) << seed;
+      EXPECT_EQ(a.plan, b.plan) << "seed " << seed;
+      if (kind == SearchKind::kAstar) {
+        EXPECT_EQ(a.plan.size(), plain.plan.size()) << "A* stays optimal under any tie-breaking";
+      }
+      differ += a.plan != plain.plan;
+    }
+    EXPECT_GE(differ, 3) << to_string(kind);
+  }
+}
+
 TEST(Search, UnsolvableProblemsAreProvenUnsolvableByBothSearches) {
   // A block on itself: reachable in the delete relaxation, so only exhaustive search can tell.
   auto blocks = parse(shipped_domain("blocksworld"), R"(
