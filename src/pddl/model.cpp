@@ -48,6 +48,19 @@ bool Domain::fits(TypeId type, const std::vector<TypeId>& allowed) const {
   return false;
 }
 
+std::vector<int> unconstrained_parameters(const Action& action) {
+  std::vector<char> mentioned(action.parameters.size(), 0);
+  for (const Literal& l : action.precondition)
+    for (const Term& t : l.atom.args)
+      if (t.is_parameter())
+        mentioned[static_cast<std::size_t>(t.index)] = 1;
+  std::vector<int> out;
+  for (std::size_t k = 0; k < mentioned.size(); ++k)
+    if (!mentioned[k])
+      out.push_back(static_cast<int>(k));
+  return out;
+}
+
 int object_count(const Domain& domain, const Problem& problem) {
   return static_cast<int>(domain.constants.size() + problem.objects.size());
 }

@@ -78,6 +78,10 @@ struct Action {
   bool operator==(const Action&) const = default;
 };
 
+// The parameters (indices, ascending) that no precondition literal of `action` mentions: the action
+// applies whatever object of the parameter's type fills them.
+std::vector<int> unconstrained_parameters(const Action& action);
+
 struct Object {
   std::string name;
   TypeId type = kObjectType;

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "pddl/model.h"
 #include "pddl/writer.h"
 
 namespace di::pddl {
@@ -49,6 +50,26 @@ TEST(Parser, TypedDomainWithConstantsEitherAndEquality) {
 
   const Action& pick = d.actions[static_cast<std::size_t>(*d.find_action("pick"))];
   EXPECT_EQ(pick.parameters[0].types, (std::vector<TypeId>{ball, box}));
+}
+
+TEST(Model, UnconstrainedParametersAreTheOnesNoPreconditionLiteralMentions) {
+  const Domain d = parse_domain(R"((define (domain free)
+    (:requirements :strips :negative-preconditions)
+    (:predicates (clear ?x) (on ?x ?y) (hand-empty))
+    (:action unstack :parameters (?x ?y)
+      :precondition (and (clear ?x) (hand-empty))
+      :effect (and (clear ?y) (not (clear ?x))))
+    (:action pick :parameters (?x ?y ?z)
+      :precondition (and (not (on ?z ?x)))
+      :effect (hand-empty))
+    (:action idle :parameters ()
+      :precondition (hand-empty)
+      :effect (not (hand-empty)))))",
+                                "free.pddl");
+  EXPECT_EQ(unconstrained_parameters(d.actions[0]), std::vector<int>{1});
+  // A negative literal constrains its parameters too; effects do not.
+  EXPECT_EQ(unconstrained_parameters(d.actions[1]), std::vector<int>{1});
+  EXPECT_TRUE(unconstrained_parameters(d.actions[2]).empty());
 }
 
 TEST(Parser, ProblemObjectsInitGoal) {
