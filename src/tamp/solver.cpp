@@ -101,6 +101,14 @@ motion::SkillResult run_step(const motion::SkillLibrary& skills, const std::stri
   return r;
 }
 
+planner::Options planner_options(const SolveOptions& options, double seconds) {
+  planner::Options po;
+  po.search = options.search;
+  po.limits.time_s = std::max(0.01, seconds);
+  po.tie_breaking_seed = options.planner_tie_breaking_seed;
+  return po;
+}
+
 }  // namespace
 
 void check_domain(const pddl::Domain& domain) {
@@ -248,13 +256,23 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
       return finish(false, why);
     std::vector<int> original;
     const pddl::Domain used = blocked.empty() ? domain : with_exclusions(domain, blocked, original);
-    planner::Options po;
-    po.search = options.search;
-    po.limits.time_s = std::max(0.01, options.time_limit - clock.seconds());
-    ++result.planner_calls;
-    Stopwatch planning;
-    const planner::Result planned = planner::solve(used, task, po);
-    result.planning_s += planning.seconds();
+    planner::Result planned;
+    if (options.first_plan && result.plan.empty() && result.replans == 0) {
+      for (const pddl::PlanStep& step : *options.first_plan) {
+        if (step.action < 0 || static_cast<std::size_t>(step.action) >= domain.actions.size() ||
+            step.args.size() !=
+                domain.actions[static_cast<std::size_t>(step.action)].parameters.size())
+          throw InputError("the plan given to the TAMP solver does not fit the domain");
+      }
+      planned.status = planner::Status::kSolved;
+      planned.plan = *options.first_plan;
+    } else {
+      ++result.planner_calls;
+      Stopwatch planning;
+      planned = planner::solve(used, task,
+                               planner_options(options, options.time_limit - clock.seconds()));
+      result.planning_s += planning.seconds();
+    }
     if (!planned.solved()) {
       if (planned.status == planner::Status::kTimeLimit || deadline.expired()) {
         result.limit_hit = true;
@@ -315,6 +333,28 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
     }
     return finish(true, "");
   }
+}
+
+std::optional<pddl::Problem> initial_planning_problem(const pddl::Domain& domain,
+                                                      const TampProblem& problem) {
+  check_domain(domain);
+  pddl::Problem task;
+  std::string why;
+  if (!build_planning_problem(domain, problem, problem.scene, task, why))
+    return std::nullopt;
+  return task;
+}
+
+std::optional<pddl::Plan> initial_task_plan(const pddl::Domain& domain, const TampProblem& problem,
+                                            const SolveOptions& options) {
+  const std::optional<pddl::Problem> task = initial_planning_problem(domain, problem);
+  if (!task)
+    return std::nullopt;
+  planner::Result planned =
+      planner::solve(domain, *task, planner_options(options, options.time_limit));
+  if (!planned.solved())
+    return std::nullopt;
+  return std::move(planned.plan);
 }
 
 SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,

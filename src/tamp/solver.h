@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,13 @@ struct SolveOptions {
   }();
   motion::PlannerOptions motion{.time_limit = 0.5};
   planner::SearchKind search = planner::SearchKind::kGbfsFF;
+  // The task planner's planner::Options::tie_breaking_seed (off: the grounding's order).
+  std::optional<std::uint64_t> planner_tie_breaking_seed;
+  // When set, the solve executes this plan first instead of planning one (not owned): steps over
+  // the domain's actions and the objects of build_planning_problem for the initial scene. With
+  // replans, any later plan comes from the planner. The TAMP tester uses it to run a plan it has
+  // chosen (inference/tamp_tester.h).
+  const pddl::Plan* first_plan = nullptr;
   // Answers skills from this memo when it has seen the step (not owned; ignored with
   // keep_trajectory, as the memo keeps no trajectories).
   SkillMemo* memo = nullptr;
@@ -77,6 +85,18 @@ void check_domain(const pddl::Domain& domain);
 // goal atom's predicate is not in the domain: the domain cannot express the goal.
 bool build_planning_problem(const pddl::Domain& domain, const TampProblem& problem,
                             const world::Scene& scene, pddl::Problem& out, std::string& why);
+
+// The planning problem of `problem`'s initial scene for `domain` (build_planning_problem); nullopt
+// when the domain cannot express the goal.
+std::optional<pddl::Problem> initial_planning_problem(const pddl::Domain& domain,
+                                                      const TampProblem& problem);
+
+// The task plan a strict solve of `problem` with `domain` and `options` executes first: the problem
+// built from the initial scene, planned with the options' search and tie-breaking (a solve makes
+// the same call, so it is the same plan). nullopt when there is none: the domain cannot express the
+// goal, or the planner finds no plan within options.time_limit.
+std::optional<pddl::Plan> initial_task_plan(const pddl::Domain& domain, const TampProblem& problem,
+                                            const SolveOptions& options = {});
 
 class TampSolver {
  public:
