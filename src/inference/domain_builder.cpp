@@ -131,7 +131,22 @@ pddl::Atom to_pddl(const LiftedAtom& atom, const std::vector<int>& predicate_ids
   return out;
 }
 
+std::string lifted_text(const tamp::Signature& signature, const LiftedAtom& atom) {
+  std::string out = "(" + signature.predicates[static_cast<std::size_t>(atom.predicate)].name;
+  for (int p : atom.params)
+    out += fmt::format(" ?x{}", p + 1);
+  return out + ")";
+}
+
 }  // namespace
+
+std::string to_string(const FreeParameter& free) {
+  std::string out = fmt::format("{} ?x{}", free.action, free.parameter + 1);
+  if (free.bound_in_demonstrations.empty())
+    return out + " (never bound in the demonstrations)";
+  return out + fmt::format(" (bound in the demonstrations by {})",
+                           fmt::join(free.bound_in_demonstrations, " "));
+}
 
 std::string to_string(const demo::NamedAtom& atom) {
   return atom_text(atom);
@@ -260,6 +275,13 @@ BuiltDomain DomainBuilder::build(const DomainSet& set) const {
       action.add_effects.push_back(to_pddl(l, predicate_ids));
     for (const LiftedAtom& l : difference(pre, post))
       action.delete_effects.push_back(to_pddl(l, predicate_ids));
+    for (const int k : pddl::unconstrained_parameters(action)) {
+      FreeParameter free{sig.name, k, {}};
+      for (const LiftedAtom& l : m.pre)
+        if (std::find(l.params.begin(), l.params.end(), k) != l.params.end())
+          free.bound_in_demonstrations.push_back(lifted_text(signature_, l));
+      out.free_parameters.push_back(std::move(free));
+    }
     d.actions.push_back(std::move(action));
   }
   return out;

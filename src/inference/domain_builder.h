@@ -39,10 +39,31 @@ struct BuildOptions {
   std::string domain_name = "inferred";
 };
 
+// A parameter of a built action that no precondition atom mentions: the domain lets the planner
+// choose any object of its type there (unstack ?x1 ?x2 without (on ?x1 ?x2)). Sometimes that is
+// right (the goal decides it: stack's ?x2); sometimes the demonstrations bound it with an atom ω
+// left out, and the domain then solves a problem only when the planner's choice happens to be the
+// right object. inference/tamp_tester.h says how the tests tell the two apart.
+struct FreeParameter {
+  std::string action;
+  int parameter = 0;  // 0-based: ?x<parameter + 1>
+  // The atoms of the demonstrations' precondition over all of P (every demonstrated instance had
+  // them) that mention the parameter, as "(on ?x1 ?x2)"; empty when the demonstrations never bound
+  // it either.
+  std::vector<std::string> bound_in_demonstrations;
+  bool operator==(const FreeParameter&) const = default;
+};
+
 struct BuiltDomain {
   pddl::Domain domain;
   std::vector<std::string> unbuilt_actions;  // actions of ω without an instance, signature order
+  // The free parameters of the built actions, in action order, then parameter order.
+  std::vector<FreeParameter> free_parameters;
 };
+
+// "unstack ?x2 (bound in the demonstrations by (on ?x1 ?x2))", or "put-in ?x2 (never bound in the
+// demonstrations)".
+std::string to_string(const FreeParameter& free);
 
 // A lifted atom over an action's parameters: predicate index into the Signature, parameter indices.
 struct LiftedAtom {

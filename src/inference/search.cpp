@@ -52,6 +52,7 @@ class Run {
     result.motion_queries += o.motion_queries;
     result.memoized_motion_queries += o.memoized_motion_queries;
     result.planner_calls += o.planner_calls;
+    result.repeated_plans += o.repeated_plans;
     result.trace.push_back(TraceEntry{stage, change, set, o, result.motion_queries,
                                       result.planner_calls, clock_.seconds()});
     if (o.timed_out)
@@ -82,6 +83,7 @@ class Run {
     BuiltDomain built = builder_.build(current);
     result.domain = std::move(built.domain);
     result.unbuilt_actions = std::move(built.unbuilt_actions);
+    result.free_parameters = std::move(built.free_parameters);
     result.time_s = clock_.seconds();
     return std::move(result);
   }
@@ -97,12 +99,6 @@ class Run {
   Deadline deadline_;
   Stopwatch clock_;
 };
-
-void shuffle(std::vector<Element>& v, Rng& rng) {
-  // Fisher-Yates with Rng::uniform_int, so the order depends on the seed alone.
-  for (std::size_t i = v.size(); i > 1; --i)
-    std::swap(v[i - 1], v[static_cast<std::size_t>(rng.uniform_int(0, static_cast<int>(i) - 1))]);
-}
 
 void run_ours(Run& run, const Scores& scores) {
   const tamp::Signature& sig = run.signature();
@@ -138,7 +134,7 @@ void run_contraction(Run& run, Rng& rng) {
     return;
   }
   std::vector<Element> order = d.elements();
-  shuffle(order, rng);
+  rng.shuffle(std::span(order));
   run.contract(d, order);
 }
 
@@ -165,7 +161,7 @@ void run_rib(Run& run, Rng& rng, double inclusion) {
     solved = run.test(d, "expand", run.plus(e)).solved;
   }
   std::vector<Element> order = d.elements();
-  shuffle(order, rng);
+  rng.shuffle(std::span(order));
   run.contract(d, order);
 }
 
@@ -289,9 +285,16 @@ Json to_json(const tamp::Signature& signature, const SearchResult& result) {
   j["actions"] = action_names(signature, result.domain_set);
   j["size"] = result.size;
   j["unbuilt_actions"] = result.unbuilt_actions;
+  j["free_parameters"] = Json::array();
+  for (const FreeParameter& f : result.free_parameters) {
+    j["free_parameters"].push_back({{"action", f.action},
+                                    {"parameter", fmt::format("?x{}", f.parameter + 1)},
+                                    {"bound_in_demonstrations", f.bound_in_demonstrations}});
+  }
   j["motion_queries"] = result.motion_queries;
   j["memoized_motion_queries"] = result.memoized_motion_queries;
   j["planner_calls"] = result.planner_calls;
+  j["repeated_plans"] = result.repeated_plans;
   j["tests"] = result.tests;
   j["time_s"] = result.time_s;
   j["budget_exhausted"] = result.budget_exhausted;

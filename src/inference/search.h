@@ -75,14 +75,16 @@ struct TraceEntry {
 struct SearchResult {
   Method method = Method::kOurs;
   DomainSet domain_set;
-  pddl::Domain domain;                       // built from domain_set
-  std::vector<std::string> unbuilt_actions;  // actions of domain_set without demonstrations
-  bool solved = false;                       // domain_set was tested and solves Q_v
-  int size = 0;                              // |domain_set|
+  pddl::Domain domain;                         // built from domain_set
+  std::vector<std::string> unbuilt_actions;    // actions of domain_set without demonstrations
+  std::vector<FreeParameter> free_parameters;  // of `domain` (domain_builder.h)
+  bool solved = false;                         // domain_set was tested and solves Q_v
+  int size = 0;                                // |domain_set|
   std::int64_t tests = 0;
   std::int64_t motion_queries = 0;
   std::int64_t memoized_motion_queries = 0;
   std::int64_t planner_calls = 0;
+  std::int64_t repeated_plans = 0;  // TestOutcome::repeated_plans, summed
   double time_s = 0;
   bool budget_exhausted = false;
   std::string budget_reason;  // "max tests", "max motion queries", "time limit"
@@ -95,11 +97,13 @@ struct SearchResult {
 SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
                     const SearchOptions& options = {});
 
-// {"method", "solved", "predicates", "actions", "size", "unbuilt_actions", "motion_queries",
-//  "memoized_motion_queries", "planner_calls", "tests", "time_s", "budget_exhausted",
+// {"method", "solved", "predicates", "actions", "size", "unbuilt_actions", "free_parameters":
+//  [{"action", "parameter": "?x2", "bound_in_demonstrations": ["(on ?x1 ?x2)", …]}, …],
+//  "motion_queries", "memoized_motion_queries", "planner_calls", "repeated_plans", "tests",
+//  "time_s", "budget_exhausted",
 //  "budget_reason", "failure", "trace": [{"stage", "change", "predicates", "actions", "solved",
-//  "problems_solved", "problems_tried", "motion_queries", "planner_calls", "failure",
-//  "motion_queries_total", "planner_calls_total", "time_s"}, …]}
+//  "problems_solved", "problems_tried", "motion_queries", "planner_calls", "repeated_plans",
+//  "failure", "motion_queries_total", "planner_calls_total", "time_s"}, …]}
 Json to_json(const tamp::Signature& signature, const SearchResult& result);
 
 }  // namespace di::inference

@@ -1,38 +1,172 @@
 #include "inference/tamp_tester.h"
 
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "pddl/validator.h"
+
 namespace di::inference {
 
-TampTester::TampTester(std::vector<tamp::TampProblem> problems, tamp::SolveOptions options,
-                       bool memoize)
+namespace {
+
+void add_costs(const tamp::SolveResult& r, TestOutcome& outcome) {
+  outcome.motion_queries += r.motion_queries;
+  outcome.memoized_motion_queries += r.memoized_motion_queries;
+  outcome.planner_calls += r.planner_calls;
+}
+
+bool contains(const std::vector<pddl::Plan>& plans, const pddl::Plan& plan) {
+  return std::find(plans.begin(), plans.end(), plan) != plans.end();
+}
+
+std::string step_text(const pddl::Domain& domain, const pddl::Problem& problem,
+                      const pddl::PlanStep& step) {
+  return pddl::to_string(domain, problem, step);
+}
+
+}  // namespace
+
+std::vector<pddl::Plan> rebound_plans(const pddl::Domain& domain, const pddl::Problem& problem,
+                                      const pddl::Plan& plan) {
+  std::vector<std::vector<int>> free(domain.actions.size());
+  for (std::size_t a = 0; a < domain.actions.size(); ++a)
+    free[a] = pddl::unconstrained_parameters(domain.actions[a]);
+  std::vector<pddl::Plan> out;
+  for (std::size_t s = 0; s < plan.size(); ++s) {
+    const auto a = static_cast<std::size_t>(plan[s].action);
+    for (const int k : free[a]) {
+      const auto& allowed = domain.actions[a].parameters[static_cast<std::size_t>(k)].types;
+      for (int o = 0; o < pddl::object_count(domain, problem); ++o) {
+        if (o == plan[s].args[static_cast<std::size_t>(k)] ||
+            !domain.fits(pddl::object_at(domain, problem, o).type, allowed))
+          continue;
+        pddl::Plan variant = plan;
+        variant[s].args[static_cast<std::size_t>(k)] = o;
+        if (pddl::validate(domain, problem, variant).valid)
+          out.push_back(std::move(variant));
+      }
+    }
+  }
+  return out;
+}
+
+TampTester::TampTester(std::vector<tamp::TampProblem> problems, TampTesterOptions options)
     : problems_(std::move(problems)),
       options_(std::move(options)),
-      memo_(memoize ? std::make_unique<tamp::SkillMemo>() : nullptr) {
-  options_.replans = 0;
-  options_.keep_trajectory = false;
-  options_.memo = memo_.get();
+      memo_(options_.memoize ? std::make_unique<tamp::SkillMemo>() : nullptr) {
+  if (options_.tie_breakings < 1)
+    throw InputError(
+        fmt::format("tie-breakings must be at least 1, not {}", options_.tie_breakings));
+  if (options_.rebound_plans < 0)
+    throw InputError(
+        fmt::format("rebound plans must be at least 0, not {}", options_.rebound_plans));
+  options_.solve.replans = 0;
+  options_.solve.keep_trajectory = false;
+  options_.solve.memo = memo_.get();
+  options_.solve.planner_tie_breaking_seed.reset();
+  options_.solve.first_plan = nullptr;
 }
 
 TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domain,
                              const TestOptions& options) {
   TestOutcome outcome;
-  for (const auto& problem : problems_) {
+  const std::size_t n = problems_.size();
+  // Per problem, the plans executed successfully so far in this test; the first is the planner's.
+  std::vector<std::vector<pddl::Plan>> executed(n);
+  for (std::size_t i = 0; i < n; ++i) {
     if (options.deadline.expired()) {
       outcome.timed_out = true;
       break;
     }
-    tamp::SolveResult r = solver_.solve(domain, problem, options_);
+    const tamp::TampProblem& problem = problems_[i];
+    tamp::SolveResult r = solver_.solve(domain, problem, options_.solve);
     ++outcome.problems_tried;
-    outcome.motion_queries += r.motion_queries;
-    outcome.memoized_motion_queries += r.memoized_motion_queries;
-    outcome.planner_calls += r.planner_calls;
+    add_costs(r, outcome);
     if (r.success) {
       ++outcome.problems_solved;
+      executed[i].push_back(std::move(r.executed));
       continue;
     }
     if (outcome.failure.empty())
       outcome.failure = problem.name + ": " + r.reason;
     if (options.stop_at_first_failure)
       break;
+  }
+
+  // The further plans, only for a candidate that solved all of Q_v with the planner's first.
+  bool stop = outcome.timed_out || outcome.problems_solved < problem_count();
+  std::vector<char> failed(n, 0);
+  // Executes `plan` on problem i (without one, solves it under `solve`), unless it was executed
+  // already; a failure fails the problem.
+  auto run = [&](std::size_t i, const std::optional<pddl::Plan>& plan,
+                 const tamp::SolveOptions& solve, const std::string& how) {
+    if (plan && contains(executed[i], *plan)) {
+      ++outcome.repeated_plans;
+      return;
+    }
+    tamp::SolveOptions given = solve;
+    given.first_plan = plan ? &*plan : nullptr;
+    tamp::SolveResult r = solver_.solve(domain, problems_[i], given);
+    add_costs(r, outcome);
+    if (r.success) {
+      executed[i].push_back(std::move(r.executed));
+      return;
+    }
+    failed[i] = 1;
+    --outcome.problems_solved;
+    if (outcome.failure.empty())
+      outcome.failure = fmt::format("{} {}: {}", problems_[i].name, how, r.reason);
+    stop = options.stop_at_first_failure;
+  };
+  auto time_is_up = [&] {
+    if (options.deadline.expired())
+      outcome.timed_out = stop = true;
+    return stop;
+  };
+
+  for (int k = 1; k < options_.tie_breakings; ++k) {
+    tamp::SolveOptions tie_broken = options_.solve;
+    tie_broken.planner_tie_breaking_seed =
+        options_.tie_breaking_seed + static_cast<std::uint64_t>(k - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (time_is_up())
+        break;
+      if (failed[i])
+        continue;
+      ++outcome.planner_calls;
+      run(i, tamp::initial_task_plan(domain, problems_[i], tie_broken), tie_broken,
+          fmt::format("under tie-breaking {} of {} (seed {})", k + 1, options_.tie_breakings,
+                      *tie_broken.planner_tie_breaking_seed));
+    }
+  }
+
+  for (std::size_t i = 0; options_.rebound_plans > 0 && i < n; ++i) {
+    if (time_is_up())
+      break;
+    if (failed[i])
+      continue;
+    const std::optional<pddl::Problem> task = tamp::initial_planning_problem(domain, problems_[i]);
+    std::vector<pddl::Plan> variants = rebound_plans(domain, *task, executed[i].front());
+    Rng rng(options_.tie_breaking_seed + i);
+    rng.shuffle(std::span(variants));
+    int tried = 0;
+    for (const pddl::Plan& variant : variants) {
+      if (tried == options_.rebound_plans || failed[i] || time_is_up())
+        break;
+      if (contains(executed[i], variant))
+        continue;
+      ++tried;
+      const auto changed = static_cast<std::size_t>(
+          std::mismatch(variant.begin(), variant.end(), executed[i].front().begin()).first -
+          variant.begin());
+      run(i, variant, options_.solve,
+          fmt::format("with {} instead of {} (a plan the domain admits as well)",
+                      step_text(domain, *task, variant[changed]),
+                      step_text(domain, *task, executed[i].front()[changed])));
+    }
   }
   outcome.solved = !outcome.timed_out && outcome.problems_solved == problem_count();
   return outcome;

@@ -10,6 +10,7 @@ Json to_json(const TestOutcome& outcome) {
   j["motion_queries"] = outcome.motion_queries;
   j["memoized_motion_queries"] = outcome.memoized_motion_queries;
   j["planner_calls"] = outcome.planner_calls;
+  j["repeated_plans"] = outcome.repeated_plans;
   j["failure"] = outcome.failure;
   j["timed_out"] = outcome.timed_out;
   return j;

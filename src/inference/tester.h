@@ -9,7 +9,8 @@
 //     twelve-task issue; it lives here since inference sits above tamp): the strict TAMP solve of
 //     each validation problem (task plan with D -> skills -> motion planner -> execute -> goal
 //     check), counting real motion-planner queries and, separately, those answered from a memo of
-//     queries already posed in an identical scene.
+//     queries already posed in an identical scene. A problem counts as solved only if further
+//     plans the domain admits run too (rebound plans; tamp_tester.h says why).
 #pragma once
 
 #include <cstdint>
@@ -39,6 +40,9 @@ struct TestOutcome {
   std::int64_t motion_queries = 0;           // queries posed to motion planners (the paper's count)
   std::int64_t memoized_motion_queries = 0;  // queries answered from the memo instead
   std::int64_t planner_calls = 0;            // task-planner calls
+  // Further plans of the TAMP tester (tie-breakings, rebound plans) not executed because the same
+  // plan had run on that problem already: its outcome is known.
+  std::int64_t repeated_plans = 0;
   std::string failure;     // why the first failing problem failed; empty if solved
   bool timed_out = false;  // stopped at TestOptions::deadline; then solved is false
 

@@ -172,6 +172,32 @@ TEST(DomainBuilder, ActionWithoutInstanceIsReportedAndLeftOut) {
   EXPECT_EQ(builder.instance_count(1), 0);
 }
 
+// stack(a, b) and stack(c, a): both with (clear ?x2); only the first with (red ?x2).
+TEST(DomainBuilder, ReportsParametersNoPreconditionMentionsWithWhatTheDemonstrationsBoundThemBy) {
+  tamp::Signature sig = make_signature();
+  DomainBuilder builder(
+      sig,
+      {trajectory({step("stack", {"a", "b"}, {{"holding", {"a"}}, {"clear", {"b"}}, {"red", {"b"}}},
+                        {{"on", {"a", "b"}}, {"handempty", {}}}),
+                   step("stack", {"c", "a"}, {{"holding", {"c"}}, {"clear", {"a"}}},
+                        {{"on", {"c", "a"}}, {"handempty", {}}})})});
+  std::vector<std::string> acts{"stack"};
+  std::vector<std::string> with_clear{"clear", "holding", "on", "handempty"};
+  EXPECT_TRUE(builder.build(DomainSet::from_names(sig, with_clear, acts)).free_parameters.empty());
+  std::vector<std::string> without_clear{"holding", "on", "handempty"};
+  const BuiltDomain built = builder.build(DomainSet::from_names(sig, without_clear, acts));
+  ASSERT_EQ(built.free_parameters.size(), 1u);
+  EXPECT_EQ(built.free_parameters[0],
+            (FreeParameter{"stack", 1, {"(clear ?x2)"}}));  // red held only once
+  EXPECT_EQ(to_string(built.free_parameters[0]),
+            "stack ?x2 (bound in the demonstrations by (clear ?x2))");
+  // With no predicate at all, ?x1 is free too, and the demonstrations bound it by (holding ?x1).
+  const BuiltDomain bare = builder.build(DomainSet::from_names(sig, {}, acts));
+  ASSERT_EQ(bare.free_parameters.size(), 2u);
+  EXPECT_EQ(to_string(bare.free_parameters[0]),
+            "stack ?x1 (bound in the demonstrations by (holding ?x1))");
+}
+
 TEST(DomainBuilder, SameObjectInTwoParameters) {
   tamp::Signature sig = make_signature();
   // swap(a a): clear(a) reads as clear(?x1) and clear(?x2); swap(b c) has only clear(b), so the

@@ -8,6 +8,8 @@
 #include "inference/domain_builder.h"
 #include "inference/scores.h"
 #include "inference/search.h"
+#include "pddl/parser.h"
+#include "pddl/validator.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 
@@ -59,6 +61,121 @@ TEST(TampTester, UnstackingWithoutClearFailsInExecution) {
   EXPECT_NE(without.failure.find("covered"), std::string::npos) << without.failure;
 }
 
+// The oracle unstacking domain with `on` dropped: unstack ?x ?y then binds ?y to nothing, and the
+// planner may name any block there.
+pddl::Domain unstacking_without_on() {
+  return pddl::parse_domain(R"((define (domain unstacking-without-on)
+  (:requirements :strips :typing)
+  (:types item place - object
+          block food disc pen - item
+          zone sink stove bin plate peg - place)
+  (:predicates (on-table ?x - item) (clear ?x - object) (holding ?x - item) (hand-empty))
+  (:action unstack
+    :parameters (?x - item ?y - item)
+    :precondition (and (hand-empty) (clear ?x))
+    :effect (and (holding ?x) (clear ?y) (not (hand-empty)) (not (clear ?x))))
+  (:action put-down
+    :parameters (?x - item)
+    :precondition (holding ?x)
+    :effect (and (on-table ?x) (clear ?x) (hand-empty) (not (holding ?x))))))",
+                            "unstacking-without-on");
+}
+
+TampTesterOptions plain_options(int tie_breakings, int rebound_plans, bool memoize = false) {
+  TampTesterOptions o;
+  o.tie_breakings = tie_breakings;
+  o.rebound_plans = rebound_plans;
+  o.memoize = memoize;
+  return o;
+}
+
+// infer's default Q_v for unstacking: three one-tower problems of 3 blocks.
+std::vector<tamp::TampProblem> unstacking_validation() {
+  return tasks::generate_many("unstacking", tasks::default_validation_objects("unstacking"), 3,
+                              1000);
+}
+
+TEST(TampTester, UnderConstrainedUnstackingIsRejectedOnThreeObjectProblems) {
+  const pddl::Domain lucky = unstacking_without_on();
+  const DomainSet set = domain_set_of(signature(), lucky);
+  // One plan per problem: in a tower of three the only block worth clearing is the one under the
+  // top, so the planner names the right ?y and the domain passes by luck.
+  EXPECT_TRUE(TampTester(unstacking_validation(), plain_options(1, 0)).test(set, lucky).solved);
+  // More tie-breakings do not help here: the heuristic, not a tie, picks ?y.
+  EXPECT_TRUE(TampTester(unstacking_validation(), plain_options(3, 0)).test(set, lucky).solved);
+  // A plan the domain admits as well, with another block as ?y, is refused by the world.
+  TampTester tester(unstacking_validation());
+  const TestOutcome o = tester.test(set, lucky);
+  EXPECT_FALSE(o.solved);
+  EXPECT_NE(o.failure.find("a plan the domain admits as well"), std::string::npos) << o.failure;
+  EXPECT_NE(o.failure.find("it is not on it"), std::string::npos) << o.failure;
+  // The oracle, which binds ?y with (on ?x ?y), passes the same tester.
+  const pddl::Domain& oracle = tasks::oracle_domain("unstacking");
+  const TestOutcome right = tester.test(domain_set_of(signature(), oracle), oracle);
+  EXPECT_TRUE(right.solved) << right.failure;
+}
+
+TEST(TampTester, ReboundPlansChangeOneUnconstrainedArgumentAndStayValid) {
+  const pddl::Domain lucky = unstacking_without_on();
+  const tamp::TampProblem problem = unstacking_validation().front();
+  const std::optional<pddl::Problem> task = tamp::initial_planning_problem(lucky, problem);
+  ASSERT_TRUE(task);
+  const std::optional<pddl::Plan> plan = tamp::initial_task_plan(lucky, problem);
+  ASSERT_TRUE(plan);
+  const std::vector<pddl::Plan> variants = rebound_plans(lucky, *task, *plan);
+  ASSERT_FALSE(variants.empty());
+  const auto unstack = static_cast<pddl::ActionId>(*lucky.find_action("unstack"));
+  for (const pddl::Plan& v : variants) {
+    EXPECT_TRUE(pddl::validate(lucky, *task, v).valid);
+    ASSERT_EQ(v.size(), plan->size());
+    int changed = 0;
+    for (std::size_t s = 0; s < v.size(); ++s) {
+      if (v[s] == (*plan)[s])
+        continue;
+      ++changed;
+      EXPECT_EQ(v[s].action, unstack);
+      EXPECT_EQ(v[s].args[0], (*plan)[s].args[0]);  // ?x is constrained by (clear ?x)
+    }
+    EXPECT_EQ(changed, 1);
+  }
+  // The oracle's unstack binds both arguments: nothing to rebind.
+  const pddl::Domain& oracle = tasks::oracle_domain("unstacking");
+  const auto oracle_task = tamp::initial_planning_problem(oracle, problem);
+  EXPECT_TRUE(
+      rebound_plans(oracle, *oracle_task, *tamp::initial_task_plan(oracle, problem)).empty());
+}
+
+// Sorting: the blocks can go in any order, so other tie-breakings give other plans.
+TEST(TampTester, KTieBreakingsWithTheMemoPoseAtMostKTimesTheQueriesOfOneRun) {
+  const pddl::Domain& oracle = tasks::oracle_domain("sorting");
+  const DomainSet set = domain_set_of(signature(), oracle);
+  const auto problems = tasks::generate_many("sorting", 4, 3, 1000);
+  const TestOutcome one = TampTester(problems, plain_options(1, 0, true)).test(set, oracle);
+  ASSERT_TRUE(one.solved) << one.failure;
+  ASSERT_GT(one.motion_queries, 0);
+  for (const int k : {2, 3}) {
+    const TestOutcome o = TampTester(problems, plain_options(k, 0, true)).test(set, oracle);
+    EXPECT_TRUE(o.solved) << o.failure;
+    // Every problem was planned again under each further tie-breaking.
+    EXPECT_EQ(o.planner_calls, k * one.planner_calls);
+    EXPECT_GT(o.motion_queries, one.motion_queries) << "some tie-breaking gave another plan";
+    EXPECT_LE(o.motion_queries, k * one.motion_queries);
+    EXPECT_GT(o.memoized_motion_queries, 0) << "plans share their first steps";
+  }
+}
+
+TEST(TampTester, ACandidateThatFailsTheFirstPlanCostsWhatItCostWithOnePlan) {
+  DomainBuilder builder(signature(), {recorded("unstacking", 4, 7)});
+  DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("unstacking"));
+  const DomainSet set = oracle.without(Element::predicate(*signature().find_predicate("clear")));
+  const pddl::Domain domain = builder.build(set).domain;
+  const auto problems = tasks::generate_many("unstacking", 4, 5, 200);
+  const TestOutcome one = TampTester(problems, plain_options(1, 0)).test(set, domain);
+  const TestOutcome robust = TampTester(problems, plain_options(3, 2)).test(set, domain);
+  ASSERT_FALSE(one.solved);
+  EXPECT_EQ(robust, one);
+}
+
 // The shipped stacking demonstration (3 blocks) and noisy scores around the stacking oracle.
 DomainBuilder shipped_stacking_demonstration() {
   demo::Demonstration d =
@@ -92,7 +209,7 @@ TEST(TampSearch, MemoizedQueriesChangeNothingButTheCount) {
   SearchOptions options;
   options.method = Method::kOurs;
   TampTester plain_tester(tasks::generate_many("stacking", 3, 3, 300));
-  TampTester memo_tester(tasks::generate_many("stacking", 3, 3, 300), {}, true);
+  TampTester memo_tester(tasks::generate_many("stacking", 3, 3, 300), {.memoize = true});
   const SearchResult plain = search(builder, &scores, plain_tester, options);
   const SearchResult memo = search(builder, &scores, memo_tester, options);
   ASSERT_TRUE(plain.solved) << plain.failure;
@@ -104,6 +221,29 @@ TEST(TampSearch, MemoizedQueriesChangeNothingButTheCount) {
   EXPECT_EQ(plain.memoized_motion_queries, 0);
   EXPECT_GT(memo.memoized_motion_queries, 0);
   EXPECT_EQ(memo.motion_queries + memo.memoized_motion_queries, plain.motion_queries);
+}
+
+// Issue 10's case: one 4-block demonstration and infer's default Q_v (three 3-block towers).
+TEST(TampSearch, UnstackingFromOneDemonstrationKeepsWhatBindsUnstacksSecondArgument) {
+  DomainBuilder builder(signature(), {recorded("unstacking", 4, 0)});
+  const Scores scores =
+      scores_around(signature(), domain_set_of(signature(), tasks::oracle_domain("unstacking")),
+                    0.85, 0.15, 0.1, 0);
+  TampTester tester(unstacking_validation(),
+                    plain_options(kDefaultTieBreakings, kDefaultReboundPlans, true));
+  const SearchResult result = search(builder, &scores, tester);
+  ASSERT_TRUE(result.solved) << result.failure;
+  for (const FreeParameter& f : result.free_parameters)
+    EXPECT_NE(f.action, "unstack") << to_string(f);
+  const pddl::Action& unstack =
+      result.domain.actions.at(static_cast<std::size_t>(*result.domain.find_action("unstack")));
+  EXPECT_TRUE(pddl::unconstrained_parameters(unstack).empty());
+  EXPECT_TRUE(result.domain_set.contains_predicate(*signature().find_predicate("on")));
+  TampTester fresh(tasks::generate_many("unstacking", 9, 4, 5000), plain_options(1, 0));
+  TestOptions all;
+  all.stop_at_first_failure = false;
+  const TestOutcome o = fresh.test(result.domain_set, result.domain, all);
+  EXPECT_EQ(o.problems_solved, 4) << o.failure;
 }
 
 }  // namespace
