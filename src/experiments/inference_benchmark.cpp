@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "demo/demonstration.h"
+#include "experiments/protocol.h"
 #include "inference/scores.h"
 #include "inference/tamp_tester.h"
 #include "tamp/vocabulary.h"
@@ -18,8 +19,9 @@ namespace {
 
 // Whether `set` solves Q_v and no single element of it can go.
 bool minimal_for(const DomainBuilder& builder, const DomainSet& set,
-                 const std::vector<tamp::TampProblem>& validation) {
-  TampTester tester(validation, {}, true);
+                 const std::vector<tamp::TampProblem>& validation, TampTesterOptions options) {
+  options.memoize = true;
+  TampTester tester(validation, options);
   auto solves = [&](const DomainSet& s) { return tester.test(s, builder.build(s).domain).solved; };
   if (!solves(set))
     return false;
@@ -28,6 +30,18 @@ bool minimal_for(const DomainBuilder& builder, const DomainSet& set,
       return false;
   }
   return true;
+}
+
+// The demonstrations of one set: seeds first_seed, first_seed + 1, …
+DomainBuilder demonstrations(const tasks::TaskInfo& info, const InferenceBenchOptions& options,
+                             std::uint64_t first_seed) {
+  std::vector<demo::LogicalTrajectory> trajectories;
+  for (int d = 0; d < options.demos; ++d) {
+    trajectories.push_back(demo::logical_trajectory(record_oracle_demonstration(
+        info.name, options.demo_objects, first_seed + static_cast<std::uint64_t>(d))));
+  }
+  return DomainBuilder(tamp::Vocabulary::standard().signature(), std::move(trajectories), {},
+                       info.name + " demonstrations");
 }
 
 }  // namespace
@@ -40,25 +54,11 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       if (t.kind == "basic")
         task_names.push_back(t.name);
   }
-  tamp::TampSolver solver;
   std::vector<InferenceBenchRow> rows;
   for (const auto& name : task_names) {
     const tasks::TaskInfo& info = tasks::find_task(name);
     const pddl::Domain& oracle = tasks::oracle_domain(info.name);
-    std::vector<demo::LogicalTrajectory> trajectories;
-    for (int d = 0; d < options.demos; ++d) {
-      tamp::TampProblem p = tasks::generate(
-          info.name, std::clamp(options.demo_objects, info.min_objects, info.max_objects),
-          options.seed + static_cast<std::uint64_t>(d));
-      tamp::SolveOptions keep;
-      keep.keep_trajectory = true;
-      tamp::SolveResult r = solver.solve(oracle, p, keep);
-      if (!r.success)
-        throw InputError(info.name + ": the oracle could not record a demonstration: " + r.reason);
-      trajectories.push_back(
-          demo::logical_trajectory(demo::record_demonstration(p, r, solver.robot())));
-    }
-    DomainBuilder builder(signature, std::move(trajectories), {}, info.name + " demonstrations");
+    const DomainBuilder builder = demonstrations(info, options, options.seed);
     Scores scores = scores_around(signature, domain_set_of(signature, oracle), 0.85, 0.15,
                                   options.noise, options.seed);
     // Q_v grows in size (validation_objects, +1, +2, ...): a set of equally small problems lets
@@ -69,10 +69,13 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       validation.push_back(
           tasks::generate(info.name, n, options.seed + 1000 + static_cast<std::uint64_t>(i)));
     }
+    const TampTesterOptions tester_options{.memoize = options.memoize,
+                                           .tie_breakings = options.tie_breakings,
+                                           .rebound_plans = options.rebound_plans};
     const DomainSet oracle_set = domain_set_of(signature, oracle);
-    const bool oracle_minimal = minimal_for(builder, oracle_set, validation);
+    const bool oracle_minimal = minimal_for(builder, oracle_set, validation, tester_options);
     for (Method method : options.methods) {
-      TampTester tester(validation, {}, options.memoize);
+      TampTester tester(validation, tester_options);
       SearchOptions search_options;
       search_options.method = method;
       search_options.seed = options.seed;
@@ -92,17 +95,41 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       row.failure = result.failure;
       row.oracle_minimal = oracle_minimal;
       row.equals_oracle = result.domain_set == oracle_set;
+      row.max_objects = info.max_objects;
       if (result.solved) {
         for (int n = info.min_objects; n <= info.max_objects; ++n) {
-          TampTester fresh(
-              tasks::generate_many(info.name, n, options.fresh_per_count, options.seed + 5000));
-          TestOptions all;
-          all.stop_at_first_failure = false;
-          TestOutcome o = fresh.test(result.domain_set, result.domain, all);
-          row.fresh_solved += o.problems_solved;
-          row.fresh_tried += o.problems_tried;
-          if (row.fresh_failure.empty())
-            row.fresh_failure = o.failure;
+          const FreshResult f = solve_fresh(result.domain, info.name, n, options.fresh_per_count,
+                                            options.seed + 5000);
+          row.fresh_solved += f.solved;
+          row.fresh_tried += f.tried;
+          if (row.fresh_failure.empty() && !f.failures.empty())
+            row.fresh_failure = f.failures.front().problem + ": " + f.failures.front().reason;
+        }
+      }
+      if (method == Method::kOurs) {
+        for (int j = 0; j < options.demo_seed_sets; ++j) {
+          SearchResult other = result;
+          if (j > 0) {
+            const DomainBuilder b =
+                demonstrations(info, options, options.seed + 100 * static_cast<std::uint64_t>(j));
+            TampTester t(validation, tester_options);
+            other = search(b, &scores, t, search_options);
+          }
+          row.fresh_max_tried += options.fresh_at_max;
+          if (!other.solved) {
+            if (row.fresh_max_failure.empty())
+              row.fresh_max_failure = "the search found no domain: " + other.failure;
+            continue;
+          }
+          const std::string found = to_string(signature, other.domain_set);
+          if (std::find(row.seed_set_domains.begin(), row.seed_set_domains.end(), found) ==
+              row.seed_set_domains.end())
+            row.seed_set_domains.push_back(found);
+          const FreshResult f = solve_fresh(other.domain, info.name, info.max_objects,
+                                            options.fresh_at_max, options.seed + 6000);
+          row.fresh_max_solved += f.solved;
+          if (row.fresh_max_failure.empty() && !f.failures.empty())
+            row.fresh_max_failure = f.failures.front().problem + ": " + f.failures.front().reason;
         }
       }
       rows.push_back(std::move(row));
@@ -112,7 +139,7 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
 }
 
 Json to_json(const std::vector<InferenceBenchRow>& rows) {
-  Json out = {{"rows", Json::array()}, {"ratios", Json::object()}};
+  Json out = {{"scores_source", "oracle"}, {"rows", Json::array()}, {"ratios", Json::object()}};
   std::map<std::string, std::int64_t> ours, contraction;
   for (const auto& r : rows) {
     out["rows"].push_back({{"task", r.task},
@@ -129,6 +156,11 @@ Json to_json(const std::vector<InferenceBenchRow>& rows) {
                            {"fresh_solved", r.fresh_solved},
                            {"fresh_tried", r.fresh_tried},
                            {"fresh_failure", r.fresh_failure},
+                           {"max_objects", r.max_objects},
+                           {"fresh_max_solved", r.fresh_max_solved},
+                           {"fresh_max_tried", r.fresh_max_tried},
+                           {"fresh_max_failure", r.fresh_max_failure},
+                           {"seed_set_domains", r.seed_set_domains},
                            {"oracle_minimal", r.oracle_minimal},
                            {"equals_oracle", r.equals_oracle}});
     // The paper's count: every query asked, memoized or not.

@@ -2,6 +2,9 @@
 // demonstrations with its oracle domain, make informative scores around the oracle's elements (with
 // noise), run the search methods with strict TAMP validation, and measure the motion-planner
 // queries each needed and how well the domain found solves fresh problems of every object count.
+// Algorithm 1 is also run from further demonstration seeds, and each domain it finds is tried on
+// fresh problems of the task's largest size: one lucky set of demonstrations does not make a
+// figure.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +13,7 @@
 
 #include "core/json.h"
 #include "inference/search.h"
+#include "inference/tamp_tester.h"
 
 namespace di::experiments {
 
@@ -22,10 +26,17 @@ struct InferenceBenchOptions {
   int validation_objects = 3;  // of the first; each next one has one more object
   double noise = 0.1;          // σ of the scores around 0.85 (oracle) and 0.15 (others)
   int fresh_per_count = 2;     // fresh problems per object count for the success rate
+  // Algorithm 1 from `demo_seed_sets` sets of demonstrations (set j: seeds seed + 100 j, +1, …;
+  // set 0 is the one of the rows), each domain tried on `fresh_at_max` fresh problems of the
+  // task's largest size.
+  int demo_seed_sets = 5;
+  int fresh_at_max = 5;
   std::uint64_t seed = 0;
   // Answer steps asked again in an identical situation from a memo (counted as memoized queries;
   // the paper's count is without it).
   bool memoize = false;
+  int tie_breakings = inference::kDefaultTieBreakings;  // of the TAMP tester
+  int rebound_plans = inference::kDefaultReboundPlans;
   inference::Budget budget{.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
 };
 
@@ -49,6 +60,13 @@ struct InferenceBenchRow {
   // found is them.
   bool oracle_minimal = false;
   bool equals_oracle = false;
+  // Algorithm 1 rows only: over the demonstration seed sets, the fresh problems of the task's
+  // largest size solved, the domains found (distinct), and why the first unsolved one failed.
+  int max_objects = 0;
+  int fresh_max_solved = 0;
+  int fresh_max_tried = 0;
+  std::vector<std::string> seed_set_domains;
+  std::string fresh_max_failure;
 };
 
 std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options);

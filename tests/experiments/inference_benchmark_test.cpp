@@ -18,6 +18,8 @@ TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLarge
   options.methods = {Method::kOurs};
   options.demos = 1;
   options.fresh_per_count = 2;  // 16 fresh problems with 2..9 objects per task
+  options.demo_seed_sets = 3;   // and Algorithm 1 from two more demonstrations each
+  options.fresh_at_max = 2;
   const auto rows = run_inference_benchmark(options);
   ASSERT_EQ(rows.size(), 9u);  // the basic tasks
   const auto& sig = tamp::Vocabulary::standard().signature();
@@ -32,6 +34,10 @@ TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLarge
     EXPECT_GT(r.motion_queries, 0) << r.task;
     EXPECT_EQ(r.fresh_solved, r.fresh_tried) << r.task << " " << r.domain_set;
     EXPECT_GE(r.fresh_tried, 10) << r.task;
+    // The domains found from the other demonstrations solve fresh 9-object problems too.
+    EXPECT_EQ(r.fresh_max_tried, 6) << r.task;
+    EXPECT_EQ(r.fresh_max_solved, r.fresh_max_tried) << r.task << ": " << r.fresh_max_failure;
+    EXPECT_FALSE(r.seed_set_domains.empty()) << r.task;
     // Never more than the oracle: what the search keeps, the oracle has.
     auto oracle = inference::domain_set_of(sig, tasks::oracle_domain(r.task));
     EXPECT_LE(r.size, oracle.size()) << r.task << " " << r.domain_set;
@@ -47,6 +53,7 @@ TEST(InferenceBenchmark, ContractionFromOneDemonstrationFindsTheSameMinimalDomai
   options.demos = 1;
   options.fresh_per_count = 1;
   options.memoize = true;  // exact, and Contraction asks the same queries many times
+  options.demo_seed_sets = 1;
   const auto rows = run_inference_benchmark(options);
   std::map<std::string, const InferenceBenchRow*> ours;
   for (const auto& r : rows)
@@ -76,6 +83,7 @@ TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {
   options.methods = {Method::kOurs, Method::kContraction};
   options.demos = 3;
   options.fresh_per_count = 1;
+  options.demo_seed_sets = 1;
   const auto rows = run_inference_benchmark(options);
   std::map<std::string, const InferenceBenchRow*> ours, contraction;
   for (const auto& r : rows)

@@ -1,0 +1,78 @@
+// The generalisation benchmark behind `domain-infer bench generalisation`: does a domain inferred
+// from one demonstration and the default validation problems solve fresh, larger problems? For
+// every task and every demonstration seed: record one demonstration with the oracle, take scores
+// from the provider, infer a domain with Algorithm 1 and the TAMP tester exactly as `infer` does by
+// default, then solve fresh problems at the task's largest size and at twice the demonstration's.
+// Reported per task: the fresh success rate per size, the distinct domains found, the queries, and
+// for each failure the first refused step. Seeds are parameters, so it can be run on seeds nobody
+// tuned the method to.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "experiments/protocol.h"
+#include "inference/domain_builder.h"
+#include "inference/search.h"
+#include "inference/tamp_tester.h"
+
+namespace di::experiments {
+
+struct GeneralisationOptions {
+  std::vector<std::string> tasks;  // empty: every basic and composed task
+  std::vector<std::uint64_t> demo_seeds{0, 1, 2, 3, 4};
+  int demo_objects = 3;        // of the one demonstration per run
+  int validation = 3;          // |Q_v|
+  int validation_objects = 0;  // 0: infer's default for the demonstration's size
+  std::uint64_t validation_seed = 1000;
+  int fresh = 10;  // fresh problems per size and run
+  std::uint64_t fresh_seed = 5000;
+  int tie_breakings = inference::kDefaultTieBreakings;
+  int rebound_plans = inference::kDefaultReboundPlans;
+  // Exact, and only what is posed changes: the queries reported are the paper's count either way.
+  bool memoize = true;
+  NamedScoresProvider scores = oracle_scores(0.1, 0);
+  inference::Budget budget{.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
+};
+
+struct GeneralisationRun {
+  std::uint64_t demo_seed = 0;
+  bool solved = false;  // the search found a domain that solves Q_v
+  std::string domain_set;
+  std::string failure;              // the search's, when not solved
+  std::int64_t motion_queries = 0;  // the paper's count: posed + memoized
+  std::int64_t posed_motion_queries = 0;
+  std::int64_t tests = 0;
+  std::int64_t repeated_plans = 0;
+  std::vector<inference::FreeParameter> free_parameters;
+  std::vector<FreshResult> fresh;  // one per size of GeneralisationRow::sizes; empty if not solved
+};
+
+struct GeneralisationRow {
+  std::string task;
+  std::string kind;  // basic, composed
+  int validation_objects = 0;
+  std::vector<int> sizes;  // the task's largest size, then twice the demonstration's if smaller
+  std::vector<GeneralisationRun> runs;
+
+  // Size `size` (an index into `sizes`) over all runs; a run whose search found no domain counts
+  // its fresh problems as tried and unsolved.
+  FreshResult fresh_total(std::size_t size) const;
+  std::vector<std::string> distinct_domains() const;  // in order of first appearance
+  std::int64_t motion_queries() const;                // summed over the runs
+};
+
+std::vector<GeneralisationRow> run_generalisation_benchmark(const GeneralisationOptions& options);
+
+// {"scores_source", "demo_seeds", "demo_objects", "validation", "tie_breakings", "rebound_plans",
+// "fresh",
+//  "tasks": [{"task", "kind", "validation_objects", "fresh": [{"objects", "solved", "tried",
+//  "rate"}], "distinct_domains": [...], "motion_queries", "runs": [{"demo_seed", "solved",
+//  "domain_set", "failure", "motion_queries", "posed_motion_queries", "tests", "repeated_plans",
+//  "free_parameters": [...], "fresh": [{"objects", "solved", "tried", "failures": [{"problem",
+//  "reason"}]}]}]}]}
+Json to_json(const GeneralisationOptions& options, const std::vector<GeneralisationRow>& rows);
+
+}  // namespace di::experiments
