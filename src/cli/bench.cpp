@@ -1,5 +1,5 @@
 // domain-infer bench SCENARIO: measured figures (not tests) for the README and for regressions.
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <filesystem>
 
@@ -7,6 +7,7 @@
 #include "cli/bench_tasks.h"
 #include "cli/command.h"
 #include "core/json.h"
+#include "experiments/generalisation.h"
 #include "experiments/inference_benchmark.h"
 #include "planner/benchmarks.h"
 
@@ -100,6 +101,60 @@ int run_inference_bench(InferenceBenchFlags& flags) {
   return kExitSuccess;
 }
 
+struct GeneralisationBenchFlags {
+  bool json = false;
+  bool scores_from_oracle = true;  // the only source today; the learned estimator will join it
+  double noise = 0.1;
+  std::uint64_t scores_seed = 0;
+  bool no_memoize = false;
+  experiments::GeneralisationOptions options;
+};
+
+int run_generalisation_bench(GeneralisationBenchFlags& flags) {
+  if (flags.scores_from_oracle)
+    flags.options.scores = experiments::oracle_scores(flags.noise, flags.scores_seed);
+  flags.options.memoize = !flags.no_memoize;
+  const auto rows = experiments::run_generalisation_benchmark(flags.options);
+  const Json out = experiments::to_json(flags.options, rows);
+  if (flags.json) {
+    fmt::print("{}\n", out.dump());
+    return kExitSuccess;
+  }
+  fmt::print(
+      "scores from {}; one demonstration of {} objects per seed ({}); |Q_v| = {}; {} "
+      "tie-breaking(s), {} rebound plan(s); {} fresh problems per size\n",
+      flags.options.scores.name, flags.options.demo_objects,
+      fmt::join(flags.options.demo_seeds, " "), flags.options.validation,
+      flags.options.tie_breakings, flags.options.rebound_plans, flags.options.fresh);
+  fmt::print("{:<16} {:>4} {:>14} {:>14} {:>8} {:>8}\n", "task", "Q_v", "fresh (max)", "fresh (2x)",
+             "domains", "queries");
+  for (const auto& row : rows) {
+    auto cell = [&](std::size_t s) {
+      if (s >= row.sizes.size())
+        return std::string("-");
+      const experiments::FreshResult f = row.fresh_total(s);
+      return fmt::format("{}/{} @{}", f.solved, f.tried, f.objects);
+    };
+    fmt::print("{:<16} {:>4} {:>14} {:>14} {:>8} {:>8}\n", row.task, row.validation_objects,
+               cell(0), cell(1), row.distinct_domains().size(), row.motion_queries());
+    for (const auto& run : row.runs) {
+      fmt::print("  seed {}: {} ({} queries)\n", run.demo_seed,
+                 run.solved ? run.domain_set : "no domain: " + run.failure, run.motion_queries);
+      for (const auto& free : run.free_parameters)
+        fmt::print("    free parameter {}\n", inference::to_string(free));
+      for (const auto& f : run.fresh) {
+        for (std::size_t i = 0; i < f.failures.size() && i < 2; ++i)
+          fmt::print("    {} objects, {}: {}\n", f.objects, f.failures[i].problem,
+                     f.failures[i].reason);
+        if (f.failures.size() > 2)
+          fmt::print("    {} objects: {} more failures (--json lists them)\n", f.objects,
+                     f.failures.size() - 2);
+      }
+    }
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
@@ -155,9 +210,41 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   inference_cmd->add_option("--seed", inference_flags->options.seed, "Seed");
   inference_cmd->add_flag("--memoize", inference_flags->options.memoize,
                           "Answer steps asked again in an identical situation from a memo");
+  add_tester_options(*inference_cmd, inference_flags->options.tie_breakings,
+                     inference_flags->options.rebound_plans);
+  inference_cmd->add_option("--demo-seed-sets", inference_flags->options.demo_seed_sets,
+                            "Demonstration sets Algorithm 1 is also run from (fresh success at the "
+                            "largest size)");
   inference_cmd->callback([inference_flags, &exit_code] {
     exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
   });
+
+  auto gen = std::make_shared<GeneralisationBenchFlags>();
+  CLI::App* gen_cmd = bench->add_subcommand(
+      "generalisation",
+      "Per task and demonstration seed: Algorithm 1 with the default Q_v, then fresh problems at "
+      "the largest size and at twice the demonstration's");
+  gen_cmd->add_flag("--json", gen->json, "Print one JSON object");
+  gen_cmd->add_option("--task", gen->options.tasks, "Tasks (default: all twelve)");
+  gen_cmd->add_option("--demo-seeds", gen->options.demo_seeds,
+                      "Seeds of the demonstrations, one run each (default: 0 1 2 3 4)");
+  gen_cmd->add_option("--demo-objects", gen->options.demo_objects, "Objects per demonstration");
+  gen_cmd->add_option("--validation", gen->options.validation, "|Q_v|");
+  gen_cmd->add_option("--validation-objects", gen->options.validation_objects,
+                      "Objects per validation problem (default: infer's)");
+  gen_cmd->add_option("--validation-seed", gen->options.validation_seed,
+                      "Seed of the first validation problem");
+  gen_cmd->add_option("--fresh", gen->options.fresh, "Fresh problems per size and run");
+  gen_cmd->add_option("--fresh-seed", gen->options.fresh_seed, "Seed of the first fresh problem");
+  add_tester_options(*gen_cmd, gen->options.tie_breakings, gen->options.rebound_plans);
+  gen_cmd->add_flag("--scores-from-oracle", gen->scores_from_oracle,
+                    "Scores made from the oracle domain: 0.85 / 0.15 plus noise (the default)");
+  gen_cmd->add_option("--noise", gen->noise, "Sigma of the oracle scores' noise");
+  gen_cmd->add_option("--scores-seed", gen->scores_seed, "Seed of the oracle scores' noise");
+  gen_cmd->add_flag("--no-memoize", gen->no_memoize,
+                    "Pose every query (the counts reported are the paper's either way)");
+  gen_cmd->callback(
+      [gen, &exit_code] { exit_code = guarded([&] { return run_generalisation_bench(*gen); }); });
 }
 
 }  // namespace di::cli

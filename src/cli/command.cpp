@@ -32,4 +32,15 @@ CLI::Option* add_generator_options(CLI::App& cmd, GeneratorFlags& flags,
   return task;
 }
 
+void add_tester_options(CLI::App& cmd, int& tie_breakings, int& rebound_plans) {
+  cmd.add_option("--tie-breakings", tie_breakings,
+                 "A validation problem counts as solved only if it is under this many task-planner "
+                 "tie-breakings: the grounding's order, then seeded random ones")
+      ->capture_default_str();
+  cmd.add_option("--rebound-plans", rebound_plans,
+                 "Per validation problem, also execute this many plans the domain admits as well, "
+                 "which differ in an argument no precondition constrains")
+      ->capture_default_str();
+}
+
 }  // namespace di::cli

@@ -30,6 +30,9 @@ struct GeneratorFlags {
 CLI::Option* add_generator_options(CLI::App& cmd, GeneratorFlags& flags,
                                    const std::string& seed_help = "Problem seed");
 
+// Adds the TAMP tester's --tie-breakings K and --rebound-plans R (inference/tamp_tester.h).
+void add_tester_options(CLI::App& cmd, int& tie_breakings, int& rebound_plans);
+
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);

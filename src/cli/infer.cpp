@@ -38,6 +38,8 @@ struct InferFlags {
   double time_limit = 0;  // 0: none
   double problem_time_limit = 30;
   bool memoize = false;
+  int tie_breakings = inference::kDefaultTieBreakings;
+  int rebound_plans = inference::kDefaultReboundPlans;
   bool json = false;
 };
 
@@ -60,9 +62,8 @@ std::vector<tamp::TampProblem> validation_problems(const InferFlags& flags) {
         "--validation-file F (repeatable)");
   }
   const tasks::TaskInfo& task = tasks::find_task(flags.task);
-  int objects = flags.validation_objects > 0
-                    ? flags.validation_objects
-                    : std::min(task.max_objects, std::max(task.min_objects, 3));
+  const int objects = flags.validation_objects > 0 ? flags.validation_objects
+                                                   : tasks::default_validation_objects(task.name);
   if (flags.validation < 1)
     throw InputError("--validation must be at least 1");
   return tasks::generate_many(task.name, objects, flags.validation, flags.validation_seed);
@@ -79,9 +80,12 @@ int run_infer(const InferFlags& flags) {
   inference::DomainBuilder builder(signature, std::move(trajectories), {},
                                    fmt::format("{}", fmt::join(flags.demos, ", ")));
 
-  tamp::SolveOptions solve_options;
-  solve_options.time_limit = flags.problem_time_limit;
-  inference::TampTester tester(std::move(problems), solve_options, flags.memoize);
+  inference::TampTesterOptions tester_options;
+  tester_options.solve.time_limit = flags.problem_time_limit;
+  tester_options.memoize = flags.memoize;
+  tester_options.tie_breakings = flags.tie_breakings;
+  tester_options.rebound_plans = flags.rebound_plans;
+  inference::TampTester tester(std::move(problems), tester_options);
 
   std::optional<inference::Scores> scores;
   if (!flags.scores.empty())
@@ -109,6 +113,8 @@ int run_infer(const InferFlags& flags) {
     if (flags.memoize)
       fmt::print("  {} motion-planner queries answered from the memo\n",
                  result.memoized_motion_queries);
+    for (const inference::FreeParameter& free : result.free_parameters)
+      fmt::print("  free parameter: {}\n", inference::to_string(free));
     if (!result.unbuilt_actions.empty())
       fmt::print("  actions without demonstrations: {}\n", fmt::join(result.unbuilt_actions, ", "));
     if (!result.failure.empty())
@@ -150,6 +156,7 @@ void add_infer_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--memoize", flags->memoize,
                 "Answer steps asked again in an identical situation from a memo (exact; counted "
                 "as memoized_motion_queries)");
+  add_tester_options(*cmd, flags->tie_breakings, flags->rebound_plans);
   cmd->add_flag("--json", flags->json, "Print one JSON object");
   cmd->callback([flags, generator, &exit_code] {
     flags->generator_flags_given = std::any_of(generator.begin(), generator.end(),

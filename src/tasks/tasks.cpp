@@ -407,6 +407,11 @@ std::vector<TampProblem> generate_many(std::string_view task, int objects, int c
   return out;
 }
 
+int default_validation_objects(std::string_view task) {
+  const TaskInfo& info = find_task(task);
+  return std::clamp(3, info.min_objects, info.max_objects);
+}
+
 std::vector<tamp::TaskRule> task_rules(std::string_view task) {
   const Entry& e = find_entry(task);
   return e.rules ? e.rules() : std::vector<tamp::TaskRule>{};

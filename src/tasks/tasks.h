@@ -35,6 +35,9 @@ tamp::TampProblem generate(std::string_view task, int objects, std::uint64_t see
 std::vector<tamp::TampProblem> generate_many(std::string_view task, int objects, int count,
                                              std::uint64_t first_seed);
 
+// How many objects the validation problems of `infer` have by default: 3 within the task's range.
+int default_validation_objects(std::string_view task);
+
 // The rules every scene of the task's executions must meet (Hanoi: never a larger disc on a
 // smaller one); most tasks have none. Throws InputError naming the known tasks for an unknown one.
 std::vector<tamp::TaskRule> task_rules(std::string_view task);

@@ -289,6 +289,39 @@ TEST(Cli, InferWithMemoizeFindsTheSameDomainPosingFewerQueries) {
   std::filesystem::remove(memo_out);
 }
 
+// The stacking domain found leaves out `clear`: stack's ?x2 is free, and infer says what bound it.
+TEST(Cli, InferReportsFreeParameters) {
+  const std::string out = temp_path("inferred-free.pddl");
+  const Outcome o = run(infer_args("--task stacking --validation 3", out));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const di::Json j = di::parse_json(o.out, "stdout");
+  ASSERT_TRUE(j["free_parameters"].is_array());
+  for (const auto& f : j["free_parameters"]) {
+    EXPECT_TRUE(f["action"].is_string());
+    EXPECT_EQ(f["parameter"].get<std::string>().rfind("?x", 0), 0u);
+    EXPECT_TRUE(f["bound_in_demonstrations"].is_array());
+  }
+  const Outcome text = run("infer --demo " + shipped("demos/stacking-n3-s0.json") + " --scores " +
+                           shipped("scores/stacking.json") + " --task stacking -o " + out);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_EQ(text.out.find("free parameter: ") != std::string::npos, !j["free_parameters"].empty())
+      << text.out;
+  expect_usage_error(infer_args("--task stacking --tie-breakings 0", out),
+                     "tie-breakings must be at least 1");
+  std::filesystem::remove(out);
+}
+
+TEST(Cli, BenchGeneralisationReportsItsScoreSource) {
+  const Outcome o = run("bench generalisation --json --task painting --demo-seeds 0 --fresh 1");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const di::Json j = di::parse_json(o.out, "stdout");
+  EXPECT_EQ(j["scores_source"], "oracle");
+  ASSERT_EQ(j["tasks"].size(), 1u);
+  EXPECT_EQ(j["tasks"][0]["task"], "painting");
+  EXPECT_EQ(j["tasks"][0]["fresh"][0]["objects"], 9);
+  EXPECT_EQ(j["tasks"][0]["fresh"][0]["tried"], 1);
+}
+
 TEST(Cli, InferTakesTheTaskOrValidationFilesNotBoth) {
   const std::string path = temp_path("validation.json");
   const std::string out = temp_path("never.pddl");
