@@ -87,13 +87,18 @@ int run_inference_bench(InferenceBenchFlags& flags) {
   if (flags.json) {
     fmt::print("{}\n", out.dump());
   } else {
-    fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>8} {:>7} {:>6} {:>9}  {}\n", "task", "method",
-               "solved", "size", "queries", "memoized", "planner", "tests", "fresh", "domain set");
+    fmt::print("scores from {}\n", out["scores_source"].get<std::string>());
+    fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>8} {:>7} {:>6} {:>9} {:>9}  {}\n", "task",
+               "method", "solved", "size", "queries", "memoized", "planner", "tests", "fresh",
+               "fresh@max", "domain set");
     for (const auto& r : rows) {
-      fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>8} {:>7} {:>6} {:>4}/{:<4}  {}\n", r.task,
-                 inference::to_string(r.method), r.solved ? "yes" : "no", r.size, r.motion_queries,
-                 r.memoized_motion_queries, r.planner_calls, r.tests, r.fresh_solved, r.fresh_tried,
+      fmt::print("{:<16} {:<14} {:>6} {:>4} {:>8} {:>8} {:>7} {:>6} {:>4}/{:<4} {:>4}/{:<4}  {}\n",
+                 r.task, inference::to_string(r.method), r.solved ? "yes" : "no", r.size,
+                 r.motion_queries, r.memoized_motion_queries, r.planner_calls, r.tests,
+                 r.fresh_solved, r.fresh_tried, r.fresh_max_solved, r.fresh_max_tried,
                  r.solved ? r.domain_set : r.failure);
+      if (r.fresh_max_solved < r.fresh_max_tried)
+        fmt::print("  at {} objects: {}\n", r.max_objects, r.fresh_max_failure);
     }
     for (const auto& [task, ratio] : out["ratios"].items())
       fmt::print("{}: ours / contraction queries = {:.3f}\n", task, ratio.get<double>());
@@ -215,6 +220,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   inference_cmd->add_option("--demo-seed-sets", inference_flags->options.demo_seed_sets,
                             "Demonstration sets Algorithm 1 is also run from (fresh success at the "
                             "largest size)");
+  inference_cmd->add_option("--fresh-at-max", inference_flags->options.fresh_at_max,
+                            "Fresh problems of the largest size per demonstration set");
   inference_cmd->callback([inference_flags, &exit_code] {
     exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
   });
