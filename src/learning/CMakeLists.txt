@@ -13,6 +13,10 @@ add_library(di_learning_nn OBJECT nn.cpp graph_batch.cpp)
 set_target_properties(di_learning_nn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(di_learning_nn PUBLIC ${DI_SOURCE_DIR}/src)
 target_link_libraries(di_learning_nn PUBLIC torch fmt::fmt spdlog::spdlog)
+# GCC 12 under the sanitizers reports a false maybe-uninitialized inside libtorch's headers
+# (c10::optional<at::Generator> copied by Tensor::uniform_), at the line of ours that inlines it;
+# -isystem cannot silence a warning reported there, so it is off for the code that includes them.
+target_compile_options(di_learning_nn PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 add_library(di_learning_torch MODULE torch_backend.cpp)
 target_link_libraries(di_learning_torch PRIVATE di_learning_nn)
