@@ -39,11 +39,11 @@ Eigen::Vector3d in_fixture_frame(const Fixture& f, const Body& b) {
   return f.pose.inverse() * b.pose.translation();
 }
 
-bool centre_in_region(const Fixture& f, const Body& b) {
+bool centre_in_region(const Fixture& f, const Body& b, double slack) {
   const world::PlacementRegion r = world::placement_region(f);
   const Eigen::Vector3d local = in_fixture_frame(f, b);
-  return std::abs(local.x()) <= r.half_extents.x() + 1e-3 &&
-         std::abs(local.y()) <= r.half_extents.y() + 1e-3;
+  return std::abs(local.x()) <= r.half_extents.x() + 1e-3 + slack &&
+         std::abs(local.y()) <= r.half_extents.y() + 1e-3 + slack;
 }
 
 double floor_z(const Fixture& f) {
@@ -61,14 +61,18 @@ bool is_body(const ObjectRef& r) {
   return !r.fixture && r.index >= 0;
 }
 
-Classifier unary_body(std::function<bool(const Scene&, int)> f) {
-  return [f = std::move(f)](const Scene& s, Args a) { return is_body(a[0]) && f(s, a[0].index); };
+Classifier unary_body(std::function<bool(const Scene&, int, const Slack&)> f) {
+  return [f = std::move(f)](const Scene& s, Args a, const Slack& slack) {
+    return is_body(a[0]) && f(s, a[0].index, slack);
+  };
 }
 
+// A lenient slack lowers the threshold by its fraction, a strict one raises it.
 Classifier property_at_least(std::string name, double threshold, bool strict) {
-  return unary_body([name, threshold, strict](const Scene& s, int i) {
+  return unary_body([name, threshold, strict](const Scene& s, int i, const Slack& slack) {
     const double v = property(body(s, i), name);
-    return strict ? v > threshold : v >= threshold;
+    const double t = threshold * (1.0 - slack.fraction);
+    return strict ? v > t : v >= t;
   });
 }
 
@@ -218,8 +222,9 @@ int require_body(const Scene& s, std::string_view name) {
   return s.find_body(name);
 }
 
-bool covered(const Scene& s, int i) {
-  return !world::bodies_on(s, i).empty();
+// Something rests on body i; `slack` makes that easier (positive) or harder, like a classifier's.
+bool covered(const Scene& s, int i, const Slack& slack = {}) {
+  return !world::bodies_on(s, i, 0.005 + slack.distance, -slack.distance).empty();
 }
 
 using Names = std::span<const std::string>;
@@ -492,23 +497,26 @@ std::optional<ObjectRef> resolve(const Scene& scene, std::string_view name) {
   return std::nullopt;
 }
 
-bool on_table(const Scene& s, int i) {
+bool on_table(const Scene& s, int i, const Slack& slack) {
   const Body& b = body(s, i);
-  return !s.holding(i) && std::abs(world::bottom_z(b) - s.table.top()) <= kRestTolerance;
+  return !s.holding(i) &&
+         std::abs(world::bottom_z(b) - s.table.top()) <= kRestTolerance + slack.distance;
 }
 
-bool rests_on_fixture(const Scene& s, int i, int f) {
+bool rests_on_fixture(const Scene& s, int i, int f, const Slack& slack) {
   const Body& b = body(s, i);
   const Fixture& fx = fixture(s, f);
-  return !s.holding(i) && std::abs(world::bottom_z(b) - floor_z(fx)) <= kRestTolerance &&
-         centre_in_region(fx, b);
+  return !s.holding(i) &&
+         std::abs(world::bottom_z(b) - floor_z(fx)) <= kRestTolerance + slack.distance &&
+         centre_in_region(fx, b, slack.distance);
 }
 
-bool inside_fixture(const Scene& s, int i, int f) {
+bool inside_fixture(const Scene& s, int i, int f, const Slack& slack) {
   const Body& b = body(s, i);
   const Fixture& fx = fixture(s, f);
   const double z = world::bottom_z(b) - floor_z(fx);
-  return !s.holding(i) && z >= -kRestTolerance && z <= 0.3 && centre_in_region(fx, b);
+  return !s.holding(i) && z >= -kRestTolerance - slack.distance && z <= 0.3 + slack.distance &&
+         centre_in_region(fx, b, slack.distance);
 }
 
 Vocabulary::Vocabulary() : skills_(make_skills()) {
@@ -529,35 +537,41 @@ Vocabulary::Vocabulary() : skills_(make_skills()) {
     signature_.predicates.push_back({std::move(name), std::move(types)});
     classifiers_.push_back(std::move(c));
   };
-  pred("on", {"item", "object"}, [](const Scene& s, Args a) {
+  pred("on", {"item", "object"}, [](const Scene& s, Args a, const Slack& slack) {
     if (!is_body(a[0]) || s.holding(a[0].index))
       return false;
     if (a[1].fixture)
-      return rests_on_fixture(s, a[0].index, a[1].index);
+      return rests_on_fixture(s, a[0].index, a[1].index, slack);
     return a[0].index != a[1].index && !s.holding(a[1].index) &&
-           world::rests_on(body(s, a[0].index), body(s, a[1].index), kRestTolerance);
+           world::rests_on(body(s, a[0].index), body(s, a[1].index),
+                           kRestTolerance + slack.distance, -slack.distance);
   });
-  pred("on-table", {"item"}, unary_body([](const Scene& s, int i) { return on_table(s, i); }));
-  pred("clear", {"object"}, [](const Scene& s, Args a) {
+  pred("on-table", {"item"},
+       unary_body([](const Scene& s, int i, const Slack& slack) { return on_table(s, i, slack); }));
+  // Clear is "nothing rests on it": a lenient clear is a strict resting test.
+  pred("clear", {"object"}, [](const Scene& s, Args a, const Slack& slack) {
     if (a[0].fixture) {
       for (std::size_t i = 0; i < s.bodies.size(); ++i)
-        if (rests_on_fixture(s, static_cast<int>(i), a[0].index))
+        if (rests_on_fixture(s, static_cast<int>(i), a[0].index, -slack))
           return false;
       return true;
     }
-    return !s.holding(a[0].index) && !covered(s, a[0].index);
+    return !s.holding(a[0].index) && !covered(s, a[0].index, -slack);
   });
-  pred("holding", {"item"}, unary_body([](const Scene& s, int i) { return s.holding(i); }));
-  pred("hand-empty", {}, [](const Scene& s, Args) { return !s.robot.attached.has_value(); });
-  pred("in", {"item", "place"}, [](const Scene& s, Args a) {
-    return is_body(a[0]) && a[1].fixture && inside_fixture(s, a[0].index, a[1].index);
+  pred("holding", {"item"},
+       unary_body([](const Scene& s, int i, const Slack&) { return s.holding(i); }));
+  pred("hand-empty", {},
+       [](const Scene& s, Args, const Slack&) { return !s.robot.attached.has_value(); });
+  pred("in", {"item", "place"}, [](const Scene& s, Args a, const Slack& slack) {
+    return is_body(a[0]) && a[1].fixture && inside_fixture(s, a[0].index, a[1].index, slack);
   });
-  pred("clean", {"item"},
-       unary_body([](const Scene& s, int i) { return property(body(s, i), "dirt") < kCleanDirt; }));
+  pred("clean", {"item"}, unary_body([](const Scene& s, int i, const Slack& slack) {
+         return property(body(s, i), "dirt") < kCleanDirt * (1.0 + slack.fraction);
+       }));
   pred("cooked", {"item"}, property_at_least("doneness", kCookedDoneness, false));
   pred("painted", {"item"}, property_at_least("paint", kPaintedPaint, false));
   pred("labeled", {"item"}, property_at_least("label", kLabeledLabel, false));
-  pred("smaller", {"item", "object"}, [](const Scene& s, Args a) {
+  pred("smaller", {"item", "object"}, [](const Scene& s, Args a, const Slack&) {
     if (!is_body(a[0]))
       return false;
     const double w = half_width(body(s, a[0].index));
@@ -569,18 +583,18 @@ Vocabulary::Vocabulary() : skills_(make_skills()) {
   });
   pred("hot", {"item"}, property_at_least("temperature", kHotTemperature, true));
   pred("wet", {"item"}, property_at_least("wetness", kWetWetness, true));
-  pred("near", {"item", "item"}, [](const Scene& s, Args a) {
+  pred("near", {"item", "item"}, [](const Scene& s, Args a, const Slack& slack) {
     return a[0].index != a[1].index && (body(s, a[0].index).pose.translation().head<2>() -
                                         body(s, a[1].index).pose.translation().head<2>())
-                                               .norm() < kNearDistance;
+                                               .norm() < kNearDistance + slack.distance;
   });
-  pred("left-of", {"item", "item"}, [](const Scene& s, Args a) {
+  pred("left-of", {"item", "item"}, [](const Scene& s, Args a, const Slack& slack) {
     return body(s, a[0].index).pose.translation().y() >
-           body(s, a[1].index).pose.translation().y() + 0.03;
+           body(s, a[1].index).pose.translation().y() + 0.03 - slack.distance;
   });
   pred("heavy", {"item"}, property_at_least("mass", kHeavyMass, true));
-  pred("upright", {"item"}, unary_body([](const Scene& s, int i) {
-         return body(s, i).pose.linear().col(2).z() > std::cos(15.0 * kPi / 180.0);
+  pred("upright", {"item"}, unary_body([](const Scene& s, int i, const Slack& slack) {
+         return body(s, i).pose.linear().col(2).z() > std::cos(15.0 * kPi / 180.0 + slack.angle);
        }));
 
   auto act = [&](std::string name, std::vector<std::string> types) {
@@ -606,8 +620,9 @@ const Vocabulary& Vocabulary::standard() {
   return v;
 }
 
-bool Vocabulary::holds(int predicate, const Scene& scene, std::span<const ObjectRef> args) const {
-  return classifiers_.at(static_cast<std::size_t>(predicate))(scene, args);
+bool Vocabulary::holds(int predicate, const Scene& scene, std::span<const ObjectRef> args,
+                       const Slack& slack) const {
+  return classifiers_.at(static_cast<std::size_t>(predicate))(scene, args, slack);
 }
 
 bool Vocabulary::is_a(std::string_view type, std::string_view parameter) const {
@@ -632,19 +647,27 @@ bool Vocabulary::holds(const Scene& scene, const demo::NamedAtom& atom) const {
   return holds(*p, scene, refs);
 }
 
-demo::LogicalState Vocabulary::abstract(const Scene& scene,
-                                        std::span<const demo::ObjectDecl> objects,
-                                        std::span<const std::string> only) const {
+void Vocabulary::for_each_ground(
+    const Scene& scene, std::span<const demo::ObjectDecl> objects,
+    std::span<const std::string> only,
+    const std::function<void(int, std::span<const ObjectRef>,
+                             std::span<const demo::ObjectDecl* const>)>& visit) const {
   std::vector<ObjectRef> refs;
   std::vector<const demo::ObjectDecl*> present;
+  std::vector<std::optional<pddl::TypeId>> present_type;  // looked up once, not per predicate
   for (const demo::ObjectDecl& o : objects) {
     if (const auto r = resolve(scene, o.name)) {
       refs.push_back(*r);
       present.push_back(&o);
+      present_type.push_back(signature_.types.find_type(o.type));
     }
   }
-  demo::LogicalState state;
+  auto fits = [&](std::size_t o, const std::optional<pddl::TypeId>& parameter) {
+    return present_type[o] && parameter &&
+           signature_.types.is_subtype(*present_type[o], *parameter);
+  };
   std::vector<ObjectRef> args;
+  std::vector<const demo::ObjectDecl*> decls;
   std::vector<std::size_t> pick;
   for (std::size_t p = 0; p < signature_.predicates.size(); ++p) {
     const ElementSignature& sig = signature_.predicates[p];
@@ -654,8 +677,9 @@ demo::LogicalState Vocabulary::abstract(const Scene& scene,
     std::vector<std::vector<std::size_t>> candidates(sig.parameter_types.size());
     bool empty = false;
     for (std::size_t k = 0; k < sig.parameter_types.size(); ++k) {
+      const auto parameter = signature_.types.find_type(sig.parameter_types[k]);
       for (std::size_t o = 0; o < present.size(); ++o)
-        if (is_a(present[o]->type, sig.parameter_types[k]))
+        if (fits(o, parameter))
           candidates[k].push_back(o);
       empty = empty || candidates[k].empty();
     }
@@ -664,14 +688,12 @@ demo::LogicalState Vocabulary::abstract(const Scene& scene,
     pick.assign(sig.parameter_types.size(), 0);
     while (true) {
       args.clear();
-      for (std::size_t k = 0; k < pick.size(); ++k)
+      decls.clear();
+      for (std::size_t k = 0; k < pick.size(); ++k) {
         args.push_back(refs[candidates[k][pick[k]]]);
-      if (classifiers_[p](scene, args)) {
-        demo::NamedAtom atom{sig.name, {}};
-        for (std::size_t k = 0; k < pick.size(); ++k)
-          atom.args.push_back(present[candidates[k][pick[k]]]->name);
-        state.insert(std::move(atom));
+        decls.push_back(present[candidates[k][pick[k]]]);
       }
+      visit(static_cast<int>(p), args, decls);
       std::size_t k = 0;
       while (k < pick.size() && ++pick[k] == candidates[k].size())
         pick[k++] = 0;
@@ -679,7 +701,41 @@ demo::LogicalState Vocabulary::abstract(const Scene& scene,
         break;
     }
   }
+}
+
+demo::LogicalState Vocabulary::abstract(const Scene& scene,
+                                        std::span<const demo::ObjectDecl> objects,
+                                        std::span<const std::string> only,
+                                        const Slack& slack) const {
+  demo::LogicalState state;
+  for_each_ground(
+      scene, objects, only,
+      [&](int p, std::span<const ObjectRef> args, std::span<const demo::ObjectDecl* const> decls) {
+        if (!classifiers_[static_cast<std::size_t>(p)](scene, args, slack))
+          return;
+        demo::NamedAtom atom{signature_.predicates[static_cast<std::size_t>(p)].name, {}};
+        for (const demo::ObjectDecl* d : decls)
+          atom.args.push_back(d->name);
+        state.insert(std::move(atom));
+      });
   return state;
+}
+
+std::vector<GroundAtom> Vocabulary::ground_atoms(const Scene& scene,
+                                                 std::span<const demo::ObjectDecl> objects,
+                                                 std::span<const std::string> only) const {
+  std::vector<GroundAtom> out;
+  for_each_ground(
+      scene, objects, only,
+      [&](int p, std::span<const ObjectRef> args, std::span<const demo::ObjectDecl* const> decls) {
+        GroundAtom g{p,
+                     {args.begin(), args.end()},
+                     {signature_.predicates[static_cast<std::size_t>(p)].name, {}}};
+        for (const demo::ObjectDecl* d : decls)
+          g.atom.args.push_back(d->name);
+        out.push_back(std::move(g));
+      });
+  return out;
 }
 
 }  // namespace di::tamp

@@ -35,13 +35,38 @@ inline constexpr double kHeavyMass = 0.3;        // kg
 inline constexpr double kRestTolerance = 0.006;  // metres between a bottom and its support
 inline constexpr double kNearDistance = 0.12;    // centre distance in the table plane
 
+// How far a classifier's thresholds move, for hysteresis over the frames of a noisy pose track
+// (demo layer): a positive slack makes every predicate easier to hold (lenient), a negative one
+// harder (strict), zero is the predicate's definition. Each classifier applies it to its own
+// thresholds, so that it stays the one definition of its predicate. A predicate defined by a
+// negation (clear: nothing rests on it) moves its inner test the other way. The sizes behind
+// `smaller` and the attachment behind `holding` and `hand-empty` take no slack.
+struct Slack {
+  double distance =
+      0.0;             // metres: rest tolerances, footprint overlaps, region borders, near, left-of
+  double angle = 0.0;  // radians: upright
+  double fraction = 0.0;  // of each property threshold (clean, cooked, hot, wet, painted, ...)
+
+  Slack operator-() const { return {-distance, -angle, -fraction}; }
+  bool operator==(const Slack&) const = default;
+};
+
 // A scene object a predicate or action argument refers to.
 struct ObjectRef {
   bool fixture = false;
   int index = -1;  // into Scene::bodies or Scene::fixtures
 };
 
-using Classifier = std::function<bool(const world::Scene&, std::span<const ObjectRef>)>;
+// A ground atom of P over scene objects: the predicate (into Signature::predicates), its resolved
+// arguments and its name.
+struct GroundAtom {
+  int predicate = 0;
+  std::vector<ObjectRef> args;
+  demo::NamedAtom atom;
+};
+
+using Classifier =
+    std::function<bool(const world::Scene&, std::span<const ObjectRef>, const Slack&)>;
 
 class Vocabulary {
  public:
@@ -53,20 +78,34 @@ class Vocabulary {
   const motion::SkillLibrary& skills() const { return skills_; }
 
   // The classifier of predicate `index` (into signature().predicates) on resolved arguments.
-  bool holds(int predicate, const world::Scene& scene, std::span<const ObjectRef> args) const;
+  bool holds(int predicate, const world::Scene& scene, std::span<const ObjectRef> args,
+             const Slack& slack = {}) const;
 
   // True when an object of vocabulary type `type` may bind to a parameter of type `parameter`.
   bool is_a(std::string_view type, std::string_view parameter) const;
 
-  // All true ground atoms over P (or over the predicates named in `only`) for the given objects.
-  // Objects absent from the scene are skipped.
+  // All true ground atoms over P (or over the predicates named in `only`) for the given objects,
+  // each classifier evaluated with `slack`. Objects absent from the scene are skipped.
   demo::LogicalState abstract(const world::Scene& scene, std::span<const demo::ObjectDecl> objects,
-                              std::span<const std::string> only = {}) const;
+                              std::span<const std::string> only = {},
+                              const Slack& slack = {}) const;
+  // Every ground atom abstract() evaluates for these objects in this scene (one per argument
+  // tuple of the parameters' types), for callers that evaluate them many times (holds above) in
+  // scenes with the same bodies and fixtures.
+  std::vector<GroundAtom> ground_atoms(const world::Scene& scene,
+                                       std::span<const demo::ObjectDecl> objects,
+                                       std::span<const std::string> only = {}) const;
   // One atom's truth; false when an argument is not in the scene or the name is not in P.
   bool holds(const world::Scene& scene, const demo::NamedAtom& atom) const;
 
  private:
   Vocabulary();
+  // Calls `visit` with each ground atom's predicate, resolved arguments and declarations.
+  void for_each_ground(
+      const world::Scene& scene, std::span<const demo::ObjectDecl> objects,
+      std::span<const std::string> only,
+      const std::function<void(int, std::span<const ObjectRef>,
+                               std::span<const demo::ObjectDecl* const>)>& visit) const;
   Signature signature_;
   std::vector<Classifier> classifiers_;
   motion::SkillLibrary skills_;
@@ -76,8 +115,8 @@ class Vocabulary {
 std::optional<ObjectRef> resolve(const world::Scene& scene, std::string_view name);
 
 // Geometric relations the classifiers and skills share.
-bool on_table(const world::Scene& s, int body);
-bool rests_on_fixture(const world::Scene& s, int body, int fixture);
-bool inside_fixture(const world::Scene& s, int body, int fixture);
+bool on_table(const world::Scene& s, int body, const Slack& slack = {});
+bool rests_on_fixture(const world::Scene& s, int body, int fixture, const Slack& slack = {});
+bool inside_fixture(const world::Scene& s, int body, int fixture, const Slack& slack = {});
 
 }  // namespace di::tamp

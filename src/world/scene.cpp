@@ -154,16 +154,17 @@ double top_z(const Body& b) {
   return b.pose.translation().z() + aligned_half_extents(b.pose, b.extents).z();
 }
 
-bool rests_on(const Body& upper, const Body& lower, double tolerance) {
+bool rests_on(const Body& upper, const Body& lower, double tolerance, double overlap_slack) {
   return std::abs(bottom_z(upper) - top_z(lower)) <= tolerance &&
-         footprint(upper).overlaps(footprint(lower));
+         footprint(upper).overlaps(footprint(lower), overlap_slack);
 }
 
-std::vector<int> bodies_on(const Scene& s, int index) {
+std::vector<int> bodies_on(const Scene& s, int index, double tolerance, double overlap_slack) {
   std::vector<int> out;
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     if (static_cast<int>(i) != index && !s.holding(static_cast<int>(i)) &&
-        rests_on(s.bodies[i], s.bodies[static_cast<std::size_t>(index)])) {
+        rests_on(s.bodies[i], s.bodies[static_cast<std::size_t>(index)], tolerance,
+                 overlap_slack)) {
       out.push_back(static_cast<int>(i));
     }
   }

@@ -110,10 +110,12 @@ Footprint footprint(const Body& b);
 double bottom_z(const Body& b);
 double top_z(const Body& b);
 // True when `upper` rests on `lower`: its bottom is at lower's top (within tolerance) and their
-// footprints overlap.
-bool rests_on(const Body& upper, const Body& lower, double tolerance = 0.005);
-// Bodies resting on bodies[index] (not counting a grasped body).
-std::vector<int> bodies_on(const Scene& s, int index);
+// footprints overlap (by more than `overlap_slack`; a negative slack accepts a near miss).
+bool rests_on(const Body& upper, const Body& lower, double tolerance = 0.005,
+              double overlap_slack = 0.0);
+// Bodies resting on bodies[index] (not counting a grasped body), with rests_on's parameters.
+std::vector<int> bodies_on(const Scene& s, int index, double tolerance = 0.005,
+                           double overlap_slack = 0.0);
 
 }  // namespace di::world
 
