@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "demo/fields.h"
 #include "motion/skills.h"
 #include "tamp/vocabulary.h"
 #include "world/scene_io.h"
@@ -23,16 +24,10 @@ using field::member;
 using field::number;
 using field::text;
 
-Eigen::Vector3d vec3(const Json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 3)
-    fail(where, "expected an array of 3 numbers");
-  return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
-}
-
 world::Pose pose(const Json& j, const std::string& where) {
   const Json& p = member(j, "position", where);
   const Json& q = member(j, "quaternion", where);
-  const Eigen::Vector3d t = vec3(p, where + ".position");
+  const Eigen::Vector3d t = vec3_from_json(p, where + ".position");
   if (!q.is_array() || q.size() != 4)
     fail(where + ".quaternion", "expected 4 numbers [x, y, z, w]");
   const std::string w = where + ".quaternion";
@@ -62,11 +57,9 @@ std::optional<int> held_body(const world::Scene& s, const world::Robot& robot) {
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     const world::Body& b = s.bodies[i];
     const Eigen::Vector3d local = tcp.inverse() * b.pose.translation();
-    const double across = std::min(b.extents.x(), b.extents.y());
     const bool between = std::hypot(local.x(), local.y()) < 0.02 && local.z() > -0.01 &&
                          local.z() < b.height() / 2 + 0.03;
-    const bool closed = s.robot.gripper <= std::max(b.extents.x(), b.extents.y()) + 0.003 &&
-                        s.robot.gripper >= across - 0.01;
+    const bool closed = gripper_closed_on(s.robot.gripper, b.extents);
     const double d = local.norm();
     if (between && closed && d < best_d) {
       best = static_cast<int>(i);
@@ -76,7 +69,27 @@ std::optional<int> held_body(const world::Scene& s, const world::Robot& robot) {
   return best;
 }
 
+Json slack_to_json(const tamp::Slack& s) {
+  return {{"distance", s.distance}, {"angle", s.angle}, {"fraction", s.fraction}};
+}
+
+tamp::Slack slack_from_json(const Json& j, const std::string& where) {
+  tamp::Slack s;
+  s.distance = number(member(j, "distance", where), where + ".distance");
+  s.angle = number(member(j, "angle", where), where + ".angle");
+  s.fraction = number(member(j, "fraction", where), where + ".fraction");
+  if (s.distance < 0 || s.angle < 0 || s.fraction < 0 || s.fraction >= 1)
+    fail(where, "margins must not be negative (and the fraction below 1)");
+  return s;
+}
+
 }  // namespace
+
+bool gripper_closed_on(double width, const Eigen::Vector3d& extents, double margin) {
+  const double across = std::min(extents.x(), extents.y());
+  const double wide = std::max(extents.x(), extents.y());
+  return width <= wide + 0.003 + margin && width >= across - 0.01 - margin;
+}
 
 std::vector<ObjectDecl> Demonstration::declarations() const {
   std::vector<ObjectDecl> out;
@@ -165,22 +178,74 @@ Json demonstration_to_json(const Demonstration& d) {
         o["properties"][k] = v;
       objs[movable[i]->name] = o;
     }
-    frames.push_back({{"time", f.time},
-                      {"objects", objs},
-                      {"robot",
-                       {{"joints", std::vector<double>(f.joints.data(), f.joints.data() + 7)},
-                        {"gripper", f.gripper}}}});
+    Json robot = {{"joints", std::vector<double>(f.joints.data(), f.joints.data() + 7)},
+                  {"gripper", f.gripper}};
+    if (f.held) {
+      robot["held"] =
+          *f.held < 0 ? Json(nullptr) : Json(movable[static_cast<std::size_t>(*f.held)]->name);
+    }
+    frames.push_back({{"time", f.time}, {"objects", objs}, {"robot", robot}});
   }
   Json actions = Json::array();
   for (const ActionSegment& a : d.actions) {
     actions.push_back({{"name", a.action}, {"args", a.args}, {"first", a.first}, {"last", a.last}});
   }
-  return {{"format", format_tag("demonstration", kFormatVersion)},
-          {"task", d.task},
-          {"objects", objects},
-          {"setting", world::scene_to_json(d.setting)},
-          {"frames", frames},
-          {"actions", actions}};
+  Json out = {{"format", format_tag("demonstration", kFormatVersion)},
+              {"task", d.task},
+              {"objects", objects},
+              {"setting", world::scene_to_json(d.setting)},
+              {"frames", frames},
+              {"actions", actions}};
+  if (d.hysteresis)
+    out["hysteresis"] = slack_to_json(*d.hysteresis);
+  return out;
+}
+
+ActionSegment action_segment_from_json(const Json& j, const std::string& w) {
+  ActionSegment a;
+  a.action = text(member(j, "name", w), w + ".name");
+  const Json& args = member(j, "args", w);
+  if (!args.is_array())
+    fail(w + ".args", "expected an array of object names");
+  for (std::size_t k = 0; k < args.size(); ++k)
+    a.args.push_back(text(args[k], fmt::format("{}.args[{}]", w, k)));
+  a.first = integer(member(j, "first", w), w + ".first");
+  a.last = integer(member(j, "last", w), w + ".last");
+  return a;
+}
+
+void check_action(const ActionSegment& a, std::span<const DemoObject> objects, int frames,
+                  int previous_last, const std::string& w) {
+  const tamp::Vocabulary& v = tamp::Vocabulary::standard();
+  const auto id = v.signature().find_action(a.action);
+  if (!id)
+    fail(w + ".name", fmt::format("unknown action '{}'", a.action));
+  const auto& types = v.signature().actions[static_cast<std::size_t>(*id)].parameter_types;
+  if (a.args.size() != types.size()) {
+    fail(w + ".args",
+         fmt::format("'{}' takes {} argument(s), got {}", a.action, types.size(), a.args.size()));
+  }
+  for (std::size_t k = 0; k < a.args.size(); ++k) {
+    const std::string& name = a.args[k];
+    const auto it = std::find_if(objects.begin(), objects.end(),
+                                 [&](const DemoObject& o) { return o.name == name; });
+    if (it == objects.end())
+      fail(fmt::format("{}.args[{}]", w, k), fmt::format("unknown object '{}'", name));
+    if (!v.is_a(it->type, types[k])) {
+      fail(fmt::format("{}.args[{}]", w, k),
+           fmt::format("'{}' is a {}, '{}' needs a {}", name, it->type, a.action, types[k]));
+    }
+  }
+  if (a.first < 0 || a.last >= frames) {
+    fail(w, fmt::format("segment [{}, {}] is out of range (frames 0 to {})", a.first, a.last,
+                        frames - 1));
+  }
+  if (a.first > a.last)
+    fail(w, fmt::format("segment [{}, {}] ends before it starts", a.first, a.last));
+  if (a.first < previous_last) {
+    fail(w, fmt::format("segment [{}, {}] starts before the previous one ends (frame {})", a.first,
+                        a.last, previous_last));
+  }
 }
 
 Demonstration demonstration_from_json(const Json& json, const std::string& source) {
@@ -207,7 +272,7 @@ Demonstration demonstration_from_json(const Json& json, const std::string& sourc
     }
     o.fixture = objects[i].value("fixture", false);
     o.shape = text(member(objects[i], "shape", w), w + ".shape");
-    o.size = vec3(member(objects[i], "size", w), w + ".size");
+    o.size = vec3_from_json(member(objects[i], "size", w), w + ".size");
     if ((o.size.array() < 0).any())
       fail(w + ".size", "extents must not be negative");
     if (o.fixture) {
@@ -267,52 +332,31 @@ Demonstration demonstration_from_json(const Json& json, const std::string& sourc
     f.gripper = number(member(robot, "gripper", w + ".robot"), w + ".robot.gripper");
     if (f.gripper < 0)
       fail(w + ".robot.gripper", "negative gripper width");
+    if (robot.contains("held")) {
+      const Json& h = robot["held"];
+      if (h.is_null()) {
+        f.held = -1;
+      } else {
+        const std::string name = text(h, w + ".robot.held");
+        const auto it = std::find_if(movable.begin(), movable.end(),
+                                     [&](const DemoObject* o) { return o->name == name; });
+        if (it == movable.end())
+          fail(w + ".robot.held", fmt::format("'{}' is not a movable object", name));
+        f.held = static_cast<int>(it - movable.begin());
+      }
+    }
     d.frames.push_back(std::move(f));
   }
+  if (json.contains("hysteresis"))
+    d.hysteresis = slack_from_json(json["hysteresis"], source + ": hysteresis");
   const Json& actions = member(json, "actions", source);
   if (!actions.is_array())
     fail(source + ": actions", "expected an array");
   int previous_last = 0;
   for (std::size_t i = 0; i < actions.size(); ++i) {
     const std::string w = fmt::format("{}: actions[{}]", source, i);
-    ActionSegment a;
-    a.action = text(member(actions[i], "name", w), w + ".name");
-    const auto id = v.signature().find_action(a.action);
-    if (!id)
-      fail(w + ".name", fmt::format("unknown action '{}'", a.action));
-    const auto& types = v.signature().actions[static_cast<std::size_t>(*id)].parameter_types;
-    const Json& args = member(actions[i], "args", w);
-    if (!args.is_array())
-      fail(w + ".args", "expected an array of object names");
-    if (args.size() != types.size()) {
-      fail(w + ".args",
-           fmt::format("'{}' takes {} argument(s), got {}", a.action, types.size(), args.size()));
-    }
-    for (std::size_t k = 0; k < args.size(); ++k) {
-      const std::string name = text(args[k], fmt::format("{}.args[{}]", w, k));
-      const auto it = std::find_if(d.objects.begin(), d.objects.end(),
-                                   [&](const DemoObject& o) { return o.name == name; });
-      if (it == d.objects.end())
-        fail(fmt::format("{}.args[{}]", w, k), fmt::format("unknown object '{}'", name));
-      if (!v.is_a(it->type, types[k])) {
-        fail(fmt::format("{}.args[{}]", w, k),
-             fmt::format("'{}' is a {}, '{}' needs a {}", name, it->type, a.action, types[k]));
-      }
-      a.args.push_back(name);
-    }
-    a.first = integer(member(actions[i], "first", w), w + ".first");
-    a.last = integer(member(actions[i], "last", w), w + ".last");
-    const int n = static_cast<int>(d.frames.size());
-    if (a.first < 0 || a.last >= n) {
-      fail(w, fmt::format("segment [{}, {}] is out of range (frames 0 to {})", a.first, a.last,
-                          n - 1));
-    }
-    if (a.first > a.last)
-      fail(w, fmt::format("segment [{}, {}] ends before it starts", a.first, a.last));
-    if (a.first < previous_last) {
-      fail(w, fmt::format("segment [{}, {}] starts before the previous one ends (frame {})",
-                          a.first, a.last, previous_last));
-    }
+    ActionSegment a = action_segment_from_json(actions[i], w);
+    check_action(a, d.objects, static_cast<int>(d.frames.size()), previous_last, w);
     previous_last = a.last;
     d.actions.push_back(std::move(a));
   }
@@ -327,26 +371,89 @@ void save_demonstration(const Demonstration& d, const std::string& path) {
   write_json_file(path, demonstration_to_json(d));
 }
 
-world::Scene scene_at(const Demonstration& d, int frame, const world::Robot& robot) {
+namespace {
+
+// Sets a scene built by scene_at for `d` to another frame of it (no allocation per frame).
+void set_frame(world::Scene& s, const Demonstration& d, int frame, const world::Robot& robot) {
   const Frame& f = d.frames.at(static_cast<std::size_t>(frame));
-  world::Scene s = d.setting;
-  s.bodies.clear();
-  std::size_t k = 0;
-  for (const DemoObject& o : d.objects) {
-    if (o.fixture)
-      continue;
-    world::Body b = body_of(o);
-    b.pose = f.poses[k];
-    b.properties = f.properties[k];
-    s.bodies.push_back(std::move(b));
-    ++k;
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    s.bodies[k].pose = f.poses[k];
+    s.bodies[k].properties = f.properties[k];
   }
   s.robot.joints = f.joints;
   s.robot.gripper = f.gripper;
   s.robot.attached.reset();
-  if (const auto held = held_body(s, robot))
+  if (f.held) {
+    if (*f.held >= 0)
+      world::attach(s, robot, *f.held);
+  } else if (const auto held = held_body(s, robot)) {
     world::attach(s, robot, *held);
+  }
+}
+
+}  // namespace
+
+world::Scene scene_at(const Demonstration& d, int frame, const world::Robot& robot) {
+  world::Scene s = d.setting;
+  s.bodies.clear();
+  for (const DemoObject& o : d.objects)
+    if (!o.fixture)
+      s.bodies.push_back(body_of(o));
+  set_frame(s, d, frame, robot);
   return s;
+}
+
+LogicalState hysteresis_step(const LogicalState& previous, const LogicalState& strict,
+                             const LogicalState& lenient) {
+  LogicalState out = strict;
+  for (const NamedAtom& a : previous)
+    if (lenient.contains(a))
+      out.insert(a);
+  return out;
+}
+
+StateSequence::StateSequence(std::vector<NamedAtom> atoms, int frames)
+    : atoms_(std::move(atoms)),
+      frames_(frames),
+      bits_(static_cast<std::size_t>(frames) * atoms_.size(), 0) {}
+
+LogicalState StateSequence::at(int frame) const {
+  LogicalState out;
+  for (std::size_t i = 0; i < atoms_.size(); ++i)
+    if (holds(frame, i))
+      out.insert(atoms_[i]);
+  return out;
+}
+
+StateSequence logical_states(const Demonstration& d, const world::Robot& robot,
+                             std::span<const std::string> only) {
+  const tamp::Vocabulary& v = tamp::Vocabulary::standard();
+  const int n = static_cast<int>(d.frames.size());
+  const std::vector<ObjectDecl> objects = d.declarations();
+  world::Scene s = scene_at(d, 0, robot);
+  const std::vector<tamp::GroundAtom> ground = v.ground_atoms(s, objects, only);
+  std::vector<NamedAtom> names;
+  for (const tamp::GroundAtom& g : ground)
+    names.push_back(g.atom);
+  StateSequence out(std::move(names), n);
+  const tamp::Slack plain{};
+  for (int k = 0; k < n; ++k) {
+    if (k > 0)
+      set_frame(s, d, k, robot);
+    for (std::size_t i = 0; i < ground.size(); ++i) {
+      const tamp::GroundAtom& g = ground[i];
+      bool value;
+      if (!d.hysteresis || k == 0) {
+        value = v.holds(g.predicate, s, g.args, plain);
+      } else {
+        // Gained under the strict classifiers, kept under the lenient ones.
+        value = v.holds(g.predicate, s, g.args, -*d.hysteresis) ||
+                (out.holds(k - 1, i) && v.holds(g.predicate, s, g.args, *d.hysteresis));
+      }
+      out.set(k, i, value);
+    }
+  }
+  return out;
 }
 
 LogicalTrajectory logical_trajectory(const Demonstration& d, const world::Robot& robot,
@@ -354,7 +461,14 @@ LogicalTrajectory logical_trajectory(const Demonstration& d, const world::Robot&
   const tamp::Vocabulary& v = tamp::Vocabulary::standard();
   LogicalTrajectory t;
   t.objects = d.declarations();
-  auto state = [&](int frame) { return v.abstract(scene_at(d, frame, robot), t.objects, only); };
+  StateSequence filtered;
+  if (d.hysteresis)
+    filtered = logical_states(d, robot, only);
+  auto state = [&](int frame) {
+    if (d.hysteresis)
+      return filtered.at(frame);
+    return v.abstract(scene_at(d, frame, robot), t.objects, only);
+  };
   t.initial = state(0);
   for (const ActionSegment& a : d.actions) {
     t.steps.push_back({a.action, a.args, state(a.first), state(a.last)});

@@ -9,6 +9,11 @@
 // Segments: frame `first` is the scene when the action is triggered (its pre-image, paper
 // Definition IV.1), frame `last` the scene when it has completed (its post-image, Definition IV.2);
 // consecutive segments may share a boundary frame but not overlap.
+//
+// Demonstrations imported from pose tracks (track_import.h) say what the hand holds in every
+// frame (decided from the gripper log over time, with hysteresis) instead of leaving it to the
+// tool centre point, and carry the hysteresis margins of their classifiers: their logical states
+// are filtered over all frames (logical_states) rather than read off one frame each.
 #pragma once
 
 #include <optional>
@@ -19,6 +24,7 @@
 #include "demo/logical.h"
 #include "tamp/problem.h"
 #include "tamp/solver.h"
+#include "tamp/vocabulary.h"
 #include "world/robot.h"
 #include "world/scene.h"
 
@@ -38,6 +44,9 @@ struct Frame {
   std::vector<world::Properties> properties;
   world::JointVector joints = world::JointVector::Zero();
   double gripper = 0.08;
+  // What the hand holds, when the frame says so: -1 nothing, else an index into the movable
+  // objects. Unset: decided from the gripper width and the tool centre point (recordings).
+  std::optional<int> held;
 };
 
 struct ActionSegment {
@@ -54,6 +63,8 @@ struct Demonstration {
   world::Scene setting;             // table, fixtures, robot base; no bodies
   std::vector<Frame> frames;
   std::vector<ActionSegment> actions;
+  // Set for tracked demonstrations: the classifiers' hysteresis margins (see logical_states).
+  std::optional<tamp::Slack> hysteresis;
 
   std::vector<ObjectDecl> declarations() const;
   int movable_count() const;
@@ -69,12 +80,60 @@ Json demonstration_to_json(const Demonstration& d);
 // segments); throws InputError naming `source` and the offending field.
 Demonstration demonstration_from_json(const Json& json, const std::string& source);
 Demonstration load_demonstration(const std::string& path);
+// An action segment's fields ({"name", "args", "first", "last"}), read without the checks below;
+// throws InputError naming `where` for a missing or mistyped field.
+ActionSegment action_segment_from_json(const Json& j, const std::string& where);
+// The checks of one action segment (name and arity in the vocabulary, declared arguments of the
+// parameters' types, within `frames`, not before `previous_last`); throws InputError naming
+// `where` ("demo.json: actions[2]").
+void check_action(const ActionSegment& a, std::span<const DemoObject> objects, int frames,
+                  int previous_last, const std::string& where);
 void save_demonstration(const Demonstration& d, const std::string& path);  // atomic
+
+// Whether a gripper opened `width` wide is closed on a body of these extents: about as wide as
+// the body across (between its smaller horizontal extent less 1 cm and its larger plus 3 mm).
+// `margin` widens the band on both sides (the hysteresis of tracked grasps).
+bool gripper_closed_on(double width, const Eigen::Vector3d& extents, double margin = 0.0);
 
 // The scene of a frame, rebuilt from the frame alone.
 world::Scene scene_at(const Demonstration& d, int frame, const world::Robot& robot);
 
-// Pre- and post-image of every action (over all of P, or over the predicates named in `only`).
+// The logical states of a demonstration's frames, as bits over its ground atoms.
+class StateSequence {
+ public:
+  StateSequence() = default;
+  StateSequence(std::vector<NamedAtom> atoms, int frames);
+
+  int frames() const { return frames_; }
+  const std::vector<NamedAtom>& atoms() const { return atoms_; }
+  bool holds(int frame, std::size_t atom) const { return bits_[index(frame, atom)] != 0; }
+  void set(int frame, std::size_t atom, bool value) { bits_[index(frame, atom)] = value ? 1 : 0; }
+  LogicalState at(int frame) const;
+
+ private:
+  std::size_t index(int frame, std::size_t atom) const {
+    return static_cast<std::size_t>(frame) * atoms_.size() + atom;
+  }
+  std::vector<NamedAtom> atoms_;
+  int frames_ = 0;
+  std::vector<char> bits_;
+};
+
+// The logical state of every frame (over all of P, or the predicates named in `only`). Without
+// d.hysteresis each frame is abstracted alone. With margins m, frame 0 is abstracted as it is
+// and every later frame t keeps an atom of frame t-1 while it holds under the lenient
+// classifiers (slack +m) and gains one only when it holds under the strict ones (slack -m), so a
+// pose jittering around a threshold does not make atoms flicker.
+StateSequence logical_states(const Demonstration& d, const world::Robot& robot,
+                             std::span<const std::string> only = {});
+
+// One step of that filter on named states: the state after `previous` given a frame's strict and
+// lenient states.
+LogicalState hysteresis_step(const LogicalState& previous, const LogicalState& strict,
+                             const LogicalState& lenient);
+
+// Pre- and post-image of every action (over all of P, or over the predicates named in `only`),
+// read from logical_states.
 LogicalTrajectory logical_trajectory(const Demonstration& d, const world::Robot& robot,
                                      std::span<const std::string> only = {});
 LogicalTrajectory logical_trajectory(const Demonstration& d);
