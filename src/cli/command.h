@@ -41,5 +41,7 @@ void add_solve_command(CLI::App& app, int& exit_code);
 void add_record_command(CLI::App& app, int& exit_code);
 void add_abstract_command(CLI::App& app, int& exit_code);
 void add_generate_command(CLI::App& app, int& exit_code);
+void add_import_track_command(CLI::App& app, int& exit_code);
+void add_export_track_command(CLI::App& app, int& exit_code);
 
 }  // namespace di::cli

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   di::cli::add_record_command(app, exit_code);
   di::cli::add_abstract_command(app, exit_code);
   di::cli::add_generate_command(app, exit_code);
+  di::cli::add_import_track_command(app, exit_code);
+  di::cli::add_export_track_command(app, exit_code);
 
   app.parse_complete_callback([&] { di::setup_logging(verbosity); });
   try {

@@ -1,0 +1,72 @@
+// domain-infer export-track demo.json --noise-mm S --noise-deg D --drop P --seed K -o DIR: a
+// demonstration written as a pose track (BOP files, objects.json, gripper.csv), with tracker-like
+// noise and dropped detections.
+#include <fmt/core.h>
+
+#include "cli/command.h"
+#include "core/json.h"
+#include "demo/track_export.h"
+
+namespace di::cli {
+
+namespace {
+
+struct ExportFlags {
+  std::string demo, output;
+  demo::TrackExportOptions options;
+  bool no_joints = false;
+  bool json = false;
+};
+
+int run_export(ExportFlags& f) {
+  f.options.joints = !f.no_joints;
+  const demo::Demonstration d = demo::load_demonstration(f.demo);
+  const demo::TrackInputs t = demo::export_track(d, f.options);
+  demo::write_track(t, f.output);
+  int detections = 0;
+  for (const auto& frame : t.poses)
+    detections += static_cast<int>(frame.detections.size());
+  if (f.json) {
+    fmt::print("{}\n", Json{{"output", f.output},
+                            {"frames", t.poses.size()},
+                            {"detections", detections},
+                            {"with_actions", f.options.with_actions}}
+                           .dump());
+  } else {
+    fmt::print("{} frames, {} detections -> {}/\n", t.poses.size(), detections, f.output);
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_export_track_command(CLI::App& app, int& exit_code) {
+  auto f = std::make_shared<ExportFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "export-track", "Write a demonstration as a pose track (BOP files) with tracker-like noise");
+  cmd->add_option("demonstration", f->demo, "demonstration@1 JSON file")->required();
+  cmd->add_option("--noise-mm", f->options.noise_mm, "Position noise sigma (mm, camera frame)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--noise-deg", f->options.noise_deg, "Rotation noise sigma (degrees)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--drop", f->options.drop, "Probability that a detection is left out")
+      ->check(CLI::Range(0.0, 0.999));
+  cmd->add_option("--seed", f->options.seed, "Seed of the noise");
+  cmd->add_option("--pad", f->options.pad_s,
+                  "Seconds of still frames before the first frame and after the last")
+      ->check(CLI::Range(0.0, 3600.0));
+  cmd->add_option("--fps", f->options.fps,
+                  "Frame rate of the track (more frames between the recorded ones; default: the "
+                  "demonstration's)")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("-o,--output", f->output, "Folder to write the files into")->required();
+  cmd->add_flag("--with-actions", f->options.with_actions,
+                "Also write actions.json with the demonstration's segments");
+  cmd->add_flag("--camera-in-objects", f->options.camera_in_objects,
+                "Camera pose in objects.json (camera_in_base), not in scene_camera.json");
+  cmd->add_flag("--no-joints", f->no_joints, "gripper.csv without the arm's joints");
+  cmd->add_flag("--json", f->json, "Print one JSON object");
+  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_export(*f); }); });
+}
+
+}  // namespace di::cli

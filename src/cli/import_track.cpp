@@ -1,0 +1,91 @@
+// domain-infer import-track --poses scene_gt.json --camera scene_camera.json --objects objects.json
+// [--gripper gripper.csv] [--actions actions.json] -o demo.json: a demonstration@1 from a pose
+// track (BOP files), with automatic segmentation when no labels are given.
+#include <fmt/format.h>
+
+#include "cli/command.h"
+#include "core/json.h"
+#include "demo/track_import.h"
+
+namespace di::cli {
+
+namespace {
+
+struct ImportFlags {
+  std::string poses, camera, objects, gripper, actions, output;
+  demo::TrackImportOptions options;
+  bool allow_unexplained = false;
+  bool json = false;
+};
+
+int run_import(const ImportFlags& f) {
+  const demo::TrackInputs in =
+      demo::read_track_inputs(f.poses, f.camera, f.objects, f.gripper, f.actions);
+  const demo::TrackImportResult r = demo::import_track(in, f.options);
+  const demo::TrackImportReport& report = r.report;
+  const bool ok = report.labelled || report.segmentation.ok();
+  if (ok || f.allow_unexplained)
+    demo::save_demonstration(r.demonstration, f.output);
+  if (f.json) {
+    Json out = demo::to_json(report);
+    out["output"] = ok || f.allow_unexplained ? Json(f.output) : Json(nullptr);
+    out["actions"] = Json::array();
+    for (const demo::ActionSegment& a : r.demonstration.actions)
+      out["actions"].push_back(
+          {{"name", a.action}, {"args", a.args}, {"first", a.first}, {"last", a.last}});
+    fmt::print("{}\n", out.dump());
+  } else {
+    for (const demo::TrackWarning& w : report.warnings)
+      fmt::print(stderr, "warning: {}\n", w.message);
+    fmt::print("{} frames, {} detections, {} object-frames interpolated, {} grasps\n",
+               report.frames, report.detections, report.interpolated, report.grasps);
+    for (const demo::ActionSegment& a : r.demonstration.actions)
+      fmt::print("  frames {:>4}-{:<4} ({}{}{})\n", a.first, a.last, a.action,
+                 a.args.empty() ? "" : " ", fmt::join(a.args, " "));
+    for (const std::string& p : report.segmentation.problems)
+      fmt::print(stderr, "unexplained: {}\n", p);
+    if (ok || f.allow_unexplained)
+      fmt::print("{} actions -> {}\n", r.demonstration.actions.size(), f.output);
+  }
+  if (!ok) {
+    if (!f.json && !f.allow_unexplained)
+      fmt::print(stderr,
+                 "import-track: {} segment(s) left unexplained; nothing written (label them with "
+                 "--actions, or keep the explained ones with --allow-unexplained)\n",
+                 report.segmentation.problems.size());
+    return kExitNegative;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_import_track_command(CLI::App& app, int& exit_code) {
+  auto f = std::make_shared<ImportFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "import-track",
+      "A demonstration from a pose track (BOP scene_gt.json and scene_camera.json)");
+  cmd->add_option("--poses", f->poses, "BOP scene_gt.json: object poses per frame")->required();
+  cmd->add_option("--camera", f->camera, "BOP scene_camera.json: the camera per frame")->required();
+  cmd->add_option("--objects", f->objects, "objects.json (track-objects@1): obj_id -> objects")
+      ->required();
+  cmd->add_option("--gripper", f->gripper, "gripper.csv: time,width[,j1..j7]");
+  cmd->add_option("--actions", f->actions, "actions.json (track-actions@1): labelled segments");
+  cmd->add_option("-o,--output", f->output, "demonstration@1 JSON file to write")->required();
+  cmd->add_option("--max-gap", f->options.max_gap, "Frames an object may go undetected")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--smooth-window", f->options.smooth_window,
+                  "Half-width (frames) of the pose window while held")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--rest-window", f->options.rest_window,
+                  "Half-width (frames) of the pose window at rest")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--gate", f->options.gate, "Metres: association distance gate")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--allow-unexplained", f->allow_unexplained,
+                "Write the demonstration with the explained segments only (exit 1 still)");
+  cmd->add_flag("--json", f->json, "Print one JSON object");
+  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_import(*f); }); });
+}
+
+}  // namespace di::cli
