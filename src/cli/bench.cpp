@@ -5,6 +5,7 @@
 
 #include "cli/bench_motion.h"
 #include "cli/bench_tasks.h"
+#include "cli/bench_tracks.h"
 #include "cli/command.h"
 #include "core/json.h"
 #include "experiments/inference_benchmark.h"
@@ -158,6 +159,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   inference_cmd->callback([inference_flags, &exit_code] {
     exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
   });
+
+  add_tracks_bench(*bench, exit_code);
 }
 
 }  // namespace di::cli

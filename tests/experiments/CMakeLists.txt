@@ -1,3 +1,5 @@
 # The domain search on every basic task with the full TAMP stack (about a minute in Release; too
 # slow for the sanitizer run, hence "slow").
 di_add_test(experiments_test SOURCES inference_benchmark_test.cpp LIBS di_experiments LABEL slow)
+# The pose-track benchmark's target (bench tracks): 27 noisy tracks, segmented and inferred from.
+di_add_test(track_benchmark_test SOURCES track_benchmark_test.cpp LIBS di_experiments LABEL slow)
