@@ -56,10 +56,11 @@ int run_tracks_bench(TracksBenchFlags& f) {
     if (r.timing) {
       fmt::print(
           "import of {} frames x {} objects ({} detections, {:.1f} MB): parse {:.0f} ms + "
-          "import {:.0f} ms = {:.0f} ms; {} actions, segmentation {}\n",
+          "import {:.0f} ms = {:.0f} ms ({:.0f} ms of processor time); {} actions, segmentation "
+          "{}\n",
           r.timing->frames, r.timing->objects, r.timing->detections,
           static_cast<double>(r.timing->bytes) / 1e6, r.timing->parse_ms, r.timing->import_ms,
-          r.timing->parse_ms + r.timing->import_ms, r.timing->actions,
+          r.timing->parse_ms + r.timing->import_ms, r.timing->cpu_ms, r.timing->actions,
           r.timing->segmentation_ok ? "ok" : "with problems");
     }
   }

@@ -181,36 +181,35 @@ void match(const Context& c, const std::vector<Eigen::Vector3d>& pred,
     double d;
     std::size_t t, j;
   };
+  const std::size_t m = pred.size(), n = dets.size();
+  std::vector<double> dist(m * n);
   std::vector<Pair> pairs;
-  for (std::size_t t = 0; t < pred.size(); ++t) {
-    if (det_of[t] >= 0 || ambiguous[t])
-      continue;
-    for (std::size_t j = 0; j < dets.size(); ++j) {
-      if (track_of[j] != -1)
-        continue;
-      const double d = (dets[j].translation() - pred[t]).norm();
-      if (d < gate)
-        pairs.push_back({d, t, j});
+  for (std::size_t t = 0; t < m; ++t) {
+    for (std::size_t j = 0; j < n; ++j) {
+      dist[t * n + j] = (dets[j].translation() - pred[t]).norm();
+      if (det_of[t] < 0 && !ambiguous[t] && track_of[j] == -1 && dist[t * n + j] < gate)
+        pairs.push_back({dist[t * n + j], t, j});
     }
   }
+  auto free_track = [&](std::size_t t) { return det_of[t] < 0 && !ambiguous[t]; };
+  auto free_det = [&](std::size_t j) { return track_of[j] == -1; };
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
   for (const Pair& p : pairs) {
-    if (det_of[p.t] >= 0 || track_of[p.j] != -1 || ambiguous[p.t])
+    if (!free_track(p.t) || !free_det(p.j))
       continue;
+    // A rival: another free track as close to this detection, or another free detection as
+    // close to this track (within `ambiguity`, and within the gate).
+    const double limit = std::min(gate, p.d + c.options.ambiguity);
     bool rival = false;
     std::vector<std::size_t> could_be = {p.t};
-    for (const Pair& q : pairs) {
-      if (&q == &p || q.d >= p.d + c.options.ambiguity)
-        continue;
-      const bool free_track = det_of[q.t] < 0 && !ambiguous[q.t];
-      const bool free_det = track_of[q.j] == -1;
-      if (q.j == p.j && q.t != p.t && free_track) {
+    for (std::size_t t = 0; t < m; ++t) {
+      if (t != p.t && free_track(t) && dist[t * n + p.j] < limit) {
         rival = true;
-        could_be.push_back(q.t);
+        could_be.push_back(t);
       }
-      if (q.t == p.t && q.j != p.j && free_det)
-        rival = true;
     }
+    for (std::size_t j = 0; j < n && !rival; ++j)
+      rival = j != p.j && free_det(j) && dist[p.t * n + j] < limit;
     if (rival) {
       ambiguous[p.t] = 1;
       track_of[p.j] = -2;  // left out
@@ -488,31 +487,41 @@ void refill(const Context& c, int m, const Track& track, const std::vector<int>&
             std::vector<Pose>& poses) {
   const int n = c.frames;
   auto is_held = [&](int k) { return held[static_cast<std::size_t>(k)] == m; };
+  // An observation a frame of the same piece can be filled from (in the hand: with its pose).
+  auto usable = [&](int k) {
+    const auto i = static_cast<std::size_t>(k);
+    return track[i].has_value() && (!is_held(k) || c.tcp[i].has_value());
+  };
+  // The nearest usable observation before and after each frame, within its piece.
+  std::vector<int> before(static_cast<std::size_t>(n), -1), after(static_cast<std::size_t>(n), -1);
+  for (int k = 0, last = -1; k < n; ++k) {
+    if (k > 0 && is_held(k) != is_held(k - 1))
+      last = -1;
+    if (usable(k))
+      last = k;
+    before[static_cast<std::size_t>(k)] = last;
+  }
+  for (int k = n - 1, next = -1; k >= 0; --k) {
+    if (k + 1 < n && is_held(k) != is_held(k + 1))
+      next = -1;
+    if (usable(k))
+      next = k;
+    after[static_cast<std::size_t>(k)] = next;
+  }
   for (int t = 0; t < n; ++t) {
-    if (track[static_cast<std::size_t>(t)])
-      continue;
-    const bool h = is_held(t);
     const auto it = static_cast<std::size_t>(t);
-    if (h && !c.tcp[it])
+    if (track[it] || (is_held(t) && !c.tcp[it]))
       continue;
-    // The nearest observation of the same piece (within the largest gap allowed).
-    std::optional<int> best;
-    for (int d = 1; d <= c.options.max_gap + 1 && !best; ++d) {
-      for (const int o : {t - d, t + d}) {
-        if (o < 0 || o >= n || best)
-          continue;
-        bool same = true;
-        for (int k = std::min(o, t); k <= std::max(o, t) && same; ++k)
-          same = is_held(k) == h;
-        const auto io = static_cast<std::size_t>(o);
-        if (same && track[io] && (!h || c.tcp[io]))
-          best = o;
-      }
-    }
-    if (!best)
+    const int b = before[it], a = after[it];
+    int best = -1;
+    if (b >= 0 && (a < 0 || t - b <= a - t))
+      best = b;
+    else if (a >= 0)
+      best = a;
+    if (best < 0 || std::abs(best - t) > c.options.max_gap + 1)
       continue;
-    const auto io = static_cast<std::size_t>(*best);
-    poses[it] = h ? *c.tcp[it] * c.tcp[io]->inverse() * *track[io] : *track[io];
+    const auto io = static_cast<std::size_t>(best);
+    poses[it] = is_held(t) ? *c.tcp[it] * c.tcp[io]->inverse() * *track[io] : *track[io];
   }
 }
 

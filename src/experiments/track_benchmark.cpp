@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 #include "core/error.h"
 #include "core/timer.h"
@@ -148,12 +149,14 @@ TrackTiming time_import(tamp::TampSolver& solver, const TrackBenchOptions& optio
     t.detections += static_cast<int>(f.detections.size());
   for (const auto& [name, text] : texts)
     t.bytes += text.size();
+  const std::clock_t cpu = std::clock();
   Stopwatch parse;
   const demo::TrackInputs in = demo::parse_track_texts(texts);
   t.parse_ms = parse.seconds() * 1000.0;
   Stopwatch import;
   const demo::TrackImportResult r = demo::import_track(in);
   t.import_ms = import.seconds() * 1000.0;
+  t.cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
   t.actions = static_cast<int>(r.demonstration.actions.size());
   t.segmentation_ok = r.report.segmentation.ok();
   return t;
@@ -299,6 +302,7 @@ Json to_json(const TrackBenchResult& r) {
                      {"parse_ms", r.timing->parse_ms},
                      {"import_ms", r.timing->import_ms},
                      {"total_ms", r.timing->parse_ms + r.timing->import_ms},
+                     {"cpu_ms", r.timing->cpu_ms},
                      {"actions", r.timing->actions},
                      {"segmentation_ok", r.timing->segmentation_ok}};
   }

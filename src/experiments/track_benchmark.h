@@ -81,6 +81,7 @@ struct TrackTiming {
   std::size_t bytes = 0;  // of the BOP and gripper files
   double parse_ms = 0;    // reading the JSON and CSV texts
   double import_ms = 0;   // association, gaps, holds, smoothing, segmentation
+  double cpu_ms = 0;      // processor time of both (less sensitive to a loaded machine)
   int actions = 0;
   bool segmentation_ok = false;
 };
