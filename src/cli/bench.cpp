@@ -5,6 +5,7 @@
 
 #include "cli/bench_motion.h"
 #include "cli/bench_tasks.h"
+#include "cli/bench_tracks.h"
 #include "cli/command.h"
 #include "core/json.h"
 #include "experiments/estimator_benchmark.h"
@@ -304,6 +305,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                     "Pose every query (the counts reported are the paper's either way)");
   gen_cmd->callback(
       [gen, &exit_code] { exit_code = guarded([&] { return run_generalisation_bench(*gen); }); });
+  add_tracks_bench(*bench, exit_code);
 }
 
 }  // namespace di::cli

@@ -47,5 +47,7 @@ void add_generate_command(CLI::App& app, int& exit_code);
 void add_dataset_command(CLI::App& app, int& exit_code);
 void add_train_command(CLI::App& app, int& exit_code);
 void add_predict_command(CLI::App& app, int& exit_code);
+void add_import_track_command(CLI::App& app, int& exit_code);
+void add_export_track_command(CLI::App& app, int& exit_code);
 
 }  // namespace di::cli

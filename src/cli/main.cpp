@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   di::cli::add_dataset_command(app, exit_code);
   di::cli::add_train_command(app, exit_code);
   di::cli::add_predict_command(app, exit_code);
+  di::cli::add_import_track_command(app, exit_code);
+  di::cli::add_export_track_command(app, exit_code);
 
   app.parse_complete_callback([&] { di::setup_logging(verbosity); });
   try {
