@@ -15,22 +15,14 @@ std::string format_tag(const std::string& kind, int version) {
 
 void check_format(const Json& json, const std::string& kind, int version,
                   const std::string& source) {
-  std::string expected = format_tag(kind, version);
-  if (!json.is_object())
-    throw InputError(source + ": expected a JSON object of format " + expected);
-  auto it = json.find("format");
-  if (it == json.end() || !it->is_string())
-    throw InputError(source + ": missing \"format\": \"" + expected + "\"");
-  if (it->get<std::string>() != expected)
-    throw InputError(source + ": format is \"" + it->get<std::string>() + "\", expected \"" +
-                     expected + "\"");
+  JsonField(json, source).check_format(kind, version);
 }
 
 Json parse_json(const std::string& text, const std::string& source) {
   try {
     return Json::parse(text);
   } catch (const Json::exception& e) {  // also a number out of range: "1e999"
-    throw InputError(source + ": invalid JSON: " + e.what());
+    throw InputError(SourceLocation{source, 0, 0}, std::string("invalid JSON: ") + e.what());
   }
 }
 
@@ -42,37 +34,199 @@ void write_json_file(const std::string& path, const Json& json, int indent) {
   write_file_atomically(path, json.dump(indent) + "\n");
 }
 
-namespace field {
+// ---------------------------------------------------------------------------------------------
+// JsonField
 
-void fail(const std::string& where, const std::string& what) {
-  throw InputError(fmt::format("{}: {}", where, what));
+namespace {
+
+// A value as a message shows it: short, and never throwing on bad UTF-8.
+std::string shown(const Json& j) {
+  std::string s = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+  if (s.size() > 40)
+    s = s.substr(0, 37) + "...";
+  return s;
 }
 
-const Json& member(const Json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key))
-    fail(where, fmt::format("missing field '{}'", key));
-  return j[key];
+}  // namespace
+
+JsonField::JsonField(const Json& value, std::string file)
+    : value_(&value), file_(std::move(file)) {}
+
+JsonField::JsonField(const Json& value, std::string file, std::string path)
+    : value_(&value), file_(std::move(file)), path_(std::move(path)) {}
+
+JsonField JsonField::described(const Json& value, std::string where) {
+  return JsonField(value, "", std::move(where));
 }
 
-double number(const Json& j, const std::string& where) {
-  if (!j.is_number())
-    fail(where, "expected a number");
-  const double v = j.get<double>();
+std::string JsonField::where() const {
+  if (file_.empty())
+    return path_;
+  return path_.empty() ? file_ : file_ + ": " + path_;
+}
+
+void JsonField::fail(const std::string& what) const {
+  if (file_.empty())
+    throw InputError(path_.empty() ? what : path_ + ": " + what);
+  throw InputError(SourceLocation{file_, 0, 0}, path_.empty() ? what : path_ + ": " + what);
+}
+
+void JsonField::check_format(const std::string& kind, int version) const {
+  const std::string expected = format_tag(kind, version);
+  if (!value_->is_object())
+    fail("expected a JSON object of format " + expected);
+  const auto it = value_->find("format");
+  if (it == value_->end() || !it->is_string())
+    fail("missing \"format\": \"" + expected + "\"");
+  if (it->get<std::string>() != expected)
+    fail("format is " + shown(*it) + ", expected \"" + expected + "\"");
+}
+
+const Json& JsonField::object() const {
+  if (!value_->is_object())
+    fail("expected an object");
+  return *value_;
+}
+
+bool JsonField::has(const char* key) const {
+  const Json& o = object();
+  const auto it = o.find(key);
+  return it != o.end() && !it->is_null();
+}
+
+JsonField JsonField::operator[](const char* key) const {
+  const Json& o = object();
+  const auto it = o.find(key);
+  if (it == o.end())
+    fail(fmt::format("missing field '{}'", key));
+  return JsonField(*it, file_, path_.empty() ? std::string(key) : path_ + "." + key);
+}
+
+std::optional<JsonField> JsonField::optional(const char* key) const {
+  if (!has(key))
+    return std::nullopt;
+  return (*this)[key];
+}
+
+std::vector<std::pair<std::string, JsonField>> JsonField::members() const {
+  std::vector<std::pair<std::string, JsonField>> out;
+  for (const auto& [key, value] : object().items()) {
+    out.emplace_back(key, JsonField(value, file_, path_.empty() ? key : path_ + "." + key));
+  }
+  return out;
+}
+
+std::vector<JsonField> JsonField::elements(std::size_t min_size, std::size_t max_size) const {
+  if (!value_->is_array())
+    fail("expected an array");
+  const std::size_t n = value_->size();
+  if (min_size == max_size && n != min_size)
+    fail(fmt::format("expected an array of {} element(s), got {}", min_size, n));
+  if (n < min_size)
+    fail(fmt::format("expected at least {} element(s), got {}", min_size, n));
+  if (n > max_size)
+    fail(fmt::format("expected at most {} element(s), got {}", max_size, n));
+  std::vector<JsonField> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back(JsonField((*value_)[i], file_, fmt::format("{}[{}]", path_, i)));
+  return out;
+}
+
+double JsonField::number() const {
+  if (!value_->is_number())
+    fail("expected a number, got " + shown(*value_));
+  const double v = value_->get<double>();
   if (!std::isfinite(v))
-    fail(where, "not a finite number");
+    fail("not a finite number");
   return v;
 }
 
+double JsonField::number_in(double lo, double hi) const {
+  const double v = number();
+  if (!(v >= lo && v <= hi))
+    fail(fmt::format("expected a number from {} to {}, got {}", lo, hi, v));
+  return v;
+}
+
+std::string JsonField::text() const {
+  if (!value_->is_string())
+    fail("expected a string, got " + shown(*value_));
+  return value_->get<std::string>();
+}
+
+std::string JsonField::name() const {
+  std::string s = text();
+  if (s.empty())
+    fail("expected a non-empty string");
+  return s;
+}
+
+bool JsonField::boolean() const {
+  if (!value_->is_boolean())
+    fail("expected true or false, got " + shown(*value_));
+  return value_->get<bool>();
+}
+
+std::int64_t JsonField::integer(std::int64_t lo, std::int64_t hi) const {
+  const auto out_of_range = [&] {
+    fail(fmt::format("expected an integer from {} to {}, got {}", lo, hi, shown(*value_)));
+  };
+  if (value_->is_number_unsigned()) {
+    const auto v = value_->get<std::uint64_t>();
+    if (hi < 0 || v > static_cast<std::uint64_t>(hi) || static_cast<std::int64_t>(v) < lo)
+      out_of_range();
+    return static_cast<std::int64_t>(v);
+  }
+  if (value_->is_number_integer()) {
+    const auto v = value_->get<std::int64_t>();
+    if (v < lo || v > hi)
+      out_of_range();
+    return v;
+  }
+  if (value_->is_number())
+    out_of_range();  // a fraction, an exponent form or beyond 64 bits
+  fail("expected an integer, got " + shown(*value_));
+}
+
+std::uint64_t JsonField::unsigned_integer(std::uint64_t hi) const {
+  const auto out_of_range = [&] {
+    fail(fmt::format("expected an integer from 0 to {}, got {}", hi, shown(*value_)));
+  };
+  if (value_->is_number_unsigned()) {
+    const auto v = value_->get<std::uint64_t>();
+    if (v > hi)
+      out_of_range();
+    return v;
+  }
+  if (value_->is_number())
+    out_of_range();  // negative, a fraction, an exponent form or beyond 64 bits
+  fail("expected an integer, got " + shown(*value_));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The free-function readers: the same checks.
+
+namespace field {
+
+void fail(const std::string& where, const std::string& what) {
+  JsonField::described(nullptr, where).fail(what);
+}
+
+const Json& member(const Json& j, const char* key, const std::string& where) {
+  return JsonField::described(j, where)[key].json();
+}
+
+double number(const Json& j, const std::string& where) {
+  return JsonField::described(j, where).number();
+}
+
 std::string text(const Json& j, const std::string& where) {
-  if (!j.is_string())
-    fail(where, "expected a string");
-  return j.get<std::string>();
+  return JsonField::described(j, where).text();
 }
 
 int integer(const Json& j, const std::string& where) {
-  if (!j.is_number_integer())
-    fail(where, "expected an integer");
-  return j.get<int>();
+  return JsonField::described(j, where).integer<int>();
 }
 
 }  // namespace field

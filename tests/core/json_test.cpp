@@ -56,15 +56,78 @@ TEST(Json, FieldReadersNameTheField) {
   EXPECT_EQ(di::field::text(j["s"], "f.json: s"), "x");
   EXPECT_EQ(field_error([&] { di::field::member(j, "m", "f.json"); }), "f.json: missing field 'm'");
   EXPECT_EQ(field_error([&] { di::field::member(di::Json::array(), "m", "f.json"); }),
-            "f.json: missing field 'm'");
+            "f.json: expected an object");
   EXPECT_EQ(field_error([&] { di::field::number(j["s"], "f.json: s"); }),
-            "f.json: s: expected a number");
+            "f.json: s: expected a number, got \"x\"");
   EXPECT_EQ(field_error([&] { di::field::number(j["nan"], "f.json: nan"); }),
             "f.json: nan: not a finite number");
   EXPECT_EQ(field_error([&] { di::field::integer(j["n"], "f.json: n"); }),
-            "f.json: n: expected an integer");
+            "f.json: n: expected an integer from -2147483648 to 2147483647, got 1.5");
   EXPECT_EQ(field_error([&] { di::field::text(j["i"], "f.json: i"); }),
-            "f.json: i: expected a string");
+            "f.json: i: expected a string, got 3");
+}
+
+// Integers are range-checked, never truncated or wrapped (4294967324 was read as 28).
+TEST(Json, IntegersOutOfRangeNameTheFieldAndTheRange) {
+  const di::Json j = di::parse_json(
+      R"({"big": 4294967324, "bigger": 99999999999, "huge": 18446744073709551616,
+          "neg": -1, "exp": 1e3, "frac": 2.5, "ok": 28, "s": "7"})",
+      "f.json");
+  const di::JsonField root(j, "f.json");
+  EXPECT_EQ(field_error([&] { (void)root["big"].integer<int>(); }),
+            "f.json: big: expected an integer from -2147483648 to 2147483647, got 4294967324");
+  EXPECT_EQ(field_error([&] { (void)root["bigger"].integer(0, 28); }),
+            "f.json: bigger: expected an integer from 0 to 28, got 99999999999");
+  EXPECT_NE(field_error([&] { (void)root["huge"].integer<std::int64_t>(); }).find("f.json: huge:"),
+            std::string::npos);
+  EXPECT_EQ(field_error([&] { (void)root["neg"].unsigned_integer(); }),
+            "f.json: neg: expected an integer from 0 to 18446744073709551615, got -1");
+  EXPECT_NE(field_error([&] { (void)root["exp"].integer(0, 5000); }), "");
+  EXPECT_NE(field_error([&] { (void)root["frac"].integer(0, 5); }), "");
+  EXPECT_EQ(field_error([&] { (void)root["s"].integer(0, 5); }),
+            "f.json: s: expected an integer, got \"7\"");
+  EXPECT_EQ(root["ok"].integer(0, 28), 28);
+  EXPECT_EQ(root["big"].integer<std::int64_t>(), 4294967324);
+  EXPECT_EQ(root["bigger"].unsigned_integer(), 99999999999u);
+}
+
+TEST(Json, JsonFieldNamesTheFileAndThePathOfEveryFailure) {
+  const di::Json j = di::parse_json(
+      R"({"format": "domain-infer/thing@1", "a": {"b": [1, "x", true, null]}, "t": true,
+          "s": ""})",
+      "f.json");
+  const di::JsonField root(j, "f.json");
+  EXPECT_NO_THROW(root.check_format("thing", 1));
+  EXPECT_EQ(field_error([&] { root.check_format("thing", 2); }),
+            "f.json: format is \"domain-infer/thing@1\", expected \"domain-infer/thing@2\"");
+  const std::vector<di::JsonField> b = root["a"]["b"].elements();
+  ASSERT_EQ(b.size(), 4u);
+  EXPECT_EQ(b[1].path(), "a.b[1]");
+  EXPECT_EQ(b[0].number(), 1.0);
+  EXPECT_EQ(field_error([&] { (void)b[1].number(); }),
+            "f.json: a.b[1]: expected a number, got \"x\"");
+  EXPECT_EQ(b[2].boolean(), true);
+  EXPECT_EQ(field_error([&] { (void)b[0].boolean(); }),
+            "f.json: a.b[0]: expected true or false, got 1");
+  EXPECT_EQ(field_error([&] { (void)root["a"]["c"]; }), "f.json: a: missing field 'c'");
+  EXPECT_EQ(field_error([&] { (void)root["t"]["c"]; }), "f.json: t: expected an object");
+  EXPECT_EQ(field_error([&] { (void)root["a"]["b"].elements(5, 5); }),
+            "f.json: a.b: expected an array of 5 element(s), got 4");
+  EXPECT_EQ(field_error([&] { (void)root["a"].elements(); }), "f.json: a: expected an array");
+  EXPECT_EQ(field_error([&] { (void)root["s"].name(); }), "f.json: s: expected a non-empty string");
+  EXPECT_EQ(field_error([&] { (void)b[0].number_in(2, 3); }),
+            "f.json: a.b[0]: expected a number from 2 to 3, got 1");
+  EXPECT_FALSE(root["a"].optional("b")->elements().empty());
+  EXPECT_FALSE(root["a"].optional("c").has_value());
+  EXPECT_FALSE(root.has("nothing"));
+  // The error carries the file apart from the rest (the CLI's JSON error object reads it).
+  try {
+    (void)b[3].text();
+    FAIL();
+  } catch (const di::InputError& e) {
+    EXPECT_EQ(e.where().file, "f.json");
+    EXPECT_EQ(e.detail(), "a.b[3]: expected a string, got null");
+  }
 }
 
 TEST(Rng, SameSeedSameSequenceDifferentSeedDifferentSequence) {
