@@ -62,8 +62,10 @@ void Lexer::scan() {
   if (!is_symbol_char(static_cast<unsigned char>(c))) {
     fail(next_, fmt::format("unexpected character (code {})", static_cast<unsigned char>(c)));
   }
-  std::size_t start = pos_;
-  while (pos_ < n && is_symbol_char(static_cast<unsigned char>(text_[pos_])))
+  // '?' always starts a token, as Fast Downward and VAL read it: "(aircraft?a)" is the predicate
+  // "aircraft" applied to the variable "?a".
+  std::size_t start = pos_++;
+  while (pos_ < n && is_symbol_char(static_cast<unsigned char>(text_[pos_])) && text_[pos_] != '?')
     ++pos_;
   next_.kind = TokenKind::kSymbol;
   next_.text = std::string_view(text_).substr(start, pos_ - start);

@@ -250,16 +250,23 @@ class ParserBase {
 
 class DomainParser : ParserBase {
  public:
-  DomainParser(std::string_view text, const std::string& file) : ParserBase(text, file) {}
+  DomainParser(std::string_view text, const std::string& file, DomainSource* source)
+      : ParserBase(text, file), source_(source) {}
 
   Domain parse() {
     expect_open();
     expect_word("define");
     expect_open();
     expect_word("domain");
-    domain_.name = std::string(expect_name("a domain name").text);
+    const Token name = expect_name("a domain name");
+    domain_.name = std::string(name.text);
     expect_close();
     type_index_.add("object", kObjectType);
+    if (source_) {
+      *source_ = {};
+      source_->domain = at(name);
+      source_->types.push_back({lex_.file(), 0, 0});  // "object"
+    }
     bool seen_requirements = false, seen_types = false, seen_constants = false,
          seen_predicates = false;
     auto once = [&](bool& seen, const Token& t) {
@@ -296,10 +303,17 @@ class DomainParser : ParserBase {
   }
 
  private:
-  TypeId declare_type(std::string_view name) {
+  SourceLocation at(const Token& t) const { return {lex_.file(), t.line, t.column}; }
+  void record(std::vector<SourceLocation> DomainSource::*list, const Token& t) {
+    if (source_)
+      (source_->*list).push_back(at(t));
+  }
+
+  TypeId declare_type(const Token& token) {
     auto id = static_cast<TypeId>(domain_.types.size());
-    domain_.types.push_back(Type{std::string(name), kObjectType});
-    type_index_.add(name, id);
+    domain_.types.push_back(Type{std::string(token.text), kObjectType});
+    type_index_.add(token.text, id);
+    record(&DomainSource::types, token);
     return id;
   }
 
@@ -392,12 +406,12 @@ class DomainParser : ParserBase {
           fail(e.name, fmt::format("duplicate type '{}'", e.name.text));
         continue;
       }
-      declare_type(e.name.text);
+      declare_type(e.name);
       declared.push_back(e.name);
     }
     for (const Entry& e : entries) {
       if (e.parent && !type_index_.find(e.parent->text)) {
-        declare_type(e.parent->text);
+        declare_type(*e.parent);
         declared.push_back(*e.parent);
       }
     }
@@ -451,6 +465,7 @@ class DomainParser : ParserBase {
         fail(t, fmt::format("duplicate constant '{}'", t.text));
       constant_index_.add(t.text, static_cast<int>(domain_.constants.size()));
       domain_.constants.push_back(Object{std::string(t.text), kObjectType});
+      record(&DomainSource::constants, t);
     }
     expect_close();
   }
@@ -469,6 +484,7 @@ class DomainParser : ParserBase {
       Predicate p{std::string(name.text), parse_parameters(false)};
       predicate_index_.add(name.text, static_cast<int>(domain_.predicates.size()));
       domain_.predicates.push_back(std::move(p));
+      record(&DomainSource::predicates, name);
     }
     expect_close();
   }
@@ -610,10 +626,12 @@ class DomainParser : ParserBase {
     expect_close();
     action_index_.add(action.name, static_cast<int>(domain_.actions.size()));
     domain_.actions.push_back(std::move(action));
+    record(&DomainSource::actions, name);
   }
 
   Domain domain_;
   NameIndex type_index_, constant_index_, predicate_index_, action_index_;
+  DomainSource* source_ = nullptr;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -890,8 +908,8 @@ class PlanParser : GroundParser {
 
 }  // namespace
 
-Domain parse_domain(std::string_view text, const std::string& filename) {
-  return DomainParser(text, filename).parse();
+Domain parse_domain(std::string_view text, const std::string& filename, DomainSource* source) {
+  return DomainParser(text, filename, source).parse();
 }
 
 Problem parse_problem(std::string_view text, const Domain& domain, const std::string& filename) {
@@ -903,8 +921,8 @@ Plan parse_plan(std::string_view text, const Domain& domain, const Problem& prob
   return PlanParser(text, filename, domain, problem).parse();
 }
 
-Domain load_domain(const std::string& path) {
-  return parse_domain(read_file(path), path);
+Domain load_domain(const std::string& path, DomainSource* source) {
+  return parse_domain(read_file(path), path, source);
 }
 
 Problem load_problem(const std::string& path, const Domain& domain) {

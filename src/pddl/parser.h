@@ -6,12 +6,27 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "core/error.h"
 #include "pddl/model.h"
 
 namespace di::pddl {
 
-Domain parse_domain(std::string_view text, const std::string& filename = "");
+// Where each declaration of a parsed domain was read, for messages of checks made after parsing
+// (tamp::check_domain: "domain.pddl:12:5: predicate 'ontable' is not in the vocabulary"). Indexed
+// like the domain's vectors; the implicit root type "object" has no location (line 0).
+struct DomainSource {
+  SourceLocation domain;  // the domain's name
+  std::vector<SourceLocation> types;
+  std::vector<SourceLocation> constants;
+  std::vector<SourceLocation> predicates;
+  std::vector<SourceLocation> actions;
+};
+
+// With `source`, also records where every declaration was read.
+Domain parse_domain(std::string_view text, const std::string& filename = "",
+                    DomainSource* source = nullptr);
 Problem parse_problem(std::string_view text, const Domain& domain,
                       const std::string& filename = "");
 // A plan: one "(action arg ...)" per line; ';' starts a comment; blank lines are ignored.
@@ -19,7 +34,7 @@ Plan parse_plan(std::string_view text, const Domain& domain, const Problem& prob
                 const std::string& filename = "");
 
 // Convenience: read and parse files (file errors are InputErrors too).
-Domain load_domain(const std::string& path);
+Domain load_domain(const std::string& path, DomainSource* source = nullptr);
 Problem load_problem(const std::string& path, const Domain& domain);
 Plan load_plan(const std::string& path, const Domain& domain, const Problem& problem);
 

@@ -163,6 +163,46 @@ TEST(Parser, PlansAllowSeveralStepsPerLineCommentsAndBlankLines) {
   EXPECT_EQ(parse_plan("(PICK C A) ; cost = 1\n", d, p)[0], (PlanStep{0, {3, 1}}));
 }
 
+// Fast Downward and VAL read '?' as the start of a variable token, so published IPC files write
+// "(aircraft?a)"; so do we.
+TEST(Parser, AQuestionMarkStartsAVariableTokenWithNoSpaceBeforeIt) {
+  const Domain d = parse_domain(R"((define (domain zeno) (:requirements :strips :typing)
+    (:types aircraft city)
+    (:predicates (at?a - aircraft?c - city) (free?a))
+    (:action fly :parameters (?a - aircraft?from?to - city)
+      :precondition (and (at?a?from)(free?a))
+      :effect (and (at?a?to) (not (at?a?from))))))",
+                                "zeno.pddl");
+  const Predicate& at = d.predicates[static_cast<std::size_t>(*d.find_predicate("at"))];
+  ASSERT_EQ(at.parameters.size(), 2u);
+  EXPECT_EQ(at.parameters[0].name, "?a");
+  EXPECT_EQ(at.parameters[1].name, "?c");
+  const Action& fly = d.actions[static_cast<std::size_t>(*d.find_action("fly"))];
+  ASSERT_EQ(fly.parameters.size(), 3u);
+  EXPECT_EQ(fly.parameters[2].name, "?to");
+  EXPECT_EQ(fly.precondition.size(), 2u);
+  EXPECT_EQ(parse_domain(write_domain(d), "written"), d);
+  // "?" alone is no variable; "??x" is "?" then "?x".
+  EXPECT_THROW(parse_domain("(define (domain d) (:predicates (p ?)))", "d"), InputError);
+}
+
+// Where each declaration was read, for checks made after parsing.
+TEST(Parser, DomainSourceRecordsWhereEachDeclarationWasRead) {
+  DomainSource source;
+  const Domain d = parse_domain(
+      "(define (domain d)\n (:types block)\n (:predicates (p ?x - block)\n  (q))\n"
+      " (:action a :parameters () :precondition (q) :effect (not (q))))",
+      "d.pddl", &source);
+  ASSERT_EQ(source.types.size(), d.types.size());
+  ASSERT_EQ(source.predicates.size(), 2u);
+  EXPECT_EQ(source.predicates[1].to_string(), "d.pddl:4:4");
+  EXPECT_EQ(source.types[1].to_string(), "d.pddl:2:10");
+  EXPECT_EQ(source.types[0].line, 0);  // "object" is implicit
+  ASSERT_EQ(source.actions.size(), 1u);
+  EXPECT_EQ(source.actions[0].line, 5);
+  EXPECT_EQ(source.domain.to_string(), "d.pddl:1:17");
+}
+
 TEST(Parser, FileErrorsAreInputErrors) {
   EXPECT_THROW(load_domain(data("no-such-file.pddl")), InputError);
 }
