@@ -1,7 +1,9 @@
 // Wall-clock stopwatch and deadlines for limits.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <limits>
 
 namespace di {
@@ -23,14 +25,25 @@ class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
   static Deadline never() { return Deadline(); }
+  // Beyond this many seconds (about 30 years) a deadline is never: the clock's integer ticks
+  // would overflow.
+  static constexpr double kNeverSeconds = 1e9;
+  // A deadline `s` seconds from now; s <= 0 has already passed, s NaN or >= kNeverSeconds never
+  // does.
   static Deadline after_seconds(double s) {
     Deadline d;
-    if (s < std::numeric_limits<double>::infinity() && s >= 0) {
+    if (s < kNeverSeconds) {
       d.finite_ = true;
-      d.end_ = Clock::now() +
-               std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+      d.end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>(std::max(s, 0.0)));
     }
     return d;
+  }
+  // Seconds left (0 once passed; infinity for never).
+  double seconds_left() const {
+    if (!finite_)
+      return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(end_ - Clock::now()).count());
   }
   bool expired() const { return finite_ && Clock::now() >= end_; }
   bool finite() const { return finite_; }
@@ -38,6 +51,30 @@ class Deadline {
  private:
   bool finite_ = false;
   Clock::time_point end_{};
+};
+
+// A deadline checked after a given amount of work rather than at every step: reading the clock
+// costs about 25 ns, while one step of work ranges from nanoseconds (a small task) to milliseconds
+// (a heuristic evaluation on a large one). Work is counted in units the caller picks (operators
+// looked at, tuples scanned); the clock is read once `check_every` units have accumulated.
+class WorkClock {
+ public:
+  explicit WorkClock(const Deadline& deadline, std::size_t check_every = std::size_t{1} << 16)
+      : deadline_(deadline), check_every_(check_every) {}
+  // Adds `work`; true once the deadline has passed.
+  bool charge(std::size_t work) {
+    pending_ += work;
+    if (pending_ < check_every_)
+      return false;
+    pending_ = 0;
+    return deadline_.expired();
+  }
+  const Deadline& deadline() const { return deadline_; }
+
+ private:
+  Deadline deadline_;
+  std::size_t check_every_;
+  std::size_t pending_ = 0;
 };
 
 }  // namespace di

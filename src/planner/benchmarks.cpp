@@ -234,4 +234,32 @@ BenchmarkResult run_benchmark_case(const BenchmarkCase& c, double time_limit_s, 
   return r;
 }
 
+std::vector<BenchmarkCase> limit_benchmark_cases() {
+  const std::string blocks = shipped_domain("blocksworld");
+  std::vector<BenchmarkCase> cases;
+  for (int n : {200, 400})
+    cases.push_back(
+        {fmt::format("blocksworld-{}", n), blocks, blocksworld_problem(n, 1), "generated"});
+  return cases;
+}
+
+LimitResult run_limit_case(const BenchmarkCase& c, const std::string& search, double limit_s) {
+  const pddl::Domain domain = pddl::parse_domain(c.domain_text, c.name + "/domain");
+  const pddl::Problem problem = pddl::parse_problem(c.problem_text, domain, c.name);
+  Options options;
+  options.search = parse_search_kind(search);
+  options.limits.time_s = limit_s;
+  LimitResult r;
+  r.name = c.name;
+  r.search = search;
+  r.limit_s = limit_s;
+  Stopwatch clock;
+  const Result result = solve(domain, problem, options);
+  r.elapsed_s = clock.seconds();
+  r.grounding_s = result.stats.grounding_s;
+  r.search_s = result.stats.search_s;
+  r.status = to_string(result.status);
+  return r;
+}
+
 }  // namespace di::planner

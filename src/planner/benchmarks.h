@@ -58,4 +58,25 @@ struct BenchmarkResult {
 BenchmarkResult run_benchmark_case(const BenchmarkCase& c, double time_limit_s, double budget_s,
                                    int min_repetitions, int max_repetitions);
 
+// How closely a time limit holds: stress cases whose grounding or search outlasts the limits tried
+// (blocksworld with 200 and 400 blocks, with both searches).
+std::vector<BenchmarkCase> limit_benchmark_cases();
+
+struct LimitResult {
+  std::string name;
+  std::string search;
+  double limit_s = 0;
+  double elapsed_s = 0;  // wall time of planner::solve (grounding, search, clean-up)
+  double grounding_s = 0;
+  double search_s = 0;
+  std::string status;
+  // The target: the call returns within 10 % + 50 ms of the limit.
+  double allowed_s() const { return limit_s * 1.1 + 0.05; }
+  bool kept() const { return elapsed_s <= allowed_s(); }
+  double overshoot_s() const { return elapsed_s - limit_s; }
+};
+
+// One planner::solve of the (already parsed) case with `search` and time limit `limit_s`.
+LimitResult run_limit_case(const BenchmarkCase& c, const std::string& search, double limit_s);
+
 }  // namespace di::planner

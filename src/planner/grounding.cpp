@@ -36,8 +36,9 @@ struct JoinPlan {
 
 class Grounder {
  public:
-  Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const Deadline& deadline)
-      : domain_(domain), problem_(problem), deadline_(deadline) {
+  Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const Deadline& deadline,
+           std::size_t memory_bytes)
+      : domain_(domain), problem_(problem), deadline_(deadline), memory_bytes_(memory_bytes) {
     object_count_ = pddl::object_count(domain, problem);
     fluent_.assign(domain.predicates.size(), 0);
     for (const auto& action : domain.actions) {
@@ -186,9 +187,23 @@ class Grounder {
       scratch_.push_back(value(t));
   }
 
+  // One step of work (a join call, a tuple scanned, an operator built): every 4096 steps, well
+  // under a millisecond, the limits are checked.
   void tick() {
-    if ((++work_ & 4095) == 0 && deadline_.expired())
+    if ((++work_ & 4095) == 0)
+      check_limits();
+  }
+  void check_limits() {
+    if (deadline_.expired())
       throw GroundingTimeout{};
+    if (memory_bytes_ > 0 && memory_used() > memory_bytes_)
+      throw GroundingMemoryLimit{};
+  }
+  std::size_t memory_used() const {
+    std::size_t bytes = reached_.memory_bytes() + ground_actions_.memory_bytes() + built_bytes_;
+    for (const auto& t : tuples_by_predicate_)
+      bytes += t.capacity() * sizeof(int);
+    return bytes;
   }
 
   void join(std::size_t depth) {
@@ -227,6 +242,7 @@ class Grounder {
     // Tuples appended during this loop (by emit) are reachable too; indices stay valid.
     std::vector<int> newly_bound;
     for (std::size_t start = 0; start < tuples.size(); start += arity) {
+      tick();
       newly_bound.clear();
       bool match = true;
       for (std::size_t i = 0; i < arity && match; ++i) {
@@ -284,11 +300,13 @@ class Grounder {
     // Fluent facts get dense ids in the order they were reached.
     std::vector<int> fact_of_atom(reached_.size(), -1);
     for (std::size_t id = 0; id < reached_.size(); ++id) {
+      tick();
       auto tuple = reached_[static_cast<int>(id)];
       if (!fluent_[static_cast<std::size_t>(tuple[0])])
         continue;
       fact_of_atom[id] = task.fact_count();
       task.facts.push_back({tuple[0], std::vector<ObjectId>(tuple.begin() + 1, tuple.end())});
+      built_bytes_ += sizeof(pddl::GroundAtom) + list_bytes(tuple.size() - 1);
     }
     auto fact_of = [&](int predicate, const std::vector<int>& args) {
       scratch_.clear();
@@ -300,6 +318,7 @@ class Grounder {
 
     std::vector<int> pre_true, pre_false, add, del, args;
     for (std::size_t g = 0; g < ground_actions_.size(); ++g) {
+      tick();
       auto tuple = ground_actions_[static_cast<int>(g)];
       const auto& action = domain_.actions[static_cast<std::size_t>(tuple[0])];
       binding_.assign(tuple.begin() + 1, tuple.end());
@@ -351,6 +370,9 @@ class Grounder {
       task.pre_false.add(pre_false);
       task.add.add(add);
       task.del.add(del);
+      built_bytes_ +=
+          sizeof(pddl::PlanStep) + list_bytes(tuple.size() - 1) +
+          (pre_true.size() + pre_false.size() + add.size() + del.size() + 4) * sizeof(int);
     }
 
     for (const auto& atom : problem_.init) {
@@ -403,13 +425,27 @@ class Grounder {
   std::vector<ObjectId> binding_;
   std::vector<int> scratch_;
   std::uint64_t work_ = 0;
+  std::size_t memory_bytes_ = 0;  // 0: no limit
+  std::size_t built_bytes_ = 0;   // of the task under construction (its fact and operator lists)
 };
 
 }  // namespace
 
 GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem,
-                  const Deadline& deadline) {
-  return Grounder(domain, problem, deadline).run();
+                  const Deadline& deadline, std::size_t memory_bytes) {
+  return Grounder(domain, problem, deadline, memory_bytes).run();
+}
+
+std::size_t GroundTask::memory_bytes() const {
+  std::size_t bytes =
+      facts.capacity() * sizeof(pddl::GroundAtom) + operators.capacity() * sizeof(pddl::PlanStep) +
+      pre_true.memory_bytes() + pre_false.memory_bytes() + add.memory_bytes() + del.memory_bytes() +
+      (initial.capacity() + goal_true.capacity() + goal_false.capacity()) * sizeof(FactId);
+  for (const auto& f : facts)
+    bytes += list_bytes(f.args.capacity());
+  for (const auto& o : operators)
+    bytes += list_bytes(o.args.capacity());
+  return bytes;
 }
 
 }  // namespace di::planner

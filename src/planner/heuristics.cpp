@@ -24,6 +24,14 @@ RelaxedHeuristics::RelaxedHeuristics(const GroundTask& task) : task_(task) {
   cut_cost_.resize(ops);
   goal_zone_.resize(facts);
   reached_before_cut_.resize(facts);
+  memory_bytes_ =
+      (no_precondition_ops_.capacity() + supporter_.capacity() + unsatisfied_.capacity() +
+       op_cost_.capacity() + cut_cost_.capacity() + fact_cost_.capacity()) *
+          sizeof(int) +
+      fact_marked_.capacity() + op_marked_.capacity() + goal_zone_.capacity() +
+      reached_before_cut_.capacity() + precondition_of_.capacity() * sizeof(precondition_of_[0]);
+  for (const auto& v : precondition_of_)
+    memory_bytes_ += v.capacity() * sizeof(OperatorId);
 }
 
 bool RelaxedHeuristics::applicable(StateView state, OperatorId op) const {
@@ -163,6 +171,10 @@ int RelaxedHeuristics::lm_cut(StateView state) {
   int h = 0;
   std::vector<FactId>& frontier = stack_;
   while (true) {
+    if (clock_ && clock_->charge(ops + task_.pre_true.total())) {
+      lm_mode_ = false;
+      throw SearchTimeout{};
+    }
     int goal_cost = explore(state, Combine::kMax, false);
     if (goal_cost == kInfinity) {
       lm_mode_ = false;

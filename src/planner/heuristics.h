@@ -10,11 +10,16 @@
 #include <span>
 #include <vector>
 
+#include "core/timer.h"
 #include "planner/task.h"
 
 namespace di::planner {
 
 inline constexpr int kInfinity = std::numeric_limits<int>::max();
+
+// Thrown out of a heuristic evaluation (and caught by the search) when its WorkClock's deadline
+// passes inside it: one LM-cut evaluation on a large task is hundreds of explorations.
+struct SearchTimeout {};
 
 // A state as the set of true facts, packed 64 to a word.
 using StateView = std::span<const std::uint64_t>;
@@ -25,6 +30,10 @@ inline bool holds(StateView state, FactId f) {
 class RelaxedHeuristics {
  public:
   explicit RelaxedHeuristics(const GroundTask& task);
+  // Charged with the work of every exploration inside an evaluation (not owned; null: none).
+  void set_clock(WorkClock* clock) { clock_ = clock; }
+  // Bytes of the tables (fixed at construction), for the memory limit.
+  std::size_t memory_bytes() const { return memory_bytes_; }
 
   int h_max(StateView state);
   int h_add(StateView state);
@@ -59,6 +68,8 @@ class RelaxedHeuristics {
   std::vector<char> goal_zone_;
   std::vector<char> reached_before_cut_;
   bool lm_mode_ = false;  // explore() uses cut_cost_ as operator costs
+  WorkClock* clock_ = nullptr;
+  std::size_t memory_bytes_ = 0;
 };
 
 }  // namespace di::planner

@@ -9,17 +9,22 @@ namespace di::planner {
 
 Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Options& options) {
   Result result;
-  Deadline deadline = Deadline::after_seconds(options.limits.time_s);
+  const Deadline deadline = Deadline::after_seconds(options.limits.time_s);
+  const std::size_t memory_bytes = options.limits.memory_mb * 1024 * 1024;
   Stopwatch clock;
   GroundTask task;
   try {
-    task = ground(domain, problem, deadline);
+    task = ground(domain, problem, deadline, memory_bytes);
   } catch (const GroundingTimeout&) {
     result.status = Status::kTimeLimit;
-    result.stats.grounding_s = clock.seconds();
-    return result;
+  } catch (const GroundingMemoryLimit&) {
+    result.status = Status::kMemoryLimit;
+  } catch (const std::bad_alloc&) {
+    result.status = Status::kMemoryLimit;
   }
   result.stats.grounding_s = clock.seconds();
+  if (result.limit_hit())
+    return result;
   result.stats.facts = task.fact_count();
   result.stats.operators = task.operator_count();
   if (task.goal_unreachable) {
@@ -28,7 +33,13 @@ Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Opt
   }
 
   clock.restart();
-  SearchLimits limits{deadline, options.limits.memory_mb * 1024 * 1024,
+  // The search gets what the grounded task left of the memory budget.
+  const std::size_t task_bytes = task.memory_bytes();
+  if (memory_bytes > 0 && task_bytes >= memory_bytes) {
+    result.status = Status::kMemoryLimit;
+    return result;
+  }
+  SearchLimits limits{deadline, memory_bytes > 0 ? memory_bytes - task_bytes : 0,
                       options.limits.max_expansions};
   SearchResult found;
   try {

@@ -18,9 +18,15 @@ enum class SearchKind {
 
 enum class AdmissibleHeuristic { kLmCut, kHmax };
 
+// Every limit is checked inside grounding and inside search, often enough that the call returns
+// within 10 % + 50 ms of its time limit (bench planner --limits measures it).
 struct Limits {
-  double time_s = 30.0;              // wall time for grounding and search
-  std::size_t memory_mb = 4096;      // states, open lists and search bookkeeping
+  double time_s = 30.0;  // wall time of the whole call: grounding and search
+  // The planner's own data, counted as the capacity of its containers: the grounded task (reached
+  // atoms, ground actions, operators and their fact lists) and the search (states, open lists,
+  // per-state bookkeeping, heuristic tables). Checked during grounding and after every expansion;
+  // the parsed PDDL and the rest of the process are not counted.
+  std::size_t memory_mb = 4096;
   std::int64_t max_expansions = -1;  // -1: no limit
 };
 
@@ -54,6 +60,11 @@ struct Result {
   pddl::Plan plan;
   Statistics stats;
   bool solved() const { return status == Status::kSolved; }
+  // Stopped by a limit: the answer is unknown, not negative.
+  bool limit_hit() const {
+    return status == Status::kTimeLimit || status == Status::kMemoryLimit ||
+           status == Status::kExpansionLimit;
+  }
 };
 
 Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Options& options = {});

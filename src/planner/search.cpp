@@ -20,10 +20,15 @@ class SearchSpace {
       : task_(task),
         limits_(limits),
         stats_(stats),
+        clock_(limits.deadline),
         registry_(task.fact_count()),
         successors_(task),
         heuristics_(task) {
     buffer_.resize(registry_.words());
+    heuristics_.set_clock(&clock_);
+    // What one heuristic evaluation costs: a pass over the operators and their preconditions.
+    evaluation_work_ = static_cast<std::size_t>(task.operator_count() + task.fact_count()) +
+                       task.pre_true.total() + 1;
   }
   ~SearchSpace() { stats_.states = static_cast<std::int64_t>(registry_.size()); }
   SearchSpace(const SearchSpace&) = delete;
@@ -75,18 +80,25 @@ class SearchSpace {
     creator_[static_cast<std::size_t>(s)] = op;
   }
 
-  // A limit that has been hit, checked once per expansion.
+  // A limit that has been hit, checked once per expansion (the deadline by the work done).
   std::optional<Status> limit_hit(std::size_t extra_bytes) {
     ++stats_.expanded;
     if (limits_.max_expansions >= 0 && stats_.expanded > limits_.max_expansions)
       return Status::kExpansionLimit;
-    if ((stats_.expanded & 63) == 0 && limits_.deadline.expired())
+    if (clock_.charge(1024))
       return Status::kTimeLimit;
-    if ((stats_.expanded & 1023) == 0 && limits_.memory_bytes > 0 &&
-        registry_.memory_bytes() + parent_.capacity() * 8 + extra_bytes > limits_.memory_bytes)
+    if (limits_.memory_bytes > 0 &&
+        registry_.memory_bytes() + (parent_.capacity() + creator_.capacity()) * sizeof(StateId) +
+                heuristics_.memory_bytes() + extra_bytes >
+            limits_.memory_bytes)
       return Status::kMemoryLimit;
     return std::nullopt;
   }
+
+  // Before each heuristic evaluation: true once the deadline has passed. On a large task one
+  // evaluation is milliseconds, so the clock is read before each one; on a small task after a few
+  // hundred.
+  bool out_of_time_before_evaluation() { return clock_.charge(evaluation_work_); }
 
   StateView state(StateId id) const { return registry_.get(id); }
   const SuccessorGenerator& successors() const { return successors_; }
@@ -112,6 +124,8 @@ class SearchSpace {
   const GroundTask& task_;
   const SearchLimits& limits_;
   Statistics& stats_;
+  WorkClock clock_;
+  std::size_t evaluation_work_ = 1;
   StateRegistry registry_;
   SuccessorGenerator successors_;
   RelaxedHeuristics heuristics_;
@@ -149,13 +163,16 @@ class BucketQueue {
 
 }  // namespace
 
-SearchResult greedy_best_first_search(const GroundTask& task, const SearchLimits& limits,
-                                      Statistics& stats) {
+namespace {
+
+SearchResult gbfs(const GroundTask& task, const SearchLimits& limits, Statistics& stats) {
   SearchSpace space(task, limits, stats);
   StateId init = space.initial();
   if (space.is_goal(init))
     return {Status::kSolved, {}};
   std::vector<OperatorId> preferred;
+  if (space.out_of_time_before_evaluation())
+    return {Status::kTimeLimit, {}};
   int h0 = space.heuristics().h_ff(space.state(init), &preferred);
   ++stats.evaluated;
   if (h0 == kInfinity)
@@ -202,6 +219,8 @@ SearchResult greedy_best_first_search(const GroundTask& task, const SearchLimits
           is_preferred[static_cast<std::size_t>(o)] = 0;
         return {Status::kSolved, space.extract_plan(t)};
       }
+      if (space.out_of_time_before_evaluation())
+        return {Status::kTimeLimit, {}};
       int h = space.heuristics().h_ff(space.state(t), &preferred);
       ++stats.evaluated;
       pref_slot.push_back(static_cast<int>(preferred_begin.size()) - 1);
@@ -225,10 +244,12 @@ SearchResult greedy_best_first_search(const GroundTask& task, const SearchLimits
   return {Status::kUnsolvable, {}};
 }
 
-SearchResult astar_search(const GroundTask& task, AdmissibleHeuristic heuristic,
-                          const SearchLimits& limits, Statistics& stats) {
+SearchResult astar(const GroundTask& task, AdmissibleHeuristic heuristic,
+                   const SearchLimits& limits, Statistics& stats) {
   SearchSpace space(task, limits, stats);
   auto evaluate = [&](StateId s) {
+    if (space.out_of_time_before_evaluation())
+      throw SearchTimeout{};
     ++stats.evaluated;
     return heuristic == AdmissibleHeuristic::kLmCut ? space.heuristics().lm_cut(space.state(s))
                                                     : space.heuristics().h_max(space.state(s));
@@ -285,6 +306,26 @@ SearchResult astar_search(const GroundTask& task, AdmissibleHeuristic heuristic,
     }
   }
   return {Status::kUnsolvable, {}};
+}
+
+}  // namespace
+
+SearchResult greedy_best_first_search(const GroundTask& task, const SearchLimits& limits,
+                                      Statistics& stats) {
+  try {
+    return gbfs(task, limits, stats);
+  } catch (const SearchTimeout&) {
+    return {Status::kTimeLimit, {}};
+  }
+}
+
+SearchResult astar_search(const GroundTask& task, AdmissibleHeuristic heuristic,
+                          const SearchLimits& limits, Statistics& stats) {
+  try {
+    return astar(task, heuristic, limits, stats);
+  } catch (const SearchTimeout&) {
+    return {Status::kTimeLimit, {}};
+  }
 }
 
 }  // namespace di::planner

@@ -27,6 +27,7 @@ class FlatLists {
   }
   std::size_t size() const { return begin_.size() - 1; }
   std::size_t total() const { return items_.size(); }
+  std::size_t memory_bytes() const { return (items_.capacity() + begin_.capacity()) * sizeof(int); }
 
  private:
   std::vector<int> items_;
@@ -51,15 +52,27 @@ struct GroundTask {
 
   int fact_count() const { return static_cast<int>(facts.size()); }
   int operator_count() const { return static_cast<int>(operators.size()); }
+  // Bytes held, as the planner's memory limit counts them (capacities, plus each ground atom's and
+  // action's own argument list).
+  std::size_t memory_bytes() const;
 };
 
-// Thrown by ground() when the deadline passes during grounding.
+// Thrown by ground() when a limit is hit during grounding.
 struct GroundingTimeout {};
+struct GroundingMemoryLimit {};
 
 // Grounds the problem: every ground action whose positive preconditions are reachable in the delete
 // relaxation, with static preconditions, equality and parameter types checked exactly. Assumes a
-// domain and problem that passed the parser's checks.
+// domain and problem that passed the parser's checks. The deadline and the memory budget (bytes of
+// the grounder's tables and the task built, 0: none) are checked throughout, every few thousand
+// steps of work.
 GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem,
-                  const Deadline& deadline = Deadline::never());
+                  const Deadline& deadline = Deadline::never(), std::size_t memory_bytes = 0);
+
+// Bytes of one heap-allocated argument list of n ids, as memory_bytes() counts it (the allocator's
+// header included).
+inline std::size_t list_bytes(std::size_t n) {
+  return n == 0 ? 0 : ((n * sizeof(int) + 15) / 16) * 16 + 16;
+}
 
 }  // namespace di::planner

@@ -40,6 +40,11 @@ class TupleSet {
     return {data_.data() + b, e - b};
   }
   std::size_t size() const { return begin_.size(); }
+  // Bytes held (what the planner's memory limit counts).
+  std::size_t memory_bytes() const {
+    return (data_.capacity() + begin_.capacity() + slots_.capacity()) * sizeof(int) +
+           hashes_.capacity() * sizeof(std::uint64_t);
+  }
 
  private:
   static std::uint64_t hash(std::span<const int> tuple) {
