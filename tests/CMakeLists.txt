@@ -8,6 +8,8 @@ function(di_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  # tests/support/*.h: helpers several test programs share.
+  target_include_directories(${name} PRIVATE ${DI_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE DI_SOURCE_DIR="${DI_SOURCE_DIR}"
                                              DI_SHARED_DIR="${DI_SHARED_DIR}"
                                              DI_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "motion/skills.h"
+#include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "world/scene_io.h"
 #include "world/state.h"
@@ -14,37 +15,6 @@
 namespace di::demo {
 
 namespace {
-
-constexpr int kFormatVersion = 1;
-
-using field::fail;
-using field::integer;
-using field::member;
-using field::number;
-using field::text;
-
-Eigen::Vector3d vec3(const Json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 3)
-    fail(where, "expected an array of 3 numbers");
-  return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
-}
-
-world::Pose pose(const Json& j, const std::string& where) {
-  const Json& p = member(j, "position", where);
-  const Json& q = member(j, "quaternion", where);
-  const Eigen::Vector3d t = vec3(p, where + ".position");
-  if (!q.is_array() || q.size() != 4)
-    fail(where + ".quaternion", "expected 4 numbers [x, y, z, w]");
-  const std::string w = where + ".quaternion";
-  Eigen::Quaterniond quat(number(q[3], w + "[3]"), number(q[0], w + "[0]"), number(q[1], w + "[1]"),
-                          number(q[2], w + "[2]"));
-  if (quat.norm() < 1e-6)
-    fail(w, "not a rotation (zero quaternion)");
-  world::Pose out = world::Pose::Identity();
-  out.linear() = quat.normalized().toRotationMatrix();
-  out.translation() = t;
-  return out;
-}
 
 world::Body body_of(const DemoObject& o) {
   world::Body b;
@@ -142,189 +112,19 @@ Demonstration record_demonstration(const tamp::TampProblem& problem,
   return d;
 }
 
-Json demonstration_to_json(const Demonstration& d) {
-  Json objects = Json::array();
-  for (const DemoObject& o : d.objects) {
-    objects.push_back({{"name", o.name},
-                       {"type", o.type},
-                       {"fixture", o.fixture},
-                       {"shape", o.shape},
-                       {"size", {o.size.x(), o.size.y(), o.size.z()}}});
-  }
-  std::vector<const DemoObject*> movable;
-  for (const DemoObject& o : d.objects)
-    if (!o.fixture)
-      movable.push_back(&o);
-  Json frames = Json::array();
-  for (const Frame& f : d.frames) {
-    Json objs = Json::object();
-    for (std::size_t i = 0; i < movable.size(); ++i) {
-      Json o = world::pose_to_json(f.poses[i]);
-      o["properties"] = Json::object();
-      for (const auto& [k, v] : f.properties[i])
-        o["properties"][k] = v;
-      objs[movable[i]->name] = o;
-    }
-    frames.push_back({{"time", f.time},
-                      {"objects", objs},
-                      {"robot",
-                       {{"joints", std::vector<double>(f.joints.data(), f.joints.data() + 7)},
-                        {"gripper", f.gripper}}}});
-  }
-  Json actions = Json::array();
-  for (const ActionSegment& a : d.actions) {
-    actions.push_back({{"name", a.action}, {"args", a.args}, {"first", a.first}, {"last", a.last}});
-  }
-  return {{"format", format_tag("demonstration", kFormatVersion)},
-          {"task", d.task},
-          {"objects", objects},
-          {"setting", world::scene_to_json(d.setting)},
-          {"frames", frames},
-          {"actions", actions}};
-}
-
-Demonstration demonstration_from_json(const Json& json, const std::string& source) {
-  check_format(json, "demonstration", kFormatVersion, source);
-  const tamp::Vocabulary& v = tamp::Vocabulary::standard();
-  Demonstration d;
-  if (json.contains("task") && json["task"].is_string())
-    d.task = json["task"].get<std::string>();
-  d.setting = world::scene_from_json(member(json, "setting", source), source + ": setting");
-  d.setting.bodies.clear();
-  const Json& objects = member(json, "objects", source);
-  if (!objects.is_array() || objects.empty())
-    fail(source + ": objects", "expected a non-empty array");
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const std::string w = fmt::format("{}: objects[{}]", source, i);
-    DemoObject o;
-    o.name = text(member(objects[i], "name", w), w + ".name");
-    if (!names.insert(o.name).second)
-      fail(w, fmt::format("object '{}' declared twice", o.name));
-    o.type = text(member(objects[i], "type", w), w + ".type");
-    if (!v.signature().types.find_type(o.type)) {
-      fail(w + ".type", fmt::format("'{}' is not a type of the vocabulary", o.type));
-    }
-    o.fixture = objects[i].value("fixture", false);
-    o.shape = text(member(objects[i], "shape", w), w + ".shape");
-    o.size = vec3(member(objects[i], "size", w), w + ".size");
-    if ((o.size.array() < 0).any())
-      fail(w + ".size", "extents must not be negative");
-    if (o.fixture) {
-      if (d.setting.find_fixture(o.name) < 0) {
-        fail(w, fmt::format("fixture '{}' is not in the setting", o.name));
-      }
-    } else {
-      if (!world::body_kind_from_string(o.shape)) {
-        fail(w + ".shape", fmt::format("unknown shape '{}' (box, cylinder or disc)", o.shape));
-      }
-      if ((o.size.array() <= 0).any())
-        fail(w + ".size", "extents must be positive");
-    }
-    d.objects.push_back(std::move(o));
-  }
-  std::vector<const DemoObject*> movable;
-  for (const DemoObject& o : d.objects)
-    if (!o.fixture)
-      movable.push_back(&o);
-  const Json& frames = member(json, "frames", source);
-  if (!frames.is_array() || frames.empty())
-    fail(source + ": frames", "expected a non-empty array");
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const std::string w = fmt::format("{}: frames[{}]", source, k);
-    Frame f;
-    f.time = number(member(frames[k], "time", w), w + ".time");
-    if (!d.frames.empty() && f.time < d.frames.back().time)
-      fail(w + ".time", "time goes backwards");
-    const Json& objs = member(frames[k], "objects", w);
-    for (const DemoObject* o : movable) {
-      const std::string wo = w + ".objects." + o->name;
-      if (!objs.is_object() || !objs.contains(o->name))
-        fail(wo, "missing pose of a declared object");
-      f.poses.push_back(pose(objs[o->name], wo));
-      world::Properties props;
-      if (objs[o->name].contains("properties")) {
-        const Json& p = objs[o->name]["properties"];
-        if (!p.is_object())
-          fail(wo + ".properties", "expected an object");
-        for (const auto& [key, value] : p.items())
-          props[key] = number(value, wo + ".properties." + key);
-      }
-      f.properties.push_back(std::move(props));
-    }
-    for (const auto& [key, value] : objs.items()) {
-      if (!names.contains(key))
-        fail(w + ".objects", fmt::format("unknown object '{}'", key));
-    }
-    const Json& robot = member(frames[k], "robot", w);
-    const Json& joints = member(robot, "joints", w + ".robot");
-    if (!joints.is_array() || joints.size() != 7)
-      fail(w + ".robot.joints", "expected 7 numbers");
-    for (int j = 0; j < 7; ++j) {
-      f.joints[j] =
-          number(joints[static_cast<std::size_t>(j)], fmt::format("{}.robot.joints[{}]", w, j));
-    }
-    f.gripper = number(member(robot, "gripper", w + ".robot"), w + ".robot.gripper");
-    if (f.gripper < 0)
-      fail(w + ".robot.gripper", "negative gripper width");
-    d.frames.push_back(std::move(f));
-  }
-  const Json& actions = member(json, "actions", source);
-  if (!actions.is_array())
-    fail(source + ": actions", "expected an array");
-  int previous_last = 0;
-  for (std::size_t i = 0; i < actions.size(); ++i) {
-    const std::string w = fmt::format("{}: actions[{}]", source, i);
-    ActionSegment a;
-    a.action = text(member(actions[i], "name", w), w + ".name");
-    const auto id = v.signature().find_action(a.action);
-    if (!id)
-      fail(w + ".name", fmt::format("unknown action '{}'", a.action));
-    const auto& types = v.signature().actions[static_cast<std::size_t>(*id)].parameter_types;
-    const Json& args = member(actions[i], "args", w);
-    if (!args.is_array())
-      fail(w + ".args", "expected an array of object names");
-    if (args.size() != types.size()) {
-      fail(w + ".args",
-           fmt::format("'{}' takes {} argument(s), got {}", a.action, types.size(), args.size()));
-    }
-    for (std::size_t k = 0; k < args.size(); ++k) {
-      const std::string name = text(args[k], fmt::format("{}.args[{}]", w, k));
-      const auto it = std::find_if(d.objects.begin(), d.objects.end(),
-                                   [&](const DemoObject& o) { return o.name == name; });
-      if (it == d.objects.end())
-        fail(fmt::format("{}.args[{}]", w, k), fmt::format("unknown object '{}'", name));
-      if (!v.is_a(it->type, types[k])) {
-        fail(fmt::format("{}.args[{}]", w, k),
-             fmt::format("'{}' is a {}, '{}' needs a {}", name, it->type, a.action, types[k]));
-      }
-      a.args.push_back(name);
-    }
-    a.first = integer(member(actions[i], "first", w), w + ".first");
-    a.last = integer(member(actions[i], "last", w), w + ".last");
-    const int n = static_cast<int>(d.frames.size());
-    if (a.first < 0 || a.last >= n) {
-      fail(w, fmt::format("segment [{}, {}] is out of range (frames 0 to {})", a.first, a.last,
-                          n - 1));
-    }
-    if (a.first > a.last)
-      fail(w, fmt::format("segment [{}, {}] ends before it starts", a.first, a.last));
-    if (a.first < previous_last) {
-      fail(w, fmt::format("segment [{}, {}] starts before the previous one ends (frame {})",
-                          a.first, a.last, previous_last));
-    }
-    previous_last = a.last;
-    d.actions.push_back(std::move(a));
+Demonstration load_demonstration(const std::string& path, const world::Robot& robot) {
+  Demonstration d = demonstration_from_json(read_json_file(path), path);
+  robot.check_configuration(d.setting.robot.joints, d.setting.robot.gripper,
+                            path + ": setting.robot");
+  for (std::size_t k = 0; k < d.frames.size(); ++k) {
+    robot.check_configuration(d.frames[k].joints, d.frames[k].gripper,
+                              fmt::format("{}: frames[{}].robot", path, k));
   }
   return d;
 }
 
 Demonstration load_demonstration(const std::string& path) {
-  return demonstration_from_json(read_json_file(path), path);
-}
-
-void save_demonstration(const Demonstration& d, const std::string& path) {
-  write_json_file(path, demonstration_to_json(d));
+  return load_demonstration(path, world::Robot::panda());
 }
 
 world::Scene scene_at(const Demonstration& d, int frame, const world::Robot& robot) {

@@ -18,9 +18,12 @@
 #include "core/json.h"
 #include "demo/logical.h"
 #include "tamp/problem.h"
-#include "tamp/solver.h"
 #include "world/robot.h"
 #include "world/scene.h"
+
+namespace di::tamp {
+struct SolveResult;  // tamp/solver.h, kept out of this header: the loader needs none of it
+}  // namespace di::tamp
 
 namespace di::demo {
 
@@ -65,9 +68,16 @@ Demonstration record_demonstration(const tamp::TampProblem& problem,
                                    int frames_per_action = 8);
 
 Json demonstration_to_json(const Demonstration& d);
-// Checks everything (format, objects and their types, frames, actions against the vocabulary,
-// segments); throws InputError naming `source` and the offending field.
+// Checks every field (format, objects and their types, frames, actions against the vocabulary's
+// signature, segments as frame indices) through the checked readers; throws InputError naming
+// `source` and the offending field. Neither the task's name nor the robot configurations are
+// checked here (no task list, no robot below this layer's loaders): load_demonstration checks the
+// configurations; the CLI checks the name with tasks::find_task.
+Demonstration demonstration_from_json(const JsonField& json);
 Demonstration demonstration_from_json(const Json& json, const std::string& source);
+// The file, with every robot configuration (the setting's and each frame's) checked against the
+// robot's joint and gripper limits (default: the shipped Panda).
+Demonstration load_demonstration(const std::string& path, const world::Robot& robot);
 Demonstration load_demonstration(const std::string& path);
 void save_demonstration(const Demonstration& d, const std::string& path);  // atomic
 

@@ -19,48 +19,39 @@ double Scores::of(Element e) const {
 
 namespace {
 
-std::vector<double> parse_section(const Json& json, const char* section, const char* kind,
-                                  const std::vector<tamp::ElementSignature>& elements,
-                                  const std::string& source) {
-  auto it = json.find(section);
-  if (it == json.end())
-    throw InputError(
-        fmt::format("{}: missing \"{}\" (an object of {} scores)", source, section, kind));
-  if (!it->is_object())
-    throw InputError(fmt::format("{}: \"{}\" must be an object mapping {} names to scores", source,
-                                 section, kind));
+std::vector<double> parse_section(const JsonField& json, const char* section, const char* kind,
+                                  const std::vector<tamp::ElementSignature>& elements) {
+  if (!json.has(section))
+    json.fail(fmt::format("missing \"{}\" (an object of {} scores)", section, kind));
   std::vector<double> values(elements.size(), std::numeric_limits<double>::quiet_NaN());
-  for (const auto& [name, value] : it->items()) {
+  for (const auto& member : json[section].members()) {
+    const std::string& name = member.first;
+    const JsonField& value = member.second;
     auto found = std::find_if(elements.begin(), elements.end(),
                               [&](const tamp::ElementSignature& e) { return e.name == name; });
     if (found == elements.end())
-      throw InputError(
-          fmt::format("{}: unknown {} '{}' (not in the vocabulary)", source, kind, name));
-    if (!value.is_number())
-      throw InputError(fmt::format("{}: score of {} '{}' must be a number in [0, 1], got {}",
-                                   source, kind, name, value.dump()));
-    double u = value.get<double>();
-    if (!(u >= 0.0 && u <= 1.0))
-      throw InputError(
-          fmt::format("{}: score of {} '{}' is {}, outside [0, 1]", source, kind, name, u));
-    values[static_cast<std::size_t>(found - elements.begin())] = u;
+      value.fail(fmt::format("unknown {} '{}' (not in the vocabulary)", kind, name));
+    values[static_cast<std::size_t>(found - elements.begin())] = value.number_in(0.0, 1.0);
   }
   for (std::size_t i = 0; i < elements.size(); ++i)
     if (std::isnan(values[i]))
-      throw InputError(
-          fmt::format("{}: no score for {} '{}' (every {} of the vocabulary needs one)", source,
-                      kind, elements[i].name, kind));
+      json[section].fail(fmt::format("no score for {} '{}' (every {} of the vocabulary needs one)",
+                                     kind, elements[i].name, kind));
   return values;
 }
 
 }  // namespace
 
-Scores parse_scores(const Json& json, const tamp::Signature& signature, const std::string& source) {
-  check_format(json, "scores", 1, source);
+Scores parse_scores(const JsonField& json, const tamp::Signature& signature) {
+  json.check_format("scores", 1);
   Scores s;
-  s.predicates = parse_section(json, "predicates", "predicate", signature.predicates, source);
-  s.actions = parse_section(json, "actions", "action", signature.actions, source);
+  s.predicates = parse_section(json, "predicates", "predicate", signature.predicates);
+  s.actions = parse_section(json, "actions", "action", signature.actions);
   return s;
+}
+
+Scores parse_scores(const Json& json, const tamp::Signature& signature, const std::string& source) {
+  return parse_scores(JsonField(json, source), signature);
 }
 
 Scores parse_scores(const std::string& text, const tamp::Signature& signature,

@@ -29,6 +29,7 @@ struct Scores {
   double of(Element e) const;
 };
 
+Scores parse_scores(const JsonField& json, const tamp::Signature& signature);
 Scores parse_scores(const Json& json, const tamp::Signature& signature,
                     const std::string& source = "scores");
 Scores parse_scores(const std::string& text, const tamp::Signature& signature,

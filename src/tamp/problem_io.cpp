@@ -7,7 +7,7 @@
 #include <span>
 
 #include "core/error.h"
-#include "tamp/vocabulary.h"
+#include "tamp/signature.h"
 #include "world/scene_io.h"
 
 namespace di::tamp {
@@ -27,80 +27,71 @@ bool is_plain_name(std::string_view s) {
                                     [](char c) { return is_space(c) || c == '(' || c == ')'; });
 }
 
-std::string plain_name(const Json& j, const std::string& where) {
-  const std::string s = field::text(j, where);
-  if (!is_plain_name(s)) {
-    field::fail(where,
-                fmt::format("'{}' is not a name (non-empty, no white space or parentheses)", s));
-  }
+std::string plain_name(const JsonField& j) {
+  const std::string s = j.text();
+  if (!is_plain_name(s))
+    j.fail(fmt::format("'{}' is not a name (non-empty, no white space or parentheses)", s));
   return s;
 }
 
-const Json& array_member(const Json& j, const char* key, const std::string& source) {
-  const Json& a = field::member(j, key, source);
-  if (!a.is_array())
-    field::fail(fmt::format("{}: {}", source, key), "expected an array");
-  return a;
-}
-
-std::vector<demo::ObjectDecl> objects_from_json(const Json& objects, const world::Scene& scene,
-                                                const std::string& source) {
-  const Vocabulary& v = Vocabulary::standard();
+std::vector<demo::ObjectDecl> objects_from_json(const JsonField& objects,
+                                                const world::Scene& scene) {
+  const Signature& sig = standard_signature();
   std::vector<demo::ObjectDecl> out;
   std::set<std::string> names;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const std::string w = fmt::format("{}: objects[{}]", source, i);
+  for (const JsonField& oj : objects.elements()) {
     demo::ObjectDecl o;
-    o.name = plain_name(field::member(objects[i], "name", w), w + ".name");
-    o.type = field::text(field::member(objects[i], "type", w), w + ".type");
+    const JsonField name = oj["name"], type = oj["type"];
+    o.name = plain_name(name);
+    o.type = type.text();
     if (!names.insert(o.name).second)
-      field::fail(w + ".name", fmt::format("object '{}' declared twice", o.name));
-    if (!v.signature().types.find_type(o.type))
-      field::fail(w + ".type", fmt::format("'{}' is not a type of the vocabulary", o.type));
+      name.fail(fmt::format("object '{}' declared twice", o.name));
+    if (!sig.types.find_type(o.type))
+      type.fail(fmt::format("'{}' is not a type of the vocabulary", o.type));
     // The classifiers and skills read items as bodies and places as fixtures.
     if (scene.find_body(o.name) >= 0) {
-      if (!v.is_a(o.type, "item")) {
-        field::fail(w + ".type", fmt::format("'{}' is a body of the scene, so its type must be a "
-                                             "kind of item, not '{}'",
-                                             o.name, o.type));
+      if (!sig.is_a(o.type, "item")) {
+        type.fail(
+            fmt::format("'{}' is a body of the scene, so its type must be a kind of item, "
+                        "not '{}'",
+                        o.name, o.type));
       }
     } else if (scene.find_fixture(o.name) >= 0) {
-      if (!v.is_a(o.type, "place")) {
-        field::fail(w + ".type", fmt::format("'{}' is a fixture of the scene, so its type must be "
-                                             "a kind of place, not '{}'",
-                                             o.name, o.type));
+      if (!sig.is_a(o.type, "place")) {
+        type.fail(
+            fmt::format("'{}' is a fixture of the scene, so its type must be a kind of "
+                        "place, not '{}'",
+                        o.name, o.type));
       }
     } else {
-      field::fail(w + ".name", fmt::format("'{}' names no body or fixture of the scene", o.name));
+      name.fail(fmt::format("'{}' names no body or fixture of the scene", o.name));
     }
     out.push_back(std::move(o));
   }
   return out;
 }
 
-demo::NamedAtom goal_atom_from_json(const Json& j, std::span<const demo::ObjectDecl> objects,
-                                    const std::string& where) {
-  const Signature& sig = Vocabulary::standard().signature();
-  demo::NamedAtom atom = atom_from_text(field::text(j, where), where);
+demo::NamedAtom goal_atom_from_json(const JsonField& j, std::span<const demo::ObjectDecl> objects) {
+  const Signature& sig = standard_signature();
+  demo::NamedAtom atom = atom_from_text(j.text(), j.where());
   const auto p = sig.find_predicate(atom.predicate);
   if (!p)
-    field::fail(where,
-                fmt::format("unknown predicate '{}' (not in the vocabulary)", atom.predicate));
+    j.fail(fmt::format("unknown predicate '{}' (not in the vocabulary)", atom.predicate));
   const std::vector<std::string>& types =
       sig.predicates[static_cast<std::size_t>(*p)].parameter_types;
   if (atom.args.size() != types.size()) {
-    field::fail(where, fmt::format("'{}' takes {} argument(s), got {}", atom.predicate,
-                                   types.size(), atom.args.size()));
+    j.fail(fmt::format("'{}' takes {} argument(s), got {}", atom.predicate, types.size(),
+                       atom.args.size()));
   }
   for (std::size_t k = 0; k < atom.args.size(); ++k) {
     const std::string& name = atom.args[k];
     const auto it = std::find_if(objects.begin(), objects.end(),
                                  [&](const demo::ObjectDecl& o) { return o.name == name; });
     if (it == objects.end())
-      field::fail(where, fmt::format("unknown object '{}' (not in objects)", name));
-    if (!Vocabulary::standard().is_a(it->type, types[k])) {
-      field::fail(where, fmt::format("argument {} of '{}' must be of type {}, and '{}' is a {}",
-                                     k + 1, atom.predicate, types[k], name, it->type));
+      j.fail(fmt::format("unknown object '{}' (not in objects)", name));
+    if (!sig.is_a(it->type, types[k])) {
+      j.fail(fmt::format("argument {} of '{}' must be of type {}, and '{}' is a {}", k + 1,
+                         atom.predicate, types[k], name, it->type));
     }
   }
   return atom;
@@ -160,25 +151,24 @@ Json problem_to_json(const TampProblem& problem) {
   return j;
 }
 
-TampProblem problem_from_json(const Json& json, const std::string& source) {
-  check_format(json, kKind, kVersion, source);
+TampProblem problem_from_json(const JsonField& json) {
+  json.check_format(kKind, kVersion);
   TampProblem p;
-  p.name = field::text(field::member(json, "name", source), source + ": name");
-  if (p.name.empty())
-    field::fail(source + ": name", "expected a non-empty string");
-  if (json.contains("task")) {
-    p.task = field::text(json["task"], source + ": task");
+  p.name = json["name"].name();
+  if (const auto task = json.optional("task")) {
+    p.task = task->text();
     if (p.task.empty())
-      field::fail(source + ": task", "expected a task name (or no \"task\" field at all)");
+      task->fail("expected a task name (or no \"task\" field at all)");
   }
-  p.scene = world::scene_from_json(field::member(json, "scene", source), source + ": scene");
-  const Json& objects = array_member(json, "objects", source);
-  p.objects = objects_from_json(objects, p.scene, source);
-  const Json& goal = array_member(json, "goal", source);
-  for (std::size_t i = 0; i < goal.size(); ++i)
-    p.goal.push_back(
-        goal_atom_from_json(goal[i], p.objects, fmt::format("{}: goal[{}]", source, i)));
+  p.scene = world::scene_from_json(json["scene"]);
+  p.objects = objects_from_json(json["objects"], p.scene);
+  for (const JsonField& g : json["goal"].elements())
+    p.goal.push_back(goal_atom_from_json(g, p.objects));
   return p;
+}
+
+TampProblem problem_from_json(const Json& json, const std::string& source) {
+  return problem_from_json(JsonField(json, source));
 }
 
 TampProblem load_problem_file(const std::string& path) {

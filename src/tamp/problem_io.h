@@ -25,7 +25,9 @@ Json problem_to_json(const TampProblem& problem);
 // Checks the format tag, the scene, every object (a body or fixture of the scene, declared once,
 // typed by the vocabulary's hierarchy: bodies by a kind of item, fixtures by a kind of place) and
 // every goal atom (a predicate of P with its arity, over declared objects whose types fit its
-// parameters). Throws InputError naming `source` and the field. The result has no rules.
+// parameters). Throws InputError naming `source` and the field. The result has no rules, and its
+// task name is not checked against the tasks (tasks::load_problem does both).
+TampProblem problem_from_json(const JsonField& json);
 TampProblem problem_from_json(const Json& json, const std::string& source);
 
 TampProblem load_problem_file(const std::string& path);

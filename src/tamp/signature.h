@@ -27,6 +27,9 @@ struct Signature {
 
   std::optional<int> find_predicate(std::string_view name) const { return find(predicates, name); }
   std::optional<int> find_action(std::string_view name) const { return find(actions, name); }
+  // True when an object of type `type` may bind to a parameter of type `parameter` (both names of
+  // the hierarchy; false when either is not one).
+  bool is_a(std::string_view type, std::string_view parameter) const;
 
  private:
   static std::optional<int> find(const std::vector<ElementSignature>& v, std::string_view name) {
@@ -36,5 +39,10 @@ struct Signature {
     return std::nullopt;
   }
 };
+
+// The signature of the one vocabulary every task draws from (Vocabulary::standard() adds the
+// classifiers and skills): its types, P and A. Built once; cheap to reach, with no world behind it,
+// so loaders of files over the vocabulary need nothing else.
+const Signature& standard_signature();
 
 }  // namespace di::tamp

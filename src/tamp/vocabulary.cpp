@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "world/state.h"
 
@@ -511,23 +512,15 @@ bool inside_fixture(const Scene& s, int i, int f) {
   return !s.holding(i) && z >= -kRestTolerance && z <= 0.3 && centre_in_region(fx, b);
 }
 
-Vocabulary::Vocabulary() : skills_(make_skills()) {
-  pddl::Domain& t = signature_.types;
-  t.name = "vocabulary";
-  t.requirements = {":strips", ":typing", ":negative-preconditions"};
-  auto add_type = [&](const std::string& name, const std::string& parent) {
-    t.types.push_back({name, *t.find_type(parent)});
-  };
-  add_type("item", "object");
-  add_type("place", "object");
-  for (const char* n : {"block", "food", "disc", "pen"})
-    add_type(n, "item");
-  for (const char* n : {"zone", "sink", "stove", "bin", "plate", "peg"})
-    add_type(n, "place");
-
-  auto pred = [&](std::string name, std::vector<std::string> types, Classifier c) {
-    signature_.predicates.push_back({std::move(name), std::move(types)});
-    classifiers_.push_back(std::move(c));
+Vocabulary::Vocabulary() : signature_(standard_signature()), skills_(make_skills()) {
+  classifiers_.resize(signature_.predicates.size());
+  // Each predicate of the signature gets its classifier; the types are the signature's, repeated
+  // here so that a classifier is read next to the arguments it takes.
+  auto pred = [&](std::string_view name, const std::vector<std::string>& types, Classifier c) {
+    const auto i = signature_.find_predicate(name);
+    if (!i || signature_.predicates[static_cast<std::size_t>(*i)].parameter_types != types)
+      throw std::logic_error(fmt::format("classifier '{}' does not match the signature", name));
+    classifiers_[static_cast<std::size_t>(*i)] = std::move(c);
   };
   pred("on", {"item", "object"}, [](const Scene& s, Args a) {
     if (!is_body(a[0]) || s.holding(a[0].index))
@@ -583,22 +576,12 @@ Vocabulary::Vocabulary() : skills_(make_skills()) {
          return body(s, i).pose.linear().col(2).z() > std::cos(15.0 * kPi / 180.0);
        }));
 
-  auto act = [&](std::string name, std::vector<std::string> types) {
-    signature_.actions.push_back({std::move(name), std::move(types)});
-  };
-  act("pick", {"item"});
-  act("put-down", {"item"});
-  act("stack", {"item", "item"});
-  act("unstack", {"item", "item"});
-  act("take-out", {"item", "place"});
-  act("put-in", {"item", "place"});
-  act("wash", {"item", "sink"});
-  act("cook", {"item", "stove"});
-  act("paint", {"item"});
-  act("label", {"item", "pen"});
-  act("move", {"disc", "object", "object"});
-  act("dry", {"item"});
-  act("cool", {"item"});
+  for (std::size_t i = 0; i < classifiers_.size(); ++i) {
+    if (!classifiers_[i]) {
+      throw std::logic_error(
+          fmt::format("predicate '{}' has no classifier", signature_.predicates[i].name));
+    }
+  }
 }
 
 const Vocabulary& Vocabulary::standard() {
@@ -611,9 +594,7 @@ bool Vocabulary::holds(int predicate, const Scene& scene, std::span<const Object
 }
 
 bool Vocabulary::is_a(std::string_view type, std::string_view parameter) const {
-  const auto a = signature_.types.find_type(type);
-  const auto b = signature_.types.find_type(parameter);
-  return a && b && signature_.types.is_subtype(*a, *b);
+  return signature_.is_a(type, parameter);
 }
 
 bool Vocabulary::holds(const Scene& scene, const demo::NamedAtom& atom) const {

@@ -412,15 +412,23 @@ std::vector<tamp::TaskRule> task_rules(std::string_view task) {
   return e.rules ? e.rules() : std::vector<tamp::TaskRule>{};
 }
 
+void check_task(std::string_view task, const std::string& file) {
+  if (task.empty())
+    return;
+  try {
+    (void)find_entry(task);
+  } catch (const InputError& e) {
+    throw InputError(SourceLocation{file, 0, 0}, std::string("task: ") + e.what());
+  }
+}
+
 TampProblem load_problem(const std::string& path) {
   TampProblem p = tamp::load_problem_file(path);
-  if (!p.task.empty()) {
-    try {
-      p.rules = task_rules(p.task);
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: task: {}", path, e.what()));
-    }
-  }
+  check_task(p.task, path);
+  if (!p.task.empty())
+    p.rules = task_rules(p.task);
+  world::Robot::panda().check_configuration(p.scene.robot.joints, p.scene.robot.gripper,
+                                            path + ": scene.robot");
   return p;
 }
 

@@ -39,8 +39,13 @@ std::vector<tamp::TampProblem> generate_many(std::string_view task, int objects,
 // smaller one); most tasks have none. Throws InputError naming the known tasks for an unknown one.
 std::vector<tamp::TaskRule> task_rules(std::string_view task);
 
+// Throws InputError "<file>: task: unknown task '...' (known: ...)" unless `task` is empty (a
+// file of no task, such as a real recording) or one of task_list().
+void check_task(std::string_view task, const std::string& file);
+
 // A tamp-problem@1 file with the rules of its task attached (none when the file names no task).
-// Throws InputError naming the file and the field, also for a task that is not one of task_list().
+// Throws InputError naming the file and the field, also for a task that is not one of task_list()
+// and for a start configuration outside the Panda's joint limits.
 tamp::TampProblem load_problem(const std::string& path);
 
 // The shipped oracle domain (parsed once and kept).

@@ -32,6 +32,7 @@ struct Robot::Impl {
   std::string name;
   KDL::Chain chain;
   JointVector lower, upper, home;
+  std::vector<std::string> joint_names;  // of the revolute joints, base first
   std::vector<RobotLink> links;
   std::vector<FingerJoint> fingers;
   std::vector<char> adjacency;  // links.size()^2
@@ -183,6 +184,7 @@ Robot Robot::load(const std::string& urdf_path, const std::string& base_link,
       case urdf::Joint::REVOLUTE:
       case urdf::Joint::CONTINUOUS:
         kj = KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis);
+        impl->joint_names.push_back(j.name);
         lo.push_back(j.type == urdf::Joint::REVOLUTE && j.limits ? j.limits->lower
                                                                  : -std::numbers::pi);
         hi.push_back(j.type == urdf::Joint::REVOLUTE && j.limits ? j.limits->upper
@@ -304,8 +306,30 @@ double Robot::max_gripper_width() const {
   return impl_->fingers.empty() ? 0.0 : 2.0 * impl_->fingers.front().upper;
 }
 bool Robot::within_limits(const JointVector& q) const {
-  return (q.array() >= impl_->lower.array() - 1e-9).all() &&
-         (q.array() <= impl_->upper.array() + 1e-9).all();
+  return (q.array() >= impl_->lower.array() - kLimitTolerance).all() &&
+         (q.array() <= impl_->upper.array() + kLimitTolerance).all();
+}
+
+const std::vector<std::string>& Robot::joint_names() const {
+  return impl_->joint_names;
+}
+
+void Robot::check_configuration(const JointVector& q, double gripper,
+                                const std::string& where) const {
+  for (int i = 0; i < kArmDof; ++i) {
+    const double lo = impl_->lower[i], hi = impl_->upper[i];
+    if (!(q[i] >= lo - kLimitTolerance && q[i] <= hi + kLimitTolerance)) {
+      throw InputError(fmt::format(
+          "{}: joint {} ({}) is {:.6g} rad, outside the limits of {} [{:.6g}, {:.6g}]", where,
+          i + 1, impl_->joint_names[static_cast<std::size_t>(i)], q[i], impl_->name, lo, hi));
+    }
+  }
+  const double max_width = max_gripper_width();
+  if (!(gripper >= 0.0 && gripper <= max_width + kLimitTolerance)) {
+    throw InputError(
+        fmt::format("{}: the gripper opening is {:.6g} m, outside the limits of {} [0, {:.6g}]",
+                    where, gripper, impl_->name, max_width));
+  }
 }
 const std::vector<RobotLink>& Robot::links() const {
   return impl_->links;

@@ -48,7 +48,16 @@ class Robot {
   // A comfortable configuration above the table, gripper pointing down.
   const JointVector& home() const;
   double max_gripper_width() const;
+  // Within the joint limits, up to kLimitTolerance.
   bool within_limits(const JointVector& q) const;
+  static constexpr double kLimitTolerance = 1e-9;
+  // The revolute joints' names, base first (the order of JointVector).
+  const std::vector<std::string>& joint_names() const;
+  // Throws InputError "<where>: joint 4 (panda_joint4) is 0.5 rad, outside the limits of panda
+  // [-3.0718, -0.0698]" unless q is within the joint limits and the gripper opening within
+  // [0, max_gripper_width()]. For loaders of configurations (a scene's start, a demonstration's
+  // frames), so that bad input is refused at load with the joint and its limits.
+  void check_configuration(const JointVector& q, double gripper, const std::string& where) const;
 
   const std::vector<RobotLink>& links() const;
   // Index into links(), -1 when absent.

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <set>
 
 #include "core/error.h"
@@ -14,57 +13,18 @@ namespace {
 
 constexpr const char* kKind = "scene";
 constexpr int kVersion = 1;
-
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw InputError(fmt::format("{}: {}", where, what));
-}
-
-const Json& member(const Json& j, const char* key, const std::string& where) {
-  if (!j.is_object()) {
-    fail(where, "expected an object");
-  }
-  auto it = j.find(key);
-  if (it == j.end()) {
-    fail(where, fmt::format("missing \"{}\"", key));
-  }
-  return *it;
-}
-
-double number(const Json& j, const std::string& where) {
-  if (!j.is_number()) {
-    fail(where, "expected a number");
-  }
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) {
-    fail(where, "expected a finite number");
-  }
-  return v;
-}
-
-double positive(const Json& j, const std::string& where) {
-  const double v = number(j, where);
-  if (v <= 0.0) {
-    fail(where, fmt::format("expected a positive number, got {}", v));
-  }
-  return v;
-}
-
-std::string text(const Json& j, const std::string& where) {
-  if (!j.is_string() || j.get<std::string>().empty()) {
-    fail(where, "expected a non-empty string");
-  }
-  return j.get<std::string>();
-}
+// Sanity bounds: a tabletop scene in metres. Larger numbers are typos or unit errors, and would
+// only reach the geometry code as overflowing products.
+constexpr double kMaxCoordinate = 1000.0;
+constexpr double kMaxExtent = 100.0;
+constexpr double kMaxJointValue = 100.0;  // radians; the robot's own limits are checked apart
 
 template <int N>
-Eigen::Matrix<double, N, 1> vec(const Json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != N) {
-    fail(where, fmt::format("expected an array of {} numbers", N));
-  }
+Eigen::Matrix<double, N, 1> vec(const JsonField& j, double lo, double hi) {
+  const std::vector<JsonField> e = j.elements(N, N);
   Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) {
-    v[i] = number(j[static_cast<std::size_t>(i)], fmt::format("{}[{}]", where, i));
-  }
+  for (int i = 0; i < N; ++i)
+    v[i] = e[static_cast<std::size_t>(i)].number_in(lo, hi);
   return v;
 }
 
@@ -76,21 +36,6 @@ Json vec_to_json(const Eigen::VectorXd& v) {
   return a;
 }
 
-Properties properties_from_json(const Json& parent, const std::string& where) {
-  Properties props;
-  auto it = parent.find("properties");
-  if (it == parent.end()) {
-    return props;
-  }
-  if (!it->is_object()) {
-    fail(where + ".properties", "expected an object of numbers");
-  }
-  for (const auto& [k, v] : it->items()) {
-    props[k] = number(v, fmt::format("{}.properties.{}", where, k));
-  }
-  return props;
-}
-
 Json properties_to_json(const Properties& p) {
   Json j = Json::object();
   for (const auto& [k, v] : p) {
@@ -99,7 +44,39 @@ Json properties_to_json(const Properties& p) {
   return j;
 }
 
+// A name no other body or fixture of the scene has.
+std::string unique_name(const JsonField& j, std::set<std::string>& names) {
+  std::string name = j.name();
+  if (!names.insert(name).second)
+    j.fail(fmt::format("duplicate name '{}'", name));
+  return name;
+}
+
+template <class Parse>
+auto kind_from_json(const JsonField& j, Parse parse, const char* what, const char* known) {
+  const std::string text = j.text();
+  const auto kind = parse(text);
+  if (!kind)
+    j.fail(fmt::format("unknown {} '{}' ({})", what, text, known));
+  return *kind;
+}
+
 }  // namespace
+
+Eigen::Vector3d extents_from_json(const JsonField& j, bool flat_allowed) {
+  const Eigen::Vector3d v = vec<3>(j, 0.0, kMaxExtent);
+  if (v.x() <= 0 || v.y() <= 0 || (!flat_allowed && v.z() <= 0))
+    j.fail(flat_allowed ? "footprint must be positive and height non-negative"
+                        : "every extent must be positive");
+  return v;
+}
+
+Properties properties_from_json(const JsonField& j) {
+  Properties props;
+  for (const auto& [key, value] : j.members())
+    props[key] = value.number();
+  return props;
+}
 
 Json pose_to_json(const Pose& p) {
   const Eigen::Quaterniond q(p.linear());
@@ -107,17 +84,20 @@ Json pose_to_json(const Pose& p) {
               {"quaternion", Json::array({q.x(), q.y(), q.z(), q.w()})}};
 }
 
-Pose pose_from_json(const Json& j, const std::string& where) {
+Pose pose_from_json(const JsonField& j) {
   Pose p = Pose::Identity();
-  p.translation() = vec<3>(member(j, "position", where), where + ".position");
-  if (j.contains("quaternion")) {
-    const Eigen::Vector4d q = vec<4>(j["quaternion"], where + ".quaternion");
-    if (q.norm() < 1e-9) {
-      fail(where + ".quaternion", "zero quaternion");
-    }
+  p.translation() = vec<3>(j["position"], -kMaxCoordinate, kMaxCoordinate);
+  if (const auto qj = j.optional("quaternion")) {
+    const Eigen::Vector4d q = vec<4>(*qj, -kMaxCoordinate, kMaxCoordinate);
+    if (q.norm() < 1e-9)
+      qj->fail("not a rotation (zero quaternion)");
     p.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
   }
   return p;
+}
+
+Pose pose_from_json(const Json& j, const std::string& where) {
+  return pose_from_json(JsonField::described(j, where));
 }
 
 Json scene_to_json(const Scene& s) {
@@ -159,117 +139,80 @@ Json scene_to_json(const Scene& s) {
   return j;
 }
 
-Scene scene_from_json(const Json& json, const std::string& source) {
-  check_format(json, kKind, kVersion, source);
+Scene scene_from_json(const JsonField& json) {
+  json.check_format(kKind, kVersion);
   Scene s;
   std::set<std::string> names;
-  if (json.contains("table")) {
-    const std::string w = source + ": table";
-    const Json& t = json["table"];
-    s.table.pose = pose_from_json(member(t, "pose", w), w + ".pose");
-    const Eigen::Vector3d size = vec<3>(member(t, "size", w), w + ".size");
-    if ((size.array() <= 0).any()) {
-      fail(w + ".size", "every extent must be positive");
-    }
-    s.table.extents = size;
+  if (const auto t = json.optional("table")) {
+    s.table.pose = pose_from_json((*t)["pose"]);
+    s.table.extents = extents_from_json((*t)["size"], false);
   }
-  {
-    const std::string w = source + ": robot";
-    const Json& r = member(json, "robot", source);
-    if (r.contains("base")) {
-      s.robot.base = pose_from_json(r["base"], w + ".base");
-    }
-    s.robot.joints = vec<kArmDof>(member(r, "joints", w), w + ".joints");
-    if (r.contains("gripper")) {
-      s.robot.gripper = number(r["gripper"], w + ".gripper");
-      if (s.robot.gripper < 0.0) {
-        fail(w + ".gripper", "the gripper opening cannot be negative");
-      }
-    }
-  }
-  if (json.contains("fixtures")) {
-    const Json& fs = json["fixtures"];
-    if (!fs.is_array()) {
-      fail(source + ": fixtures", "expected an array");
-    }
-    for (std::size_t i = 0; i < fs.size(); ++i) {
-      const std::string w = fmt::format("{}: fixtures[{}]", source, i);
+  const JsonField r = json["robot"];
+  if (const auto base = r.optional("base"))
+    s.robot.base = pose_from_json(*base);
+  s.robot.joints = vec<kArmDof>(r["joints"], -kMaxJointValue, kMaxJointValue);
+  if (const auto g = r.optional("gripper"))
+    s.robot.gripper = g->number_in(0.0, kMaxExtent);
+  if (const auto fixtures = json.optional("fixtures")) {
+    for (const JsonField& fj : fixtures->elements()) {
       Fixture f;
-      f.name = text(member(fs[i], "name", w), w + ".name");
-      if (!names.insert(f.name).second) {
-        fail(w + ".name", fmt::format("duplicate name '{}'", f.name));
-      }
-      const std::string kind = text(member(fs[i], "kind", w), w + ".kind");
-      auto k = fixture_kind_from_string(kind);
-      if (!k) {
-        fail(w + ".kind", fmt::format("unknown fixture kind '{}' (zone, plate, tray, sink, stove, "
-                                      "bin, pen_holder, peg)",
-                                      kind));
-      }
-      f.kind = *k;
-      f.extents = vec<3>(member(fs[i], "size", w), w + ".size");
-      if (f.extents.x() <= 0 || f.extents.y() <= 0 || f.extents.z() < 0) {
-        fail(w + ".size", "footprint must be positive and height non-negative");
-      }
-      f.pose = pose_from_json(member(fs[i], "pose", w), w + ".pose");
-      f.properties = properties_from_json(fs[i], w);
+      f.name = unique_name(fj["name"], names);
+      f.kind = kind_from_json(fj["kind"], fixture_kind_from_string, "fixture kind",
+                              "zone, plate, tray, sink, stove, bin, pen_holder, peg");
+      f.extents = extents_from_json(fj["size"], true);
+      f.pose = pose_from_json(fj["pose"]);
+      if (const auto props = fj.optional("properties"))
+        f.properties = properties_from_json(*props);
       s.fixtures.push_back(std::move(f));
     }
   }
-  if (json.contains("bodies")) {
-    const Json& bs = json["bodies"];
-    if (!bs.is_array()) {
-      fail(source + ": bodies", "expected an array");
-    }
-    for (std::size_t i = 0; i < bs.size(); ++i) {
-      const std::string w = fmt::format("{}: bodies[{}]", source, i);
+  if (const auto bodies = json.optional("bodies")) {
+    for (const JsonField& bj : bodies->elements()) {
       Body b;
-      b.name = text(member(bs[i], "name", w), w + ".name");
-      if (!names.insert(b.name).second) {
-        fail(w + ".name", fmt::format("duplicate name '{}'", b.name));
-      }
-      const std::string kind = text(member(bs[i], "kind", w), w + ".kind");
-      auto k = body_kind_from_string(kind);
-      if (!k) {
-        fail(w + ".kind", fmt::format("unknown body kind '{}' (box, cylinder, disc)", kind));
-      }
-      b.kind = *k;
+      b.name = unique_name(bj["name"], names);
+      b.kind =
+          kind_from_json(bj["kind"], body_kind_from_string, "body kind", "box, cylinder, disc");
       if (b.kind == Body::Kind::Box) {
-        b.extents = vec<3>(member(bs[i], "size", w), w + ".size");
-        if ((b.extents.array() <= 0).any()) {
-          fail(w + ".size", "every extent must be positive");
-        }
+        b.extents = extents_from_json(bj["size"], false);
       } else {
-        const double r = positive(member(bs[i], "radius", w), w + ".radius");
-        const double h = positive(member(bs[i], "height", w), w + ".height");
-        b.extents = Eigen::Vector3d(2 * r, 2 * r, h);
+        const JsonField radius = bj["radius"], height = bj["height"];
+        const double rv = radius.number_in(0.0, kMaxExtent / 2);
+        const double hv = height.number_in(0.0, kMaxExtent);
+        if (rv <= 0)
+          radius.fail("expected a positive number");
+        if (hv <= 0)
+          height.fail("expected a positive number");
+        b.extents = Eigen::Vector3d(2 * rv, 2 * rv, hv);
       }
-      b.pose = pose_from_json(member(bs[i], "pose", w), w + ".pose");
-      b.properties = properties_from_json(bs[i], w);
+      b.pose = pose_from_json(bj["pose"]);
+      if (const auto props = bj.optional("properties"))
+        b.properties = properties_from_json(*props);
       s.bodies.push_back(std::move(b));
     }
   }
-  if (const Json& r = json["robot"]; r.contains("attached") && !r["attached"].is_null()) {
-    const std::string w = source + ": robot.attached";
-    const std::string name = text(member(r["attached"], "body", w), w + ".body");
-    const int index = s.find_body(name);
-    if (index < 0) {
-      fail(w + ".body", fmt::format("no body named '{}'", name));
-    }
-    Attachment a;
-    a.body = index;
-    a.tcp_to_body = pose_from_json(member(r["attached"], "tcp_to_body", w), w + ".tcp_to_body");
-    s.robot.attached = a;
+  if (const auto a = r.optional("attached")) {
+    const JsonField body = (*a)["body"];
+    const int index = s.find_body(body.text());
+    if (index < 0)
+      body.fail(fmt::format("no body named '{}'", body.text()));
+    Attachment attachment;
+    attachment.body = index;
+    attachment.tcp_to_body = pose_from_json((*a)["tcp_to_body"]);
+    s.robot.attached = attachment;
   }
   return s;
 }
 
+Scene scene_from_json(const Json& json, const std::string& source) {
+  return scene_from_json(JsonField(json, source));
+}
+
 Scene load_scene(const std::string& path) {
-  return scene_from_json(parse_json(read_file(path), path), path);
+  return scene_from_json(read_json_file(path), path);
 }
 
 void save_scene(const Scene& scene, const std::string& path) {
-  write_file_atomically(path, scene_to_json(scene).dump(2) + "\n");
+  write_json_file(path, scene_to_json(scene), 2);
 }
 
 }  // namespace di::world

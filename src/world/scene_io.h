@@ -11,12 +11,24 @@
 
 namespace di::world {
 
+// Readers of the pieces of a scene, for the loaders of files that embed them (tamp-problem@1,
+// demonstration@1). Each throws InputError naming the file and the field. Coordinates are metres
+// within +-1000, extents within 100.
+Pose pose_from_json(const JsonField& j);
+Pose pose_from_json(const Json& j,
+                    const std::string& where);  // where: "scene.json: bodies[2].pose"
+// [x, y, z] full extents: positive, or with flat_allowed a positive footprint and height >= 0.
+Eigen::Vector3d extents_from_json(const JsonField& j, bool flat_allowed);
+// {"name": number, ...}
+Properties properties_from_json(const JsonField& j);
+
 Json pose_to_json(const Pose& p);
-// Throws InputError naming `where` (e.g. "scene.json: bodies[2].pose").
-Pose pose_from_json(const Json& j, const std::string& where);
 
 Json scene_to_json(const Scene& scene);
-// Throws InputError naming `source` and the offending field.
+// Every field through the checked readers of core/json.h; throws InputError naming the file and
+// the offending field. The robot's joints are not checked against a robot's joint limits here
+// (the scene names no robot): see check_joint_limits in world/robot.h.
+Scene scene_from_json(const JsonField& json);
 Scene scene_from_json(const Json& json, const std::string& source);
 
 Scene load_scene(const std::string& path);

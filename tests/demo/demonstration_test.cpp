@@ -7,8 +7,10 @@
 #include <limits>
 
 #include "core/error.h"
+#include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
+#include "tests/support/json_mutations.h"
 
 namespace di::demo {
 namespace {
@@ -124,20 +126,37 @@ TEST_F(BadDemonstration, EachGetsAClearError) {
       {"unknown action 'fly'", [](Json& j) { j["actions"][0]["name"] = "fly"; }},
       {"unknown object 'ghost'", [](Json& j) { j["actions"][0]["args"][0] = "ghost"; }},
       {"takes 1 argument(s), got 2", [](Json& j) { j["actions"][0]["args"].push_back("b0"); }},
-      {"out of range", [](Json& j) { j["actions"][1]["last"] = 100000; }},
+      {"actions[1].last: expected an integer from 0 to",
+       [](Json& j) { j["actions"][1]["last"] = 100000; }},
+      // Once read as 28 (wrapped to 32 bits) and as 1215752191.
+      {"actions[0].last: expected an integer from 0 to",
+       [](Json& j) { j["actions"][0]["last"] = 4294967324u; }},
+      {"actions[0].first: expected an integer from 0 to",
+       [](Json& j) { j["actions"][0]["first"] = 99999999999; }},
+      {"actions[0].first: expected an integer from 0 to",
+       [](Json& j) { j["actions"][0]["first"] = -1; }},
+      // Once an uncaught json.exception.type_error.302.
+      {"objects[0].fixture: expected true or false, got \"yes\"",
+       [](Json& j) { j["objects"][0]["fixture"] = "yes"; }},
+      {"task: expected a string, got 3", [](Json& j) { j["task"] = 3; }},
       {"ends before it starts",
-       [](Json& j) { j["actions"][1]["first"] = j["actions"][1]["last"].get<int>() + 1; }},
+       [](Json& j) {
+         j["actions"][1]["first"] = j["actions"][1]["last"];
+         j["actions"][1]["last"] = j["actions"][1]["last"].get<int>() - 1;
+       }},
       {"starts before the previous one ends", [](Json& j) { j["actions"][1]["first"] = 0; }},
       {"not a finite number",
        [](Json& j) {
          j["frames"][1]["objects"]["b0"]["position"][0] = std::numeric_limits<double>::quiet_NaN();
        }},
       {"expected a number", [](Json& j) { j["frames"][1]["objects"]["b0"]["position"][0] = "x"; }},
-      {"missing pose of a declared object", [](Json& j) { j["frames"][2]["objects"].erase("b1"); }},
+      {"frames[2].objects: missing the pose of 'b1'",
+       [](Json& j) { j["frames"][2]["objects"].erase("b1"); }},
       {"missing field 'frames'", [](Json& j) { j.erase("frames"); }},
       {"missing field 'first'", [](Json& j) { j["actions"][0].erase("first"); }},
       {"is not a type of the vocabulary", [](Json& j) { j["objects"][0]["type"] = "unicorn"; }},
-      {"expected 7 numbers", [](Json& j) { j["frames"][0]["robot"]["joints"].erase(0); }},
+      {"frames[0].robot.joints: expected an array of 7 element(s), got 6",
+       [](Json& j) { j["frames"][0]["robot"]["joints"].erase(0); }},
       {"demonstration@1", [](Json& j) { j["format"] = "domain-infer/scene@1"; }},
       {"'b0' is a block, 'label' needs a pen",
        [](Json& j) {
@@ -153,6 +172,45 @@ TEST_F(BadDemonstration, EachGetsAClearError) {
         << "expected '" << c.expected << "', got '" << e << "'";
     EXPECT_NE(e.find("bad.json"), std::string::npos) << e;
   }
+}
+
+// Every field is read through the checked readers: a value of any other kind anywhere is an
+// InputError naming the file, never a library exception.
+TEST_F(BadDemonstration, AValueOfAnyKindAnywhereIsAnInputError) {
+  Json j = good();
+  // Two frames and one action keep the test short; every kind of field is still there.
+  j["frames"] = Json::array({j["frames"][0], j["frames"][1]});
+  j["actions"] = Json::array({j["actions"][0]});
+  j["actions"][0]["first"] = 0;
+  j["actions"][0]["last"] = 1;
+  ASSERT_EQ(error_of(j), "");
+  const int refused = di::testing::expect_only_input_errors(
+      j, [](const Json& v, const std::string& s) { return demonstration_from_json(v, s); });
+  EXPECT_GT(refused, 500);
+}
+
+// A start configuration outside the joint limits is refused at load with the joint and its
+// limits, not later as "start configuration in collision: joint limits".
+TEST_F(BadDemonstration, ConfigurationsOutsideTheJointLimitsAreRefusedAtLoad) {
+  const std::string path = std::string(DI_BINARY_DIR) + "/demo_test_limits.json";
+  Json j = good();
+  j["frames"][1]["robot"]["joints"][3] = 0.5;  // panda_joint4 is within [-3.0718, -0.0698]
+  write_json_file(path, j);
+  try {
+    load_demonstration(path);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find(path + ": frames[1].robot: joint 4 (panda_joint4) is 0.5 "
+                                          "rad, outside the limits of panda [-3.0718, -0.0698]"),
+        std::string::npos)
+        << e.what();
+  }
+  j = good();
+  j["frames"][0]["robot"]["gripper"] = 0.5;
+  write_json_file(path, j);
+  EXPECT_THROW(load_demonstration(path), InputError);
+  std::filesystem::remove(path);
 }
 
 TEST(Demonstration, ShippedExamplesLoad) {

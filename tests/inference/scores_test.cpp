@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "tests/support/json_mutations.h"
 
 namespace di::inference {
 namespace {
@@ -104,6 +105,19 @@ TEST(ScoresFile, LoadsAndRoundTrips) {
   EXPECT_EQ(again.actions, s.actions);
 }
 
+// Every field is read through the checked readers: a value of any other kind anywhere is an
+// InputError naming the file, never a library exception.
+TEST(ScoresFile, AValueOfAnyKindAnywhereIsAnInputError) {
+  const tamp::Signature sig = make_signature();
+  Scores s;
+  s.predicates = {0.9, 0.5, 0.1};
+  s.actions = {0.8, 0.2, 0.3};
+  const int refused = di::testing::expect_only_input_errors(
+      scores_to_json(sig, s),
+      [&](const Json& v, const std::string& source) { return parse_scores(v, sig, source); });
+  EXPECT_GT(refused, 50);
+}
+
 TEST(ScoresFile, ClearErrors) {
   tamp::Signature sig = make_signature();
   auto expect_error = [&](const std::string& text, const std::string& fragment) {
@@ -122,17 +136,18 @@ TEST(ScoresFile, ClearErrors) {
   expect_error(R"({"format": "domain-infer/scores@2", )" + preds + ", " + acts + "}", "scores@1");
   expect_error("{" + preds + ", " + acts + "}", "format");
   expect_error("{" + tag + ", " + acts + "}", "missing \"predicates\"");
-  expect_error("{" + tag + R"(, "predicates": [0.5], )" + acts + "}", "must be an object");
+  expect_error("{" + tag + R"(, "predicates": [0.5], )" + acts + "}",
+               "predicates: expected an object");
   expect_error("{" + tag + R"(, "predicates": {"on": 0.9, "clear": 0.5, "hot": 0, "cold": 0.1}, )" +
                    acts + "}",
                "unknown predicate 'cold'");
   expect_error("{" + tag + R"(, "predicates": {"on": 1.5, "clear": 0.5, "hot": 0}, )" + acts + "}",
-               "outside [0, 1]");
+               "predicates.on: expected a number from 0 to 1, got 1.5");
   expect_error("{" + tag + R"(, "predicates": {"on": -0.1, "clear": 0.5, "hot": 0}, )" + acts + "}",
-               "outside [0, 1]");
+               "predicates.on: expected a number from 0 to 1, got -0.1");
   expect_error(
       "{" + tag + R"(, "predicates": {"on": "high", "clear": 0.5, "hot": 0}, )" + acts + "}",
-      "must be a number");
+      "predicates.on: expected a number, got \"high\"");
   expect_error("{" + tag + R"(, "predicates": {"on": 0.9, "hot": 0}, )" + acts + "}",
                "no score for predicate 'clear'");
   expect_error("{" + tag + ", " + preds + R"(, "actions": {"pick": 1, "place": 0.2}})",

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "tasks/tasks.h"
+#include "tests/support/json_mutations.h"
 #include "world/scene_io.h"
 
 namespace di::tamp {
@@ -174,7 +175,8 @@ TEST(ProblemFile, MalformedFilesEachGetTheirMessage) {
       {"name with a space", ": objects[1].name: 'f 0' is not a name",
        [](Json& j) { j["objects"][1]["name"] = "f 0"; }},
       {"empty task", ": task: expected a task name", [](Json& j) { j["task"] = ""; }},
-      {"scene error", ": scene: missing \"robot\"", [](Json& j) { j["scene"].erase("robot"); }},
+      {"scene error", ": scene: missing field 'robot'", [](Json& j) { j["scene"].erase("robot"); }},
+      {"non-string task", ": task: expected a string, got 7", [](Json& j) { j["task"] = 7; }},
   };
   for (const Case& c : cases) {
     Json j = good;
@@ -207,10 +209,48 @@ TEST(ProblemFile, MalformedFilesEachGetTheirMessage) {
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(
-                  "nan.json: scene: bodies[0].pose.position[0]: expected a finite number"),
+                  "nan.json: scene.bodies[0].pose.position[0]: not a finite number"),
               std::string::npos)
         << e.what();
   }
+}
+
+// Every field is read through the checked readers: a value of any other kind anywhere is an
+// InputError naming the file, never a library exception.
+TEST(ProblemFile, AValueOfAnyKindAnywhereIsAnInputError) {
+  const Json j = problem_to_json(tasks::generate("washing", 2, 0));
+  const int refused = di::testing::expect_only_input_errors(
+      j, [](const Json& v, const std::string& source) { return problem_from_json(v, source); });
+  EXPECT_GT(refused, 500);
+}
+
+// tasks::load_problem checks the start configuration against the Panda's joint limits at load,
+// naming the joint and its limits; the task's name against the tasks.
+TEST(ProblemFile, StartOutsideTheJointLimitsOrAnUnknownTaskIsRefusedAtLoad) {
+  const std::string path = temp_path("limits.json");
+  Json j = problem_to_json(tasks::generate("stacking", 2, 0));
+  j["scene"]["robot"]["joints"][5] = -1.0;  // panda_joint6 is within [-0.0175, 3.7525]
+  write_json_file(path, j);
+  try {
+    tasks::load_problem(path);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": scene.robot: joint 6 (panda_joint6) is -1 rad, "
+                                                "outside the limits of panda [-0.0175, 3.7525]"),
+              std::string::npos)
+        << e.what();
+  }
+  j = problem_to_json(tasks::generate("stacking", 2, 0));
+  j["task"] = "juggling";
+  write_json_file(path, j);
+  try {
+    tasks::load_problem(path);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, path);
+    EXPECT_NE(e.detail().find("task: unknown task 'juggling'"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 // Cut or damaged files never crash the reader: they load or throw an InputError.

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rng.h"
+#include "tests/support/json_mutations.h"
 #include "world/robot.h"
 #include "world/scene_io.h"
 #include "world/state.h"
@@ -109,6 +110,43 @@ TEST(Scene, BadJsonIsRejectedWithTheField) {
                "ghost");
   EXPECT_THROW(parse_json("{not json", "bad.json"), InputError);
   EXPECT_THROW(load_scene("/nonexistent/scene.json"), InputError);
+}
+
+// Every field is read through the checked readers: a value of any other kind anywhere is an
+// InputError naming the file, never a library exception.
+TEST(Scene, AValueOfAnyKindAnywhereIsAnInputError) {
+  Scene s = kitchen();
+  attach(s, Robot::panda(), 1);
+  const Json j = scene_to_json(s);
+  ASSERT_NO_THROW(scene_from_json(j, "good.json"));
+  const int refused = di::testing::expect_only_input_errors(
+      j, [](const Json& v, const std::string& source) { return scene_from_json(v, source); });
+  EXPECT_GT(refused, 300);
+  const Json shipped = read_json_file(std::string(DI_SOURCE_DIR) + "/data/scenes/tabletop.json");
+  EXPECT_GT(di::testing::expect_only_input_errors(shipped,
+                                                  [](const Json& v, const std::string& source) {
+                                                    return scene_from_json(v, source);
+                                                  }),
+            300);
+}
+
+TEST(Scene, JointLimitsAreCheckedWithTheJointAndItsLimits) {
+  const Robot panda = Robot::panda();
+  EXPECT_NO_THROW(panda.check_configuration(panda.home(), 0.08, "s.json: robot"));
+  JointVector q = panda.home();
+  q[0] = 3.5;
+  try {
+    panda.check_configuration(q, 0.08, "s.json: robot");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "s.json: robot: joint 1 (panda_joint1) is 3.5 rad, outside the limits of panda "
+                 "[-2.8973, 2.8973]");
+  }
+  EXPECT_THROW(panda.check_configuration(panda.home(), 0.2, "s.json: robot"), InputError);
+  EXPECT_THROW(panda.check_configuration(panda.home(), -0.01, "s.json: robot"), InputError);
+  ASSERT_EQ(panda.joint_names().size(), 7u);
+  EXPECT_EQ(panda.joint_names()[6], "panda_joint7");
 }
 
 TEST(Scene, RestingAndCovering) {
