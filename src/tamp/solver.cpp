@@ -103,43 +103,52 @@ motion::SkillResult run_step(const motion::SkillLibrary& skills, const std::stri
 
 }  // namespace
 
-void check_domain(const pddl::Domain& domain) {
-  const Signature& sig = Vocabulary::standard().signature();
-  for (const pddl::Type& t : domain.types) {
-    if (!sig.types.find_type(t.name)) {
-      throw InputError(
-          fmt::format("domain '{}': type '{}' is not in the vocabulary", domain.name, t.name));
-    }
+void check_domain(const pddl::Domain& domain, const pddl::DomainSource* source) {
+  const Signature& sig = standard_signature();
+  // At the declaration when the parser recorded where it was, else naming the domain.
+  const auto fail = [&](const std::vector<SourceLocation> pddl::DomainSource::*list,
+                        std::size_t index, const std::string& what) {
+    if (source && index < (source->*list).size() && (source->*list)[index].line > 0)
+      throw InputError((source->*list)[index], what);
+    throw InputError(fmt::format("domain '{}': {}", domain.name, what));
+  };
+  for (std::size_t i = 0; i < domain.types.size(); ++i) {
+    const pddl::Type& t = domain.types[i];
+    if (!sig.types.find_type(t.name))
+      fail(&pddl::DomainSource::types, i,
+           fmt::format("type '{}' is not in the vocabulary", t.name));
   }
   if (!domain.constants.empty()) {
-    throw InputError(
-        fmt::format("domain '{}': constants are not supported by the TAMP solver", domain.name));
+    fail(&pddl::DomainSource::constants, 0,
+         fmt::format("constant '{}': constants are not supported by the TAMP solver",
+                     domain.constants[0].name));
   }
-  for (const pddl::Predicate& p : domain.predicates) {
-    const auto i = sig.find_predicate(p.name);
-    if (!i) {
-      throw InputError(
-          fmt::format("domain '{}': predicate '{}' is not in the vocabulary", domain.name, p.name));
+  for (std::size_t i = 0; i < domain.predicates.size(); ++i) {
+    const pddl::Predicate& p = domain.predicates[i];
+    const auto v = sig.find_predicate(p.name);
+    if (!v) {
+      fail(&pddl::DomainSource::predicates, i,
+           fmt::format("predicate '{}' is not in the vocabulary", p.name));
     }
-    const auto n = sig.predicates[static_cast<std::size_t>(*i)].parameter_types.size();
+    const auto n = sig.predicates[static_cast<std::size_t>(*v)].parameter_types.size();
     if (static_cast<std::size_t>(p.arity()) != n) {
-      throw InputError(
-          fmt::format("domain '{}': predicate '{}' takes {} argument(s) in the "
-                      "vocabulary, not {}",
-                      domain.name, p.name, n, p.arity()));
+      fail(&pddl::DomainSource::predicates, i,
+           fmt::format("predicate '{}' takes {} argument(s) in the vocabulary, not {}", p.name, n,
+                       p.arity()));
     }
   }
-  for (const pddl::Action& a : domain.actions) {
-    const auto i = sig.find_action(a.name);
-    if (!i) {
-      throw InputError(
-          fmt::format("domain '{}': action '{}' is not in the vocabulary", domain.name, a.name));
+  for (std::size_t i = 0; i < domain.actions.size(); ++i) {
+    const pddl::Action& a = domain.actions[i];
+    const auto v = sig.find_action(a.name);
+    if (!v) {
+      fail(&pddl::DomainSource::actions, i,
+           fmt::format("action '{}' is not in the vocabulary", a.name));
     }
-    const auto n = sig.actions[static_cast<std::size_t>(*i)].parameter_types.size();
+    const auto n = sig.actions[static_cast<std::size_t>(*v)].parameter_types.size();
     if (a.parameters.size() != n) {
-      throw InputError(
-          fmt::format("domain '{}': action '{}' takes {} argument(s) in the vocabulary, not {}",
-                      domain.name, a.name, n, a.parameters.size()));
+      fail(&pddl::DomainSource::actions, i,
+           fmt::format("action '{}' takes {} argument(s) in the vocabulary, not {}", a.name, n,
+                       a.parameters.size()));
     }
   }
 }
@@ -217,110 +226,207 @@ bool goal_holds(const TampProblem& problem, const world::Scene& scene, std::stri
 
 TampSolver::TampSolver(world::Robot robot) : robot_(std::move(robot)) {}
 
-SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& problem,
-                              const SolveOptions& options) const {
-  check_domain(domain);
-  const Vocabulary& v = Vocabulary::standard();
-  Stopwatch clock;
-  const Deadline deadline = Deadline::after_seconds(options.time_limit);
-  Rng rng(options.seed);
-  motion::MotionPlanner motion_planner(options.motion);
-  motion::SkillContext context(robot_, motion_planner, rng, options.skills);
-  SolveResult result;
-  world::Scene scene = problem.scene;
-  auto finish = [&](bool success, std::string reason) {
-    result.success = success;
-    result.reason = std::move(reason);
-    result.motion_queries = motion_planner.stats().queries;
-    result.time_s = clock.seconds();
-    result.final_scene = scene;
-    return result;
+namespace {
+
+// The execution state of one solve: the scene so far, the skills and their random source, and the
+// result being filled. Planning and executing a given plan share it.
+class Execution {
+ public:
+  Execution(const world::Robot& robot, const TampProblem& problem, const SolveOptions& options)
+      : problem_(problem),
+        options_(options),
+        deadline_(Deadline::after_seconds(options.time_limit)),
+        rng_(options.seed),
+        motion_planner_(options.motion),
+        context_(robot, motion_planner_, rng_, options.skills),
+        scene_(problem.scene) {}
+
+  enum class Outcome { kDone, kSkillFailed, kRuleBroken, kTimeLimit };
+  struct StepResult {
+    Outcome outcome = Outcome::kDone;
+    std::string reason;  // of a failure
   };
-  for (const TaskRule& rule : problem.rules) {
-    if (auto why = rule.violated(scene))
-      return finish(false, "the initial scene breaks " + *why);
+
+  const Deadline& deadline() const { return deadline_; }
+  const world::Scene& scene() const { return scene_; }
+  double elapsed() const { return clock_.seconds(); }
+  SolveResult& result() { return result_; }
+
+  // Runs one ground action of `domain` (over `objects`, as build_planning_problem numbers them)
+  // with its skill and, when the world accepts it, makes it part of the execution.
+  StepResult step(const pddl::Domain& domain, const std::vector<pddl::Object>& objects,
+                  const pddl::PlanStep& step) {
+    if (deadline_.expired()) {
+      result_.limit_hit = true;
+      return {Outcome::kTimeLimit,
+              fmt::format("time limit hit after {} step(s)", result_.plan.size())};
+    }
+    const pddl::Action& action = domain.actions[static_cast<std::size_t>(step.action)];
+    std::vector<std::string> args;
+    for (const pddl::ObjectId o : step.args)
+      args.push_back(objects[static_cast<std::size_t>(o)].name);
+    const motion::SkillResult r =
+        run_step(Vocabulary::standard().skills(), action.name, scene_, args, context_, rng_,
+                 options_.keep_trajectory ? nullptr : options_.memo, result_);
+    if (!r.ok()) {
+      return {Outcome::kSkillFailed, fmt::format("step {} {} failed: {}", result_.plan.size() + 1,
+                                                 step_text(action.name, args), r.reason)};
+    }
+    if (options_.keep_trajectory)
+      result_.steps.push_back({action.name, args, scene_, r.trajectory});
+    result_.plan.push_back(step_text(action.name, args));
+    result_.executed.push_back(step);
+    scene_ = r.scene;
+    for (const TaskRule& rule : problem_.rules) {
+      if (auto broken = rule.violated(scene_)) {
+        return {Outcome::kRuleBroken,
+                fmt::format("step {} {} breaks the rule: {}", result_.plan.size(),
+                            result_.plan.back(), *broken)};
+      }
+    }
+    return {};
   }
-  pddl::Plan blocked;
-  while (true) {
-    pddl::Problem task;
-    std::string why;
-    if (!build_planning_problem(domain, problem, scene, task, why))
-      return finish(false, why);
-    std::vector<int> original;
-    const pddl::Domain used = blocked.empty() ? domain : with_exclusions(domain, blocked, original);
-    planner::Options po;
-    po.search = options.search;
-    po.limits.time_s = std::max(0.01, options.time_limit - clock.seconds());
-    ++result.planner_calls;
-    Stopwatch planning;
-    const planner::Result planned = planner::solve(used, task, po);
-    result.planning_s += planning.seconds();
-    if (!planned.solved()) {
-      if (planned.status == planner::Status::kTimeLimit || deadline.expired()) {
-        result.limit_hit = true;
-        return finish(false, "time limit hit while planning");
-      }
-      return finish(false, fmt::format("the task planner found no plan ({})",
-                                       planner::to_string(planned.status)));
-    }
-    bool replanned = false;
-    for (std::size_t k = 0; k < planned.plan.size(); ++k) {
-      if (deadline.expired()) {
-        result.limit_hit = true;
-        return finish(false, fmt::format("time limit hit after {} step(s)", result.plan.size()));
-      }
-      pddl::PlanStep step = planned.plan[k];
-      if (!original.empty())
-        step.action = original[static_cast<std::size_t>(step.action)];
-      const pddl::Action& action = domain.actions[static_cast<std::size_t>(step.action)];
-      std::vector<std::string> args;
-      for (const pddl::ObjectId o : step.args)
-        args.push_back(task.objects[static_cast<std::size_t>(o)].name);
-      const motion::SkillResult r =
-          run_step(v.skills(), action.name, scene, args, context, rng,
-                   options.keep_trajectory ? nullptr : options.memo, result);
-      if (!r.ok()) {
-        if (result.replans < options.replans) {
-          ++result.replans;
-          if (k > 0)
-            blocked.clear();
-          blocked.push_back(step);
-          replanned = true;
-          break;
-        }
-        return finish(false, fmt::format("step {} {} failed: {}", result.plan.size() + 1,
-                                         step_text(action.name, args), r.reason));
-      }
-      if (options.keep_trajectory) {
-        result.steps.push_back({action.name, args, scene, r.trajectory});
-      }
-      result.plan.push_back(step_text(action.name, args));
-      result.executed.push_back(step);
-      scene = r.scene;
-      if (k == 0)
-        blocked.clear();
-      for (const TaskRule& rule : problem.rules) {
-        if (auto broken = rule.violated(scene)) {
-          return finish(false, fmt::format("step {} {} breaks the rule: {}", result.plan.size(),
-                                           result.plan.back(), *broken));
-        }
-      }
-    }
-    if (replanned)
-      continue;
+
+  SolveResult finish(bool success, std::string reason) {
+    result_.success = success;
+    result_.reason = std::move(reason);
+    result_.motion_queries = motion_planner_.stats().queries;
+    result_.time_s = clock_.seconds();
+    result_.final_scene = scene_;
+    return result_;
+  }
+
+  // The end of a plan: success iff the goal holds.
+  SolveResult finish_at_goal() {
     std::string unmet;
-    if (!goal_holds(problem, scene, &unmet)) {
+    if (!goal_holds(problem_, scene_, &unmet)) {
       return finish(false,
                     fmt::format("the plan ran to its end but the goal atom {} is false", unmet));
     }
     return finish(true, "");
   }
+
+  // Whether the initial scene already breaks a rule (then why).
+  std::optional<std::string> initial_rule_broken() const {
+    for (const TaskRule& rule : problem_.rules) {
+      if (auto why = rule.violated(scene_))
+        return "the initial scene breaks " + *why;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const TampProblem& problem_;
+  const SolveOptions& options_;
+  Stopwatch clock_;
+  Deadline deadline_;
+  Rng rng_;
+  motion::MotionPlanner motion_planner_;
+  motion::SkillContext context_;
+  SolveResult result_;
+  world::Scene scene_;
+};
+
+}  // namespace
+
+SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& problem,
+                              const SolveOptions& options) const {
+  check_domain(domain);
+  Execution run(robot_, problem, options);
+  SolveResult& result = run.result();
+  if (auto why = run.initial_rule_broken())
+    return run.finish(false, *why);
+  pddl::Plan blocked;
+  while (true) {
+    pddl::Problem task;
+    std::string why;
+    if (!build_planning_problem(domain, problem, run.scene(), task, why))
+      return run.finish(false, why);
+    std::vector<int> original;
+    const pddl::Domain used = blocked.empty() ? domain : with_exclusions(domain, blocked, original);
+    planner::Options po;
+    po.search = options.search;
+    po.limits.time_s = std::max(0.01, options.time_limit - run.elapsed());
+    ++result.planner_calls;
+    Stopwatch planning;
+    const planner::Result planned = planner::solve(used, task, po);
+    result.planning_s += planning.seconds();
+    if (!planned.solved()) {
+      if (planned.limit_hit() || run.deadline().expired()) {
+        result.limit_hit = true;
+        return run.finish(
+            false, fmt::format("{} hit while planning", run.deadline().expired()
+                                                            ? std::string("time limit")
+                                                            : planner::to_string(planned.status)));
+      }
+      return run.finish(false, fmt::format("the task planner found no plan ({})",
+                                           planner::to_string(planned.status)));
+    }
+    bool replanned = false;
+    for (std::size_t k = 0; k < planned.plan.size(); ++k) {
+      pddl::PlanStep step = planned.plan[k];
+      if (!original.empty())
+        step.action = original[static_cast<std::size_t>(step.action)];
+      const Execution::StepResult r = run.step(domain, task.objects, step);
+      if (r.outcome == Execution::Outcome::kSkillFailed && result.replans < options.replans) {
+        ++result.replans;
+        if (k > 0)
+          blocked.clear();
+        blocked.push_back(step);
+        replanned = true;
+        break;
+      }
+      if (r.outcome != Execution::Outcome::kDone)
+        return run.finish(false, r.reason);
+      if (k == 0)
+        blocked.clear();
+    }
+    if (replanned)
+      continue;
+    return run.finish_at_goal();
+  }
 }
+
+SolveResult TampSolver::execute(const pddl::Domain& domain, const TampProblem& problem,
+                                const pddl::Plan& plan, const SolveOptions& options) const {
+  check_domain(domain);
+  Execution run(robot_, problem, options);
+  if (auto why = run.initial_rule_broken())
+    return run.finish(false, *why);
+  pddl::Problem task;
+  std::string why;
+  (void)build_planning_problem(domain, problem, run.scene(), task, why);  // only its objects
+  for (const pddl::PlanStep& step : plan) {
+    if (step.action < 0 || static_cast<std::size_t>(step.action) >= domain.actions.size())
+      throw InputError("a plan step names no action of the domain");
+    for (const pddl::ObjectId o : step.args) {
+      if (o < 0 || static_cast<std::size_t>(o) >= task.objects.size())
+        throw InputError("a plan step names no object of the problem");
+    }
+    const Execution::StepResult r = run.step(domain, task.objects, step);
+    if (r.outcome != Execution::Outcome::kDone)
+      return run.finish(false, r.reason);
+  }
+  return run.finish_at_goal();
+}
+
+namespace {
+
+const TampSolver& panda_solver() {
+  static const TampSolver solver;
+  return solver;
+}
+
+}  // namespace
 
 SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,
                   const SolveOptions& options) {
-  static const TampSolver solver;
-  return solver.solve(domain, problem, options);
+  return panda_solver().solve(domain, problem, options);
+}
+
+SolveResult execute(const pddl::Domain& domain, const TampProblem& problem, const pddl::Plan& plan,
+                    const SolveOptions& options) {
+  return panda_solver().execute(domain, problem, plan, options);
 }
 
 }  // namespace di::tamp

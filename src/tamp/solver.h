@@ -17,6 +17,7 @@
 #include "motion/planner.h"
 #include "motion/skills.h"
 #include "pddl/model.h"
+#include "pddl/parser.h"
 #include "planner/planner.h"
 #include "tamp/problem.h"
 #include "tamp/skill_memo.h"
@@ -51,7 +52,7 @@ struct ExecutedStep {
 
 struct SolveResult {
   bool success = false;
-  bool limit_hit = false;         // the time limit ended the solve
+  bool limit_hit = false;         // a limit ended the solve (its time limit, or the planner's own)
   std::vector<std::string> plan;  // the executed steps, "(pick b1)"
   // The same steps over the domain's actions and the problem's objects in TampProblem::objects
   // order (the object ids of build_planning_problem), for the plan validator.
@@ -69,12 +70,14 @@ struct SolveResult {
 };
 
 // Throws InputError unless every type, predicate and action of `domain` is in the vocabulary
-// (predicates and actions with the vocabulary's arity).
-void check_domain(const pddl::Domain& domain);
+// (predicates and actions with the vocabulary's arity). With the parser's `source` the error
+// carries the declaration's file:line:column.
+void check_domain(const pddl::Domain& domain, const pddl::DomainSource* source = nullptr);
 
 // The planning problem of `problem` for `domain`: objects typed by the nearest type the domain
 // declares, init = the true atoms of the domain's predicates. Returns false (with `why`) when a
-// goal atom's predicate is not in the domain: the domain cannot express the goal.
+// goal atom's predicate is not in the domain: the domain cannot express the goal (out.objects and
+// out.init are complete even then).
 bool build_planning_problem(const pddl::Domain& domain, const TampProblem& problem,
                             const world::Scene& scene, pddl::Problem& out, std::string& why);
 
@@ -83,6 +86,12 @@ class TampSolver {
   explicit TampSolver(world::Robot robot = world::Robot::panda());
   SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,
                     const SolveOptions& options = {}) const;
+  // Executes a given plan (any planner's, over `domain`'s actions and the objects in
+  // build_planning_problem's order) step by step with the skills, without planning: the first
+  // step the world refuses ends it (reason "step k (a x y) failed: ..."), and it succeeds iff the
+  // goal holds after the last step. `options.replans` is not used.
+  SolveResult execute(const pddl::Domain& domain, const TampProblem& problem,
+                      const pddl::Plan& plan, const SolveOptions& options = {}) const;
   const world::Robot& robot() const { return robot_; }
 
  private:
@@ -92,6 +101,8 @@ class TampSolver {
 // With the shipped Panda.
 SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,
                   const SolveOptions& options = {});
+SolveResult execute(const pddl::Domain& domain, const TampProblem& problem, const pddl::Plan& plan,
+                    const SolveOptions& options = {});
 
 // Whether the goal holds in the scene under P's classifiers, and the first atom that does not.
 bool goal_holds(const TampProblem& problem, const world::Scene& scene,

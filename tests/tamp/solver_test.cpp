@@ -86,6 +86,60 @@ TEST(Solver, UnknownNamesAreRefused) {
   }
 }
 
+// A domain error says where the declaration is: file:line:column.
+TEST(Solver, DomainErrorsCarryTheDeclarationsLocation) {
+  pddl::DomainSource source;
+  const pddl::Domain d = pddl::parse_domain(R"((define (domain bad) (:requirements :strips :typing)
+  (:types item)
+  (:predicates (holding ?x - item)
+               (ontable ?x - item))
+  (:action pick :parameters (?x - item) :precondition (ontable ?x) :effect (holding ?x))))",
+                                            "bad.pddl", &source);
+  try {
+    check_domain(d, &source);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "bad.pddl:4:17: predicate 'ontable' is not in the vocabulary");
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.where().column, 17);
+  }
+  const pddl::Domain a = pddl::parse_domain(R"((define (domain bad) (:requirements :strips)
+  (:predicates (hand-empty))
+  (:action juggle :parameters () :precondition (hand-empty) :effect (not (hand-empty)))))",
+                                            "a.pddl", &source);
+  try {
+    check_domain(a, &source);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "a.pddl:3:12: action 'juggle' is not in the vocabulary");
+  }
+  // Without a source the domain is named.
+  EXPECT_THROW(check_domain(a), InputError);
+}
+
+// Any planner's plan is executed step by step; the first step the world refuses ends it.
+TEST(Solver, ExecutesAGivenPlanAndReportsTheFirstRefusedStep) {
+  const TampProblem p = tasks::generate("stacking", 3, 0);
+  const pddl::Domain& domain = tasks::oracle_domain("stacking");
+  const SolveResult planned = solve(domain, p);
+  ASSERT_TRUE(planned.success) << planned.reason;
+  const SolveResult executed = execute(domain, p, planned.executed);
+  EXPECT_TRUE(executed.success) << executed.reason;
+  EXPECT_EQ(executed.plan, planned.plan);
+  EXPECT_EQ(executed.planner_calls, 0);
+  // Without its first step, the second (stack) has nothing in hand.
+  pddl::Plan broken(planned.executed.begin() + 1, planned.executed.end());
+  const SolveResult refused = execute(domain, p, broken);
+  EXPECT_FALSE(refused.success);
+  EXPECT_EQ(refused.reason.rfind("step 1 ", 0), 0u) << refused.reason;
+  EXPECT_NE(refused.reason.find("failed"), std::string::npos) << refused.reason;
+  // A plan that stops short runs to its end and leaves the goal false.
+  pddl::Plan short_plan(planned.executed.begin(), planned.executed.begin() + 1);
+  const SolveResult partial = execute(domain, p, short_plan);
+  EXPECT_FALSE(partial.success);
+  EXPECT_NE(partial.reason.find("goal atom"), std::string::npos) << partial.reason;
+}
+
 TEST(Solver, HanoiRuleIsEnforced) {
   // Moving onto any clear object, ignoring sizes: the rule stops the solve.
   const pddl::Domain d = pddl::parse_domain(R"(

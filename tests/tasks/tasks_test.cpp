@@ -9,6 +9,10 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "pddl/parser.h"
+#include "pddl/validator.h"
+#include "pddl/writer.h"
+#include "planner/planner.h"
 #include "tamp/problem_io.h"
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
@@ -142,6 +146,31 @@ INSTANTIATE_TEST_SUITE_P(AllTasks, OracleGrid,
                              c = c == '-' ? '_' : c;
                            return s;
                          });
+
+// The symbolic problem of every task as standard PDDL (what `generate --pddl` writes): the domain
+// and problem texts parse with our parser, our planner's plan for them validates, and executing
+// that plan with the skills (what `solve --plan` does) solves the TAMP problem.
+TEST(Tasks, EveryTaskAsPlainPddlPlansValidatesAndExecutes) {
+  for (const TaskInfo& t : task_list()) {
+    const tamp::TampProblem problem = generate(t.name, 3, 1);
+    const pddl::Domain& oracle = oracle_domain(t.name);
+    pddl::Problem symbolic;
+    std::string why;
+    ASSERT_TRUE(tamp::build_planning_problem(oracle, problem, problem.scene, symbolic, why))
+        << t.name << ": " << why;
+    const pddl::Domain domain = pddl::parse_domain(pddl::write_domain(oracle), t.name + ".pddl");
+    const pddl::Problem parsed =
+        pddl::parse_problem(pddl::write_problem(domain, symbolic), domain, t.name + "-p.pddl");
+    EXPECT_EQ(parsed, symbolic) << t.name;
+    const planner::Result planned = planner::solve(domain, parsed);
+    ASSERT_TRUE(planned.solved()) << t.name;
+    const pddl::Plan plan = pddl::parse_plan(pddl::write_plan(domain, parsed, planned.plan), domain,
+                                             parsed, t.name + ".plan");
+    EXPECT_TRUE(pddl::validate(domain, parsed, plan).valid) << t.name;
+    const tamp::SolveResult executed = tamp::execute(domain, problem, plan);
+    EXPECT_TRUE(executed.success) << t.name << ": " << executed.reason;
+  }
+}
 
 }  // namespace
 }  // namespace di::tasks
