@@ -52,8 +52,12 @@ class Run {
     result.motion_queries += o.motion_queries;
     result.memoized_motion_queries += o.memoized_motion_queries;
     result.planner_calls += o.planner_calls;
+    if (o.limit_hit && !o.solved)
+      ++result.limited_tests;
     result.trace.push_back(TraceEntry{stage, change, set, o, result.motion_queries,
                                       result.planner_calls, clock_.seconds()});
+    if (options_.on_test)
+      options_.on_test(result.trace.back());
     if (o.timed_out)
       throw BudgetExhausted{"time limit"};  // this test's answer is unknown: its costs still count
     return o;
@@ -296,6 +300,7 @@ Json to_json(const tamp::Signature& signature, const SearchResult& result) {
   j["time_s"] = result.time_s;
   j["budget_exhausted"] = result.budget_exhausted;
   j["budget_reason"] = result.budget_reason;
+  j["limited_tests"] = result.limited_tests;
   j["failure"] = result.failure;
   Json trace = Json::array();
   for (const TraceEntry& t : result.trace) {

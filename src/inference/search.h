@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -54,12 +55,16 @@ struct Budget {
   double time_s = std::numeric_limits<double>::infinity();
 };
 
+struct TraceEntry;
+
 struct SearchOptions {
   Method method = Method::kOurs;
   std::uint64_t seed = 0;  // RIB, Contraction order, hill-climbing plateau moves
   Budget budget;
   double rib_inclusion = 0.5;
   int plateau_moves = -1;
+  // Called after every test with its trace entry (progress for a user; may be empty).
+  std::function<void(const TraceEntry&)> on_test;
 };
 
 struct TraceEntry {
@@ -86,7 +91,10 @@ struct SearchResult {
   double time_s = 0;
   bool budget_exhausted = false;
   std::string budget_reason;  // "max tests", "max motion queries", "time limit"
-  std::string failure;        // why the search failed, if it did
+  // Tests that failed because a problem's solve stopped on a limit (TestOutcome::limit_hit): when
+  // the search fails with some, its answer is unknown, not negative.
+  std::int64_t limited_tests = 0;
+  std::string failure;  // why the search failed, if it did
   std::vector<TraceEntry> trace;
 };
 
@@ -97,9 +105,10 @@ SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& 
 
 // {"method", "solved", "predicates", "actions", "size", "unbuilt_actions", "motion_queries",
 //  "memoized_motion_queries", "planner_calls", "tests", "time_s", "budget_exhausted",
-//  "budget_reason", "failure", "trace": [{"stage", "change", "predicates", "actions", "solved",
-//  "problems_solved", "problems_tried", "motion_queries", "planner_calls", "failure",
-//  "motion_queries_total", "planner_calls_total", "time_s"}, …]}
+//  "budget_reason", "limited_tests", "failure", "trace": [{"stage", "change", "predicates",
+//  "actions", "solved", "problems_solved", "problems_tried", "motion_queries", "planner_calls",
+//  "failure", "timed_out", "limit_hit", "motion_queries_total", "planner_calls_total",
+//  "time_s"}, …]}
 Json to_json(const tamp::Signature& signature, const SearchResult& result);
 
 }  // namespace di::inference

@@ -29,6 +29,7 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       ++outcome.problems_solved;
       continue;
     }
+    outcome.limit_hit = outcome.limit_hit || r.limit_hit;
     if (outcome.failure.empty())
       outcome.failure = problem.name + ": " + r.reason;
     if (options.stop_at_first_failure)

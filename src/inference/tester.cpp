@@ -12,6 +12,7 @@ Json to_json(const TestOutcome& outcome) {
   j["planner_calls"] = outcome.planner_calls;
   j["failure"] = outcome.failure;
   j["timed_out"] = outcome.timed_out;
+  j["limit_hit"] = outcome.limit_hit;
   return j;
 }
 

@@ -41,6 +41,9 @@ struct TestOutcome {
   std::int64_t planner_calls = 0;            // task-planner calls
   std::string failure;     // why the first failing problem failed; empty if solved
   bool timed_out = false;  // stopped at TestOptions::deadline; then solved is false
+  // A problem failed because its own solve stopped on a limit (the per-problem time limit, or the
+  // task planner's): its answer is unknown rather than negative.
+  bool limit_hit = false;
 
   bool operator==(const TestOutcome&) const = default;
 };
