@@ -20,13 +20,56 @@ namespace {
 
 struct PlannerBenchFlags {
   bool json = false;
+  bool limits = false;
   std::string ipc_dir = DI_SHARED_IPC_DIR;
   std::string filter;
   double time_limit = 30;
   double budget = 0.5;
 };
 
+// How closely time limits hold on problems too large for them (README: the limits table).
+int run_limits_bench(const PlannerBenchFlags& flags) {
+  Json cases = Json::array();
+  int missed = 0;
+  if (!flags.json) {
+    fmt::print("{:<18} {:<8} {:>8} {:>10} {:>10} {:>11} {:>11} {:>6}  {}\n", "case", "search",
+               "limit_s", "elapsed_s", "allowed_s", "grounding_s", "search_s", "kept", "status");
+  }
+  for (const auto& c : planner::limit_benchmark_cases()) {
+    if (!flags.filter.empty() && c.name.find(flags.filter) == std::string::npos)
+      continue;
+    for (const char* search : {"gbfs-ff", "astar"}) {
+      for (double limit : {0.1, 1.0, 3.0}) {
+        const planner::LimitResult r = planner::run_limit_case(c, search, limit);
+        missed += r.kept() ? 0 : 1;
+        cases.push_back({{"name", r.name},
+                         {"search", r.search},
+                         {"limit_s", r.limit_s},
+                         {"elapsed_s", r.elapsed_s},
+                         {"overshoot_s", r.overshoot_s()},
+                         {"allowed_s", r.allowed_s()},
+                         {"grounding_s", r.grounding_s},
+                         {"search_s", r.search_s},
+                         {"status", r.status},
+                         {"kept", r.kept()}});
+        if (flags.json) {
+          fmt::print(stderr, "{} {} {} s: {:.3f} s\n", r.name, r.search, r.limit_s, r.elapsed_s);
+        } else {
+          fmt::print("{:<18} {:<8} {:>8.2f} {:>10.3f} {:>10.3f} {:>11.3f} {:>11.3f} {:>6}  {}\n",
+                     r.name, r.search, r.limit_s, r.elapsed_s, r.allowed_s(), r.grounding_s,
+                     r.search_s, r.kept() ? "yes" : "NO", r.status);
+        }
+      }
+    }
+  }
+  if (flags.json)
+    fmt::print("{}\n", Json{{"limits", cases}, {"missed", missed}}.dump());
+  return missed == 0 ? kExitSuccess : kExitNegative;
+}
+
 int run_planner_bench(const PlannerBenchFlags& flags) {
+  if (flags.limits)
+    return run_limits_bench(flags);
   std::optional<std::string> ipc;
   if (!flags.ipc_dir.empty()) {
     std::error_code ec;
@@ -109,14 +152,21 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<PlannerBenchFlags>();
   CLI::App* planner_cmd = bench->add_subcommand(
       "planner", "Median in-process parse + ground + search time on generated and IPC problems");
+  auto planner_flags = std::make_shared<FlagSet>(*planner_cmd);
   planner_cmd->add_flag("--json", flags->json, "Print one JSON object {\"cases\": [...]}");
-  planner_cmd->add_option("--ipc", flags->ipc_dir,
-                          "Directory of IPC domains (DOMAIN/domain.pddl + problems)");
+  planner_cmd->add_flag("--limits", flags->limits,
+                        "Instead: how closely time limits of 0.1, 1 and 3 s hold on blocksworld "
+                        "with 200 and 400 blocks (target: within 10 % + 50 ms)");
+  planner_cmd
+      ->add_option("--ipc", flags->ipc_dir,
+                   "Directory of IPC domains (DOMAIN/domain.pddl + problems)")
+      ->capture_default_str();
   planner_cmd->add_option("--filter", flags->filter, "Only cases whose name contains this");
-  planner_cmd->add_option("--time-limit", flags->time_limit, "Seconds per planner call");
-  planner_cmd->add_option("--budget", flags->budget, "Seconds of repetitions per case");
-  planner_cmd->callback(
-      [flags, &exit_code] { exit_code = guarded([&] { return run_planner_bench(*flags); }); });
+  planner_flags->seconds("--time-limit", flags->time_limit, "Seconds per planner call");
+  planner_flags->seconds("--budget", flags->budget, "Seconds of repetitions per case");
+  planner_cmd->callback([flags, planner_flags, &exit_code] {
+    exit_code = guarded(*planner_flags, [&] { return run_planner_bench(*flags); });
+  });
 
   auto motion_json = std::make_shared<bool>(false);
   CLI::App* motion_cmd = bench->add_subcommand(
@@ -130,33 +180,39 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto tasks_flags = std::make_shared<TasksBenchFlags>();
   CLI::App* tasks_cmd = bench->add_subcommand(
       "tasks", "Oracle TAMP solves of the task grid: success rate, median time and motion queries");
+  auto tasks_checked = std::make_shared<FlagSet>(*tasks_cmd);
   tasks_cmd->add_flag("--json", tasks_flags->json, "Print one JSON object {\"tasks\": [...]}");
-  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task");
-  tasks_cmd->add_option("--min-objects", tasks_flags->min_objects, "Smallest object count");
-  tasks_cmd->add_option("--max-objects", tasks_flags->max_objects, "Largest object count");
-  tasks_cmd->add_option("--problems", tasks_flags->problems, "Problems per task and object count");
-  tasks_cmd->add_option("--time-limit", tasks_flags->time_limit, "Seconds per problem");
-  tasks_cmd->add_option("--replans", tasks_flags->replans,
-                        "Replans allowed per problem (0: strict)");
-  tasks_cmd->callback([tasks_flags, &exit_code] {
-    exit_code = guarded([&] { return run_tasks_bench(*tasks_flags); });
+  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task")->default_str("all");
+  tasks_checked->count("--min-objects", tasks_flags->min_objects, 1, 1000, "Smallest object count");
+  tasks_checked->count("--max-objects", tasks_flags->max_objects, 1, 1000, "Largest object count");
+  tasks_checked->count("--problems", tasks_flags->problems, 1, 100000,
+                       "Problems per task and object count");
+  tasks_checked->seconds("--time-limit", tasks_flags->time_limit, "Seconds per problem");
+  tasks_checked->count("--replans", tasks_flags->replans, 0, 1000,
+                       "Replans allowed per problem (0: strict)");
+  tasks_cmd->callback([tasks_flags, tasks_checked, &exit_code] {
+    exit_code = guarded(*tasks_checked, [&] { return run_tasks_bench(*tasks_flags); });
   });
 
   auto inference_flags = std::make_shared<InferenceBenchFlags>();
   CLI::App* inference_cmd = bench->add_subcommand(
       "inference", "Domain search per task and method: motion-planner queries, fresh success");
+  auto inference_checked = std::make_shared<FlagSet>(*inference_cmd);
   inference_cmd->add_flag("--json", inference_flags->json, "Print one JSON object");
-  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks (default: the basic ones)");
-  inference_cmd->add_option("--method", inference_flags->methods,
-                            "Methods (default: ours contraction)");
-  inference_cmd->add_option("--demos", inference_flags->options.demos, "Demonstrations per task");
-  inference_cmd->add_option("--validation", inference_flags->options.validation, "|Q_v|");
-  inference_cmd->add_option("--noise", inference_flags->options.noise, "Score noise sigma");
-  inference_cmd->add_option("--seed", inference_flags->options.seed, "Seed");
+  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks")
+      ->default_str("the basic ones");
+  inference_cmd->add_option("--method", inference_flags->methods, "Methods")
+      ->default_str("ours contraction");
+  inference_checked->count("--demos", inference_flags->options.demos, 1, 100,
+                           "Demonstrations per task");
+  inference_checked->count("--validation", inference_flags->options.validation, 1, 1000, "|Q_v|");
+  inference_checked->number("--noise", inference_flags->options.noise, 0.0, 1.0,
+                            "Score noise sigma");
+  inference_checked->seed("--seed", inference_flags->options.seed, "Seed");
   inference_cmd->add_flag("--memoize", inference_flags->options.memoize,
                           "Answer steps asked again in an identical situation from a memo");
-  inference_cmd->callback([inference_flags, &exit_code] {
-    exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
+  inference_cmd->callback([inference_flags, inference_checked, &exit_code] {
+    exit_code = guarded(*inference_checked, [&] { return run_inference_bench(*inference_flags); });
   });
 }
 

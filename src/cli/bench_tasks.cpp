@@ -22,6 +22,8 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
         if (!(o.success && o.valid_plan)) {
           ++failures;
           fmt::print(stderr, "FAILED {} n={} seed={}: {}\n", o.task, o.objects, o.seed, o.reason);
+        } else if (verbosity() > 0) {
+          fmt::print(stderr, "solved {} n={} seed={}\n", o.task, o.objects, o.seed);
         }
       });
   int problems = 0;

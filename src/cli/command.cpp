@@ -4,31 +4,132 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
-#include "core/error.h"
+#include "core/files.h"
+#include "core/json.h"
 
 namespace di::cli {
+
+namespace {
+
+bool g_json_errors = false;
+int g_verbosity = 0;
+
+}  // namespace
+
+void set_json_errors(bool on) {
+  g_json_errors = on;
+}
+
+bool json_errors() {
+  return g_json_errors;
+}
+
+void set_verbosity(int level) {
+  g_verbosity = level;
+}
+
+int verbosity() {
+  return g_verbosity;
+}
+
+void report_error(const std::string& what, const SourceLocation& where, int exit_code) {
+  const std::string located = where.file.empty() ? what : where.to_string() + ": " + what;
+  fmt::print(stderr, "error: {}\n", located);
+  if (!g_json_errors)
+    return;
+  using Ordered = nlohmann::ordered_json;
+  const auto or_null = [](int v) { return v > 0 ? Ordered(v) : Ordered(nullptr); };
+  const Ordered j = {{"error", what},
+                     {"file", where.file.empty() ? Ordered(nullptr) : Ordered(where.file)},
+                     {"line", or_null(where.line)},
+                     {"column", or_null(where.column)},
+                     {"exit", exit_code}};
+  // Bad UTF-8 in a file name or message must not turn the report into another exception.
+  fmt::print("{}\n", j.dump(-1, ' ', false, Ordered::error_handler_t::replace));
+}
+
+void report_error(const InputError& e, int exit_code) {
+  if (e.where().file.empty())
+    report_error(e.what(), {}, exit_code);
+  else
+    report_error(e.detail(), e.where(), exit_code);
+}
 
 int guarded(const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
+    report_error(e, kExitBadInput);
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    fmt::print(stderr, "error: out of memory\n");
+    report_error("out of memory", {}, kExitLimit);
     return kExitLimit;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "internal error: {}\n", e.what());
+    report_error(std::string("internal error: ") + e.what(), {}, kExitBadInput);
     return kExitBadInput;
   }
 }
 
-CLI::Option* add_generator_options(CLI::App& cmd, GeneratorFlags& flags,
+int guarded(const FlagSet& flags, const std::function<int()>& body) {
+  return guarded([&] {
+    flags.check();
+    return body();
+  });
+}
+
+void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs,
+                   bool stdout_taken) {
+  const NamedPath* to_stdout = nullptr;
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const NamedPath& out = outputs[i];
+    if (out.path.empty())
+      continue;
+    if (out.path == kStandardOutput) {
+      if (stdout_taken)
+        throw InputError(fmt::format("{} -: --json prints to standard output already", out.flag));
+      if (to_stdout) {
+        throw InputError(fmt::format("{} - and {} -: only one output can go to standard output",
+                                     to_stdout->flag, out.flag));
+      }
+      to_stdout = &out;
+      continue;
+    }
+    try {
+      check_output_path(out.path);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{} {}", out.flag, e.what()));
+    }
+    for (const NamedPath& in : inputs) {
+      if (same_file(out.path, in.path)) {
+        throw InputError(
+            fmt::format("{} {}: is also the input {} {}; refusing to overwrite an input", out.flag,
+                        out.path, in.flag, in.path));
+      }
+    }
+    for (std::size_t k = 0; k < i; ++k) {
+      const NamedPath& other = outputs[k];
+      if (other.path.empty() || other.path == kStandardOutput)
+        continue;
+      const auto canonical = [](const std::string& p) {
+        return std::filesystem::weakly_canonical(resolve_output_path(p));
+      };
+      if (same_file(out.path, other.path) || canonical(out.path) == canonical(other.path)) {
+        throw InputError(fmt::format("{} {} and {} {} name the same file", other.flag, other.path,
+                                     out.flag, out.path));
+      }
+    }
+  }
+}
+
+CLI::Option* add_generator_options(CLI::App& cmd, FlagSet& flags, GeneratorFlags& generator,
                                    const std::string& seed_help) {
-  CLI::Option* task = cmd.add_option("--task", flags.task, "Task name (see `domain-infer tasks`)");
-  cmd.add_option("--objects", flags.objects, "Number of task objects");
-  cmd.add_option("--seed", flags.seed, seed_help);
+  CLI::Option* task =
+      cmd.add_option("--task", generator.task, "Task name (see `domain-infer tasks`)");
+  flags.count("--objects", generator.objects, 1, 1000,
+              "Number of task objects (within the task's range, see `domain-infer tasks`)");
+  flags.seed("--seed", generator.seed, seed_help);
   return task;
 }
 

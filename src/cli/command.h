@@ -1,12 +1,22 @@
 // Shared plumbing of the domain-infer subcommands: each subcommand lives in its own file, registers
 // itself on the CLI11 app, and reports its exit status through `exit_code` (DESIGN.md: 0 success,
 // 1 a negative answer, 2 bad input or usage, 3 a limit hit).
+//
+// Conventions every subcommand follows through the helpers here:
+//   - value flags go through a FlagSet (cli/flags.h), checked before the body runs;
+//   - errors are reported by guarded(): "error: <file>:<line>:<column>: <what>" on stderr and, when
+//     --json was given, also one JSON object on stdout (report_error);
+//   - outputs are checked before any work (check_outputs) and written only on success.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "cli/flags.h"
+#include "core/error.h"
 
 namespace di::cli {
 
@@ -15,9 +25,36 @@ inline constexpr int kExitNegative = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitLimit = 3;
 
-// Runs a subcommand body; bad input (di::InputError) prints "error: ..." on stderr and gives 2,
-// any other exception prints "internal error: ..." and gives 2 too, never a crash.
+// Set by main from the whole command line, before any subcommand runs.
+void set_json_errors(bool on);  // --json was given: errors are JSON objects too
+bool json_errors();
+void set_verbosity(int level);  // -v: progress of long runs on stderr
+int verbosity();
+
+// "error: <message>" on stderr; with json_errors() also, on stdout,
+//   {"error": "<what>", "file": "<file>"|null, "line": n|null, "column": n|null, "exit": n}
+// where <what> is the message without its location.
+void report_error(const std::string& what, const SourceLocation& where, int exit_code);
+void report_error(const InputError& e, int exit_code);
+
+// Runs a subcommand body; bad input (di::InputError, also a FlagSet value) is reported and gives 2,
+// running out of memory gives 3, any other exception is an "internal error" with 2: never a crash.
 int guarded(const std::function<int()>& body);
+// flags.check() first, inside the same guard.
+int guarded(const FlagSet& flags, const std::function<int()>& body);
+
+// A file a subcommand reads or writes, with the flag that named it (for messages).
+struct NamedPath {
+  std::string flag;  // "-o", "--demo", "scene" (a positional)
+  std::string path;
+};
+
+// Before any work: every output can be written (core check_output_path: "-", or a regular file or
+// nothing, through symlinks), is none of the inputs and no other output (same device and inode),
+// and at most one goes to standard output, none of them when `stdout_taken` (--json prints there).
+// Throws InputError naming the flags.
+void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs,
+                   bool stdout_taken = false);
 
 // A generated problem of a task (tasks::generate).
 struct GeneratorFlags {
@@ -26,8 +63,9 @@ struct GeneratorFlags {
   std::uint64_t seed = 0;
 };
 
-// Adds --task, --objects and --seed (described by `seed_help`) to `cmd`; returns --task.
-CLI::Option* add_generator_options(CLI::App& cmd, GeneratorFlags& flags,
+// Adds --task, --objects and --seed (described by `seed_help`) to `cmd` through `flags`; returns
+// --task.
+CLI::Option* add_generator_options(CLI::App& cmd, FlagSet& flags, GeneratorFlags& generator,
                                    const std::string& seed_help = "Problem seed");
 
 void add_plan_command(CLI::App& app, int& exit_code);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "cli/command.h"
 #include "core/error.h"
@@ -27,17 +28,19 @@ struct InferFlags {
   std::vector<std::string> validation_files;  // tamp-problem@1 files instead of --task's generator
   bool generator_flags_given = false;         // --validation, --validation-objects or -seed
   int validation = 3;
-  int validation_objects = 0;  // 0: the task's smallest count that is at least 3
+  std::optional<int> validation_objects;  // default: the task's smallest count that is at least 3
   std::uint64_t validation_seed = 1000;
   std::string scores;
   std::string method = "ours";
   std::uint64_t seed = 0;
   std::string output;
+  std::string failure_output;  // where the best domain of a failed search goes
   std::int64_t max_tests = -1;
   std::int64_t max_queries = -1;
-  double time_limit = 0;  // 0: none
+  std::optional<double> time_limit;  // none by default
   double problem_time_limit = 30;
   bool memoize = false;
+  bool other_tasks = false;  // demonstrations of another task than Q_v's are intended
   bool json = false;
 };
 
@@ -60,22 +63,81 @@ std::vector<tamp::TampProblem> validation_problems(const InferFlags& flags) {
         "--validation-file F (repeatable)");
   }
   const tasks::TaskInfo& task = tasks::find_task(flags.task);
-  int objects = flags.validation_objects > 0
-                    ? flags.validation_objects
-                    : std::min(task.max_objects, std::max(task.min_objects, 3));
-  if (flags.validation < 1)
-    throw InputError("--validation must be at least 1");
+  const int objects =
+      flags.validation_objects.value_or(std::min(task.max_objects, std::max(task.min_objects, 3)));
+  if (objects < task.min_objects || objects > task.max_objects) {
+    throw InputError(fmt::format("--validation-objects {}: task '{}' takes {} to {} objects",
+                                 objects, task.name, task.min_objects, task.max_objects));
+  }
   return tasks::generate_many(task.name, objects, flags.validation, flags.validation_seed);
 }
 
+// The task Q_v is about: --task, or the one task its files name ("" when they name none or
+// several).
+std::string validation_task(const InferFlags& flags,
+                            const std::vector<tamp::TampProblem>& problems) {
+  if (!flags.task.empty())
+    return flags.task;
+  std::string task;
+  for (const tamp::TampProblem& p : problems) {
+    if (p.task.empty() || (!task.empty() && p.task != task))
+      return "";
+    task = p.task;
+  }
+  return task;
+}
+
+// Every demonstration names a known task (or none) and, unless --allow-other-task, Q_v's task.
+demo::Demonstration load_demo(const std::string& path, const std::string& task, bool other_tasks) {
+  demo::Demonstration d = demo::load_demonstration(path);
+  tasks::check_task(d.task, path);
+  if (!other_tasks && !task.empty() && !d.task.empty() && d.task != task) {
+    throw InputError(SourceLocation{path, 0, 0},
+                     fmt::format("task: a demonstration of '{}', but the validation problems are "
+                                 "of '{}' (give --allow-other-task if that is intended)",
+                                 d.task, task));
+  }
+  return d;
+}
+
+// Which limit stopped the search, in the terms of the flag that set it.
+std::string budget_text(const inference::SearchResult& r, const InferFlags& f) {
+  if (r.budget_reason == "max tests")
+    return fmt::format("the test budget ran out (--max-tests {})", f.max_tests);
+  if (r.budget_reason == "max motion queries")
+    return fmt::format("the query budget ran out (--max-queries {})", f.max_queries);
+  if (r.budget_reason == "time limit")
+    return fmt::format("the search's time limit passed (--time-limit {} s)",
+                       f.time_limit.value_or(0));
+  return r.budget_reason;
+}
+
+std::string limited_text(const inference::SearchResult& r, const InferFlags& f) {
+  return fmt::format(
+      "{} of {} tests stopped on a problem's limit (--problem-time-limit {} s, or the task "
+      "planner's), so whether a domain set solves Q_v is unknown",
+      r.limited_tests, r.tests, f.problem_time_limit);
+}
+
 int run_infer(const InferFlags& flags) {
+  std::vector<NamedPath> inputs;
+  for (const std::string& p : flags.demos)
+    inputs.push_back({"--demo", p});
+  for (const std::string& p : flags.validation_files)
+    inputs.push_back({"--validation-file", p});
+  if (!flags.scores.empty())
+    inputs.push_back({"--scores", flags.scores});
+  check_outputs({{"-o", flags.output}, {"--failure-output", flags.failure_output}}, inputs,
+                flags.json);
+
   const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
   const tamp::Signature& signature = vocabulary.signature();
 
   std::vector<tamp::TampProblem> problems = validation_problems(flags);
+  const std::string task = validation_task(flags, problems);
   std::vector<demo::LogicalTrajectory> trajectories;
   for (const auto& path : flags.demos)
-    trajectories.push_back(demo::logical_trajectory(demo::load_demonstration(path)));
+    trajectories.push_back(demo::logical_trajectory(load_demo(path, task, flags.other_tasks)));
   inference::DomainBuilder builder(signature, std::move(trajectories), {},
                                    fmt::format("{}", fmt::join(flags.demos, ", ")));
 
@@ -91,70 +153,113 @@ int run_infer(const InferFlags& flags) {
   options.seed = flags.seed;
   options.budget.max_tests = flags.max_tests;
   options.budget.max_motion_queries = flags.max_queries;
-  if (flags.time_limit > 0)
-    options.budget.time_s = flags.time_limit;
-  inference::SearchResult result =
+  if (flags.time_limit)
+    options.budget.time_s = *flags.time_limit;
+  if (verbosity() > 0) {
+    options.on_test = [&](const inference::TraceEntry& t) {
+      fmt::print(stderr, "infer: {} {} {}: {} ({} of {} problems, {:.2f} s)\n", t.stage, t.change,
+                 inference::to_string(signature, t.set), t.outcome.solved ? "solves" : "fails",
+                 t.outcome.problems_solved, t.outcome.problems_tried, t.time_s);
+    };
+  }
+  const inference::SearchResult result =
       inference::search(builder, scores ? &*scores : nullptr, tester, options);
 
-  if (!flags.output.empty())
-    write_file_atomically(flags.output, pddl::write_domain(result.domain));
+  // Only a domain that solves Q_v replaces -o; a failed search's best one goes to
+  // --failure-output when asked, and nowhere else.
+  const std::string domain_text = pddl::write_domain(result.domain);
+  std::string written;
+  if (result.solved && !flags.output.empty())
+    written = flags.output;
+  else if (!result.solved && !flags.failure_output.empty())
+    written = flags.failure_output;
+  if (!written.empty())
+    write_file_atomically(written, domain_text);
+
+  std::string stopped;
+  if (result.budget_exhausted)
+    stopped = budget_text(result, flags);
+  else if (!result.solved && result.limited_tests > 0)
+    stopped = limited_text(result, flags);
   if (flags.json) {
-    fmt::print("{}\n", inference::to_json(signature, result).dump());
+    Json out = inference::to_json(signature, result);
+    out["output"] = written.empty() ? Json(nullptr) : Json(written);
+    out["limit"] = stopped.empty() ? Json(nullptr) : Json(stopped);
+    if (result.solved && flags.output.empty())
+      out["domain"] = domain_text;
+    fmt::print("{}\n", out.dump());
   } else {
-    fmt::print("{}: {} with {} elements {}\n", inference::to_string(result.method),
+    // PDDL comments, so that without -o the whole output is the domain file.
+    fmt::print("; {}: {} with {} elements {}\n", inference::to_string(result.method),
                result.solved ? "solved" : "not solved", result.size,
                inference::to_string(signature, result.domain_set));
-    fmt::print("  {} tests, {} motion-planner queries, {} planner calls, {:.2f} s\n", result.tests,
-               result.motion_queries, result.planner_calls, result.time_s);
+    fmt::print(";   {} tests, {} motion-planner queries, {} planner calls, {:.2f} s\n",
+               result.tests, result.motion_queries, result.planner_calls, result.time_s);
     if (flags.memoize)
-      fmt::print("  {} motion-planner queries answered from the memo\n",
+      fmt::print(";   {} motion-planner queries answered from the memo\n",
                  result.memoized_motion_queries);
-    if (!result.unbuilt_actions.empty())
-      fmt::print("  actions without demonstrations: {}\n", fmt::join(result.unbuilt_actions, ", "));
+    if (!result.unbuilt_actions.empty()) {
+      fmt::print(";   actions without demonstrations: {}\n",
+                 fmt::join(result.unbuilt_actions, ", "));
+    }
     if (!result.failure.empty())
-      fmt::print("  {}\n", result.failure);
-    if (!flags.output.empty())
-      fmt::print("  domain written to {}\n", flags.output);
+      fmt::print(";   {}\n", result.failure);
+    if (!stopped.empty())
+      fmt::print(";   stopped: {}\n", stopped);
+    if (!written.empty()) {
+      fmt::print(";   {} written to {}\n", result.solved ? "domain" : "best domain set's domain",
+                 written);
+    } else if (result.solved) {
+      fmt::print("{}", domain_text);  // no -o: the domain itself
+    } else {
+      fmt::print(";   no domain written: the search failed (--failure-output F keeps its best)\n");
+    }
   }
-  if (result.budget_exhausted)
-    return kExitLimit;
-  return result.solved ? kExitSuccess : kExitNegative;
+  if (result.solved)
+    return kExitSuccess;
+  return stopped.empty() ? kExitNegative : kExitLimit;
 }
 
 }  // namespace
 
 void add_infer_command(CLI::App& app, int& exit_code) {
-  auto flags = std::make_shared<InferFlags>();
+  auto f = std::make_shared<InferFlags>();
   CLI::App* cmd = app.add_subcommand(
       "infer", "Infer a planning domain from demonstrations (Algorithm 1 or a baseline)");
-  cmd->add_option("--demo", flags->demos, "Demonstration file (demonstration@1); repeatable")
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  cmd->add_option("--demo", f->demos, "Demonstration file (demonstration@1); repeatable")
       ->required();
-  cmd->add_option("--task", flags->task, "Task whose generator makes the validation problems");
+  cmd->add_option("--task", f->task, "Task whose generator makes the validation problems");
   const std::vector<CLI::Option*> generator = {
-      cmd->add_option("--validation", flags->validation, "Number of validation problems"),
-      cmd->add_option("--validation-objects", flags->validation_objects,
-                      "Objects per validation problem (default: 3 within the task's range)"),
-      cmd->add_option("--validation-seed", flags->validation_seed, "Seed of the first one")};
-  cmd->add_option("--validation-file", flags->validation_files,
+      flags->count("--validation", f->validation, 1, 1000, "Number of validation problems"),
+      flags->count("--validation-objects", f->validation_objects, 1, 1000,
+                   "Objects per validation problem", "3 within the task's range"),
+      flags->seed("--validation-seed", f->validation_seed, "Seed of the first one")};
+  cmd->add_option("--validation-file", f->validation_files,
                   "Validation problem (tamp-problem@1), instead of --task; repeatable");
-  cmd->add_option("--scores", flags->scores, "Relevance scores (scores@1); required by ours");
-  cmd->add_option("--method", flags->method, "ours, rib, contraction or hill-climbing")
-      ->check(CLI::IsMember({"ours", "rib", "contraction", "hill-climbing"}));
-  cmd->add_option("--seed", flags->seed, "Seed of the randomized baselines");
-  cmd->add_option("-o,--output", flags->output, "Write the inferred PDDL domain here");
-  cmd->add_option("--max-tests", flags->max_tests, "Budget: domain tests");
-  cmd->add_option("--max-queries", flags->max_queries, "Budget: motion-planner queries");
-  cmd->add_option("--time-limit", flags->time_limit, "Budget: seconds of search");
-  cmd->add_option("--problem-time-limit", flags->problem_time_limit,
-                  "Seconds per validation problem");
-  cmd->add_flag("--memoize", flags->memoize,
+  cmd->add_flag("--allow-other-task", f->other_tasks,
+                "Accept demonstrations of another task than the validation problems'");
+  cmd->add_option("--scores", f->scores, "Relevance scores (scores@1); required by ours");
+  flags->choice("--method", f->method, {"ours", "rib", "contraction", "hill-climbing"},
+                "Search method");
+  flags->seed("--seed", f->seed, "Seed of the randomized baselines");
+  cmd->add_option("-o,--output", f->output,
+                  "Write the inferred domain here when it solves Q_v (- for standard output); "
+                  "without it the domain is printed after the summary");
+  cmd->add_option("--failure-output", f->failure_output,
+                  "Write the best domain of a failed search here (by default it is not written)");
+  flags->limit("--max-tests", f->max_tests, "Budget: domain tests");
+  flags->limit("--max-queries", f->max_queries, "Budget: motion-planner queries");
+  flags->seconds("--time-limit", f->time_limit, "Budget: seconds of search");
+  flags->seconds("--problem-time-limit", f->problem_time_limit, "Seconds per validation problem");
+  cmd->add_flag("--memoize", f->memoize,
                 "Answer steps asked again in an identical situation from a memo (exact; counted "
                 "as memoized_motion_queries)");
-  cmd->add_flag("--json", flags->json, "Print one JSON object");
-  cmd->callback([flags, generator, &exit_code] {
-    flags->generator_flags_given = std::any_of(generator.begin(), generator.end(),
-                                               [](const CLI::Option* o) { return o->count() > 0; });
-    exit_code = guarded([&] { return run_infer(*flags); });
+  cmd->add_flag("--json", f->json, "Print one JSON object");
+  cmd->callback([f, flags, generator, &exit_code] {
+    f->generator_flags_given = std::any_of(generator.begin(), generator.end(),
+                                           [](const CLI::Option* o) { return o->count() > 0; });
+    exit_code = guarded(*flags, [&] { return run_infer(*f); });
   });
 }
 

@@ -1,5 +1,12 @@
 // domain-infer: infer PDDL planning domains for task and motion planning from demonstrations.
+#include <fmt/core.h>
 #include <CLI/CLI.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <regex>
+#include <string_view>
 
 #include "cli/command.h"
 #include "core/logging.h"
@@ -8,13 +15,49 @@
 #define DI_VERSION "unknown"
 #endif
 
+namespace {
+
+// CLI11's wording, in terms of our flags.
+std::string usage_message(const CLI::ParseError& e) {
+  std::string m = e.what();
+  static const std::regex at_most(R"((\S+): At Most (\d+) required but received (\d+))");
+  std::smatch match;
+  if (std::regex_search(m, match, at_most)) {
+    const std::string name = match[1].str();
+    return match[2].str() == "1"
+               ? fmt::format("{} was given {} times; give it once", name, match[3].str())
+               : fmt::format("{} takes at most {} values, got {}", name, match[2].str(),
+                             match[3].str());
+  }
+  return m;
+}
+
+// --json anywhere before "--" asks for JSON errors too, also for errors found while parsing.
+bool wants_json(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--")
+      return false;
+    if (a == "--json")
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "domain-infer: planning domains for task and motion planning, inferred from demonstrations"};
   app.set_version_flag("--version", std::string("domain-infer ") + DI_VERSION);
   app.require_subcommand(1);
+  // -v may follow the subcommand too: `domain-infer infer ... -v`.
+  app.fallthrough();
   int verbosity = 0;
-  app.add_flag("-v,--verbose", verbosity, "More log output on stderr (repeat for debug)");
+  app.add_flag("-v,--verbose", verbosity,
+               "Progress of long runs on stderr (infer: one line per domain test; bench tasks: one "
+               "line per problem)");
+  di::cli::set_json_errors(wants_json(argc, argv));
 
   int exit_code = di::cli::kExitSuccess;
   di::cli::add_plan_command(app, exit_code);
@@ -29,12 +72,28 @@ int main(int argc, char** argv) {
   di::cli::add_abstract_command(app, exit_code);
   di::cli::add_generate_command(app, exit_code);
 
-  app.parse_complete_callback([&] { di::setup_logging(verbosity); });
+  app.parse_complete_callback([&] {
+    di::cli::set_verbosity(verbosity);
+    di::setup_logging(verbosity);
+  });
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : di::cli::kExitBadInput;
+    di::cli::report_error(usage_message(e) + " (see --help)", {}, di::cli::kExitBadInput);
+    return di::cli::kExitBadInput;
+  }
+  // Output is buffered: a full disk or a closed file shows only here.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    const int err = errno;
+    std::fprintf(stderr, "error: writing standard output failed: %s\n",
+                 err != 0 ? std::strerror(err) : "I/O error");
+    return di::cli::kExitBadInput;
   }
   return exit_code;
 }

@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "cli/command.h"
+#include "core/error.h"
 #include "core/json.h"
 #include "pddl/parser.h"
 #include "pddl/writer.h"
@@ -22,6 +23,20 @@ struct PlanFlags {
   bool json = false;
 };
 
+// Which limit stopped the search, in terms of the flag that set it.
+std::string limit_text(planner::Status status, const PlanFlags& f) {
+  switch (status) {
+    case planner::Status::kTimeLimit:
+      return fmt::format(" (--time-limit {} s)", f.time_limit);
+    case planner::Status::kMemoryLimit:
+      return fmt::format(" (--memory-limit {} MB)", f.memory_limit);
+    case planner::Status::kExpansionLimit:
+      return fmt::format(" (--max-expansions {})", f.max_expansions);
+    default:
+      return "";
+  }
+}
+
 int exit_code_for(planner::Status status) {
   switch (status) {
     case planner::Status::kSolved:
@@ -33,7 +48,12 @@ int exit_code_for(planner::Status status) {
   }
 }
 
-int run_plan(const PlanFlags& flags) {
+int run_plan(const PlanFlags& flags, bool heuristic_given) {
+  if (heuristic_given && flags.search != "astar") {
+    throw InputError(fmt::format(
+        "--heuristic {} chooses A*'s heuristic: give --search astar too (gbfs-ff uses FF)",
+        flags.heuristic));
+  }
   planner::Options options;
   options.search = planner::parse_search_kind(flags.search);
   options.admissible = flags.heuristic == "hmax" ? planner::AdmissibleHeuristic::kHmax
@@ -45,6 +65,7 @@ int run_plan(const PlanFlags& flags) {
   pddl::Domain domain = pddl::load_domain(flags.domain);
   pddl::Problem problem = pddl::load_problem(flags.problem, domain);
   planner::Result result = planner::solve(domain, problem, options);
+  const std::string status = planner::to_string(result.status);
 
   std::vector<std::string> steps;
   for (const auto& step : result.plan)
@@ -52,7 +73,8 @@ int run_plan(const PlanFlags& flags) {
   const auto& s = result.stats;
   if (flags.json) {
     Json out = {{"solved", result.solved()},
-                {"status", planner::to_string(result.status)},
+                {"status", status},
+                {"limit", result.limit_hit() ? Json(status) : Json(nullptr)},
                 {"plan", steps},
                 {"length", steps.size()},
                 {"search", planner::to_string(options.search)},
@@ -71,13 +93,13 @@ int run_plan(const PlanFlags& flags) {
       fmt::print("{}", pddl::write_plan(domain, problem, result.plan));
       fmt::print("; plan length {}\n", steps.size());
     } else {
-      fmt::print("; no plan: {}\n", planner::to_string(result.status));
+      fmt::print("; no plan: {}{}\n", status,
+                 result.limit_hit() ? limit_text(result.status, flags) : std::string());
     }
     fmt::print(stderr,
                "{}: {} facts, {} operators, {} expanded, {} evaluated; grounding {:.4f} s, search "
                "{:.4f} s\n",
-               planner::to_string(result.status), s.facts, s.operators, s.expanded, s.evaluated,
-               s.grounding_s, s.search_s);
+               status, s.facts, s.operators, s.expanded, s.evaluated, s.grounding_s, s.search_s);
   }
   return exit_code_for(result.status);
 }
@@ -85,21 +107,26 @@ int run_plan(const PlanFlags& flags) {
 }  // namespace
 
 void add_plan_command(CLI::App& app, int& exit_code) {
-  auto flags = std::make_shared<PlanFlags>();
+  auto f = std::make_shared<PlanFlags>();
   CLI::App* cmd = app.add_subcommand("plan", "Solve a PDDL problem with the in-process planner");
-  cmd->add_option("domain", flags->domain, "PDDL domain file")->required();
-  cmd->add_option("problem", flags->problem, "PDDL problem file")->required();
-  cmd->add_option("--search", flags->search, "gbfs-ff (fast, default) or astar (shortest plans)")
-      ->check(CLI::IsMember({"gbfs-ff", "astar"}));
-  cmd->add_option("--heuristic", flags->heuristic, "A*'s admissible heuristic: lmcut or hmax")
-      ->check(CLI::IsMember({"lmcut", "hmax"}));
-  cmd->add_option("--time-limit", flags->time_limit, "Seconds for grounding and search")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--memory-limit", flags->memory_limit, "Megabytes for the search")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--max-expansions", flags->max_expansions, "Stop after this many expansions");
-  cmd->add_flag("--json", flags->json, "Print one JSON object");
-  cmd->callback([flags, &exit_code] { exit_code = guarded([&] { return run_plan(*flags); }); });
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  cmd->add_option("domain", f->domain, "PDDL domain file")->required();
+  cmd->add_option("problem", f->problem, "PDDL problem file")->required();
+  flags->choice("--search", f->search, {"gbfs-ff", "astar"},
+                "gbfs-ff: greedy best-first with FF (fast); astar: shortest plans");
+  flags->choice("--heuristic", f->heuristic, {"lmcut", "hmax"},
+                "A*'s admissible heuristic (only with --search astar)");
+  flags->seconds("--time-limit", f->time_limit,
+                 "Seconds for grounding and search, checked inside both");
+  flags->megabytes("--memory-limit", f->memory_limit,
+                   "Megabytes for the planner's own data: the grounded task (atoms, operators, "
+                   "their lists) and the search (states, open lists, per-state bookkeeping); the "
+                   "parsed PDDL and the rest of the process are not counted");
+  flags->limit("--max-expansions", f->max_expansions, "Stop after this many expansions");
+  cmd->add_flag("--json", f->json, "Print one JSON object");
+  cmd->callback([f, flags, &exit_code] {
+    exit_code = guarded(*flags, [&] { return run_plan(*f, flags->given("--heuristic")); });
+  });
 }
 
 }  // namespace di::cli

@@ -21,6 +21,7 @@ struct RecordFlags {
 };
 
 int run_record(const RecordFlags& f) {
+  check_outputs({{"-o", f.output}}, {}, f.json);
   const tamp::TampProblem problem =
       tasks::generate(f.problem.task, f.problem.objects, f.problem.seed);
   tamp::SolveOptions options;
@@ -43,8 +44,8 @@ int run_record(const RecordFlags& f) {
                             {"motion_queries", r.motion_queries}}
                            .dump());
   } else {
-    fmt::print("{}: {} actions, {} frames -> {}\n", problem.name, d.actions.size(), d.frames.size(),
-               f.output);
+    fmt::print(stderr, "{}: {} actions, {} frames -> {}\n", problem.name, d.actions.size(),
+               d.frames.size(), f.output);
   }
   return kExitSuccess;
 }
@@ -55,12 +56,16 @@ void add_record_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<RecordFlags>();
   CLI::App* cmd = app.add_subcommand(
       "record", "Solve a generated problem with the oracle domain and write a demonstration");
-  add_generator_options(*cmd, f->problem)->required();
-  cmd->add_option("-o,--output", f->output, "demonstration@1 JSON file to write")->required();
-  cmd->add_option("--frames-per-action", f->frames_per_action, "Frames sampled per action");
-  cmd->add_option("--time-limit", f->time_limit, "Seconds for the solve");
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  add_generator_options(*cmd, *flags, f->problem)->required();
+  cmd->add_option("-o,--output", f->output,
+                  "demonstration@1 JSON file to write, only when the solve succeeds (- for stdout)")
+      ->required();
+  flags->count("--frames-per-action", f->frames_per_action, 2, 1000, "Frames sampled per action");
+  flags->seconds("--time-limit", f->time_limit, "Seconds for the solve");
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_record(*f); }); });
+  cmd->callback(
+      [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_record(*f); }); });
 }
 
 }  // namespace di::cli

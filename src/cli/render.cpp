@@ -17,17 +17,22 @@ void add_render_command(CLI::App& app, int& exit_code) {
     int width = 480;
   };
   auto args = std::make_shared<Args>();
+  auto flags = std::make_shared<FlagSet>(*cmd);
   cmd->add_option("scene", args->scene, "Scene file (domain-infer/scene@1 JSON)")->required();
-  cmd->add_option("-o,--output", args->output, "PNG file to write")->capture_default_str();
-  cmd->add_option("--robot", args->robot, "Robot URDF (default: the shipped Panda)");
-  cmd->add_option("--width", args->width, "Pixels per view")
-      ->check(CLI::Range(100, 4000))
+  cmd->add_option("-o,--output", args->output, "PNG file to write (- for stdout)")
       ->capture_default_str();
-  cmd->callback([args, &exit_code] {
-    exit_code = guarded([&] {
+  cmd->add_option("--robot", args->robot, "Robot URDF")->default_str("the shipped Panda");
+  flags->count("--width", args->width, 100, 4000, "Pixels per view");
+  cmd->callback([args, flags, &exit_code] {
+    exit_code = guarded(*flags, [&] {
+      std::vector<NamedPath> inputs{{"scene", args->scene}};
+      if (!args->robot.empty())
+        inputs.push_back({"--robot", args->robot});
+      check_outputs({{"-o", args->output}}, inputs);
       const world::Scene scene = world::load_scene(args->scene);
       const world::Robot robot =
           args->robot.empty() ? world::Robot::panda() : world::Robot::load(args->robot);
+      robot.check_configuration(scene.robot.joints, scene.robot.gripper, args->scene + ": robot");
       world::RenderOptions options;
       options.panel_width = args->width;
       options.title = args->scene;

@@ -1,6 +1,6 @@
 // domain-infer solve (--task T --objects N --seed S | --problem F [--seed S]) [--domain
-// oracle|FILE]: one TAMP solve of a generated problem or of a tamp-problem@1 file (task planner,
-// skills, motion planner, execution, goal check).
+// oracle|FILE] [--plan F]: one TAMP solve of a generated problem or of a tamp-problem@1 file (task
+// planner, skills, motion planner, execution, goal check), or the execution of a given plan.
 #include <fmt/core.h>
 
 #include "cli/command.h"
@@ -21,6 +21,7 @@ struct SolveFlags {
   std::string problem;  // a tamp-problem@1 file instead of --task/--objects
   bool objects_given = false;
   std::string domain = "oracle";
+  std::string plan;  // a plan to execute instead of planning
   int replans = 0;
   double time_limit = 30;
   bool json = false;
@@ -40,47 +41,64 @@ tamp::TampProblem problem_of(const SolveFlags& f) {
   return tasks::generate(g.task, g.objects, g.seed);
 }
 
+void render_execution(const tamp::TampProblem& problem, const tamp::SolveResult& r,
+                      const std::string& path) {
+  const world::Robot robot = world::Robot::panda();
+  std::vector<world::Scene> frames{problem.scene};
+  for (const tamp::ExecutedStep& s : r.steps) {
+    auto more = motion::trajectory_frames(s.before, s.trajectory, robot, 2);
+    frames.push_back(more.back());
+  }
+  if (frames.size() > 8) {
+    std::vector<world::Scene> pick;
+    for (int k = 0; k < 8; ++k)
+      pick.push_back(frames[static_cast<std::size_t>(k) * (frames.size() - 1) / 7]);
+    frames = pick;
+  }
+  world::RenderOptions ro;
+  ro.panel_width = 320;
+  ro.title = problem.name + (r.success ? ": solved" : ": failed");
+  world::render_strip_png(frames, robot, path, ro);
+}
+
 int run_solve(const SolveFlags& f) {
+  std::vector<NamedPath> inputs;
+  for (const auto& [flag, path] :
+       {std::pair{"--problem", f.problem},
+        std::pair{"--domain", f.domain == "oracle" ? "" : f.domain}, std::pair{"--plan", f.plan}}) {
+    if (!path.empty())
+      inputs.push_back({flag, path});
+  }
+  check_outputs({{"--render", f.render}}, inputs, f.json);
   const tamp::TampProblem problem = problem_of(f);
   if (f.domain == "oracle" && problem.task.empty()) {
-    throw InputError(
-        fmt::format("{}: the problem names no task, so it has no oracle domain: give "
-                    "--domain FILE",
-                    f.problem));
+    throw InputError(SourceLocation{f.problem, 0, 0},
+                     "the problem names no task, so it has no oracle domain: give --domain FILE");
   }
-  const pddl::Domain domain =
-      f.domain == "oracle" ? tasks::oracle_domain(problem.task) : pddl::load_domain(f.domain);
-  if (f.replans < 0)
-    throw InputError("--replans must be >= 0");
-  if (!(f.time_limit > 0))
-    throw InputError("--time-limit must be positive");
+  pddl::DomainSource source;
+  const pddl::Domain domain = f.domain == "oracle" ? tasks::oracle_domain(problem.task)
+                                                   : pddl::load_domain(f.domain, &source);
+  tamp::check_domain(domain, f.domain == "oracle" ? nullptr : &source);
   tamp::SolveOptions options;
   options.replans = f.replans;
   options.time_limit = f.time_limit;
   options.seed = f.generated.seed;
   options.keep_trajectory = !f.render.empty();
-  const tamp::SolveResult r = tamp::solve(domain, problem, options);
-  if (!f.render.empty()) {
-    const world::Robot robot = world::Robot::panda();
-    std::vector<world::Scene> frames{problem.scene};
-    for (const tamp::ExecutedStep& s : r.steps) {
-      auto more = motion::trajectory_frames(s.before, s.trajectory, robot, 2);
-      frames.push_back(more.back());
-    }
-    if (frames.size() > 8) {
-      std::vector<world::Scene> pick;
-      for (int k = 0; k < 8; ++k) {
-        pick.push_back(frames[static_cast<std::size_t>(k) * (frames.size() - 1) / 7]);
-      }
-      frames = pick;
-    }
-    world::RenderOptions ro;
-    ro.panel_width = 320;
-    ro.title = problem.name + (r.success ? ": solved" : ": failed");
-    world::render_strip_png(frames, robot, f.render, ro);
+  tamp::SolveResult r;
+  if (!f.plan.empty()) {
+    if (f.replans > 0)
+      throw InputError("--replans applies to planning, not to executing a given --plan");
+    pddl::Problem planning;
+    std::string why;
+    (void)tamp::build_planning_problem(domain, problem, problem.scene, planning, why);
+    r = tamp::execute(domain, problem, pddl::load_plan(f.plan, domain, planning), options);
+  } else {
+    r = tamp::solve(domain, problem, options);
   }
+  if (!f.render.empty())
+    render_execution(problem, r, f.render);
   if (f.json) {
-    Json out = {{"success", r.success},
+    Json out = {{"solved", r.success},
                 {"problem", problem.name},
                 {"plan", r.plan},
                 {"motion_queries", r.motion_queries},
@@ -90,7 +108,8 @@ int run_solve(const SolveFlags& f) {
                 {"planning_s", r.planning_s},
                 {"motion_s", r.motion_s},
                 {"limit_hit", r.limit_hit},
-                {"reason", r.success ? Json(nullptr) : Json(r.reason)}};
+                {"reason", r.success ? Json(nullptr) : Json(r.reason)},
+                {"render", f.render.empty() ? Json(nullptr) : Json(f.render)}};
     fmt::print("{}\n", out.dump());
   } else {
     fmt::print("{}: {}\n", problem.name, r.success ? "solved" : "failed");
@@ -102,6 +121,8 @@ int run_solve(const SolveFlags& f) {
         "motion queries {}, planner calls {}, replans {}, time {:.3f} s (planning {:.3f} s, "
         "motion {:.3f} s)\n",
         r.motion_queries, r.planner_calls, r.replans, r.time_s, r.planning_s, r.motion_s);
+    if (!f.render.empty())
+      fmt::print("picture of the execution written to {}\n", f.render);
   }
   if (r.success)
     return kExitSuccess;
@@ -114,19 +135,25 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<SolveFlags>();
   CLI::App* cmd =
       app.add_subcommand("solve", "TAMP-solve a generated problem or a problem file with a domain");
-  add_generator_options(*cmd, f->generated,
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  add_generator_options(*cmd, *flags, f->generated,
                         "Problem seed (also seeds the skills' sampling; with --problem only that)");
   cmd->add_option("--problem", f->problem,
                   "tamp-problem@1 file to solve, instead of --task/--objects");
-  cmd->add_option("--domain", f->domain, "`oracle` (data/domains/<task>.pddl) or a PDDL file");
-  cmd->add_option("--replans", f->replans,
-                  "Replans allowed after a failed skill (0: strict, the failure ends the solve)");
-  cmd->add_option("--time-limit", f->time_limit, "Seconds for the whole solve");
+  cmd->add_option("--domain", f->domain, "`oracle` (data/domains/<task>.pddl) or a PDDL file")
+      ->capture_default_str();
+  cmd->add_option("--plan", f->plan,
+                  "Execute this plan (one (action arg ...) per line, any planner's) step by step "
+                  "with the skills instead of planning; the first refused step fails the solve");
+  flags->count("--replans", f->replans, 0, 1000,
+               "Replans allowed after a failed skill (0: strict, the failure ends the solve)");
+  flags->seconds("--time-limit", f->time_limit, "Seconds for the whole solve");
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->add_option("--render", f->render, "Write a PNG strip of the execution");
-  cmd->callback([f, cmd, &exit_code] {
+  cmd->add_option("--render", f->render,
+                  "Write a PNG strip of the execution (also of a failed one)");
+  cmd->callback([f, flags, cmd, &exit_code] {
     f->objects_given = cmd->count("--objects") > 0;
-    exit_code = guarded([&] { return run_solve(*f); });
+    exit_code = guarded(*flags, [&] { return run_solve(*f); });
   });
 }
 

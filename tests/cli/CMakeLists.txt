@@ -1,3 +1,3 @@
 # End-to-end checks of the domain-infer executable: exit statuses, JSON output, error messages.
-di_add_test(cli_test SOURCES cli_test.cpp LIBS di_core)
+di_add_test(cli_test SOURCES cli_test.cpp hardening_test.cpp LIBS di_planner di_core)
 add_dependencies(cli_test domain-infer)

@@ -1,51 +1,16 @@
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/files.h"
 #include "core/json.h"
+#include "tests/cli/cli_support.h"
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("di-cli-" + std::to_string(::getpid()) + "-" + name))
-      .string();
-}
-
-// Runs domain-infer with `args` (shell words), capturing stdout, stderr and the exit status.
-Outcome run(const std::string& args) {
-  std::string err_file = temp_path("stderr");
-  std::string cmd = std::string(DI_BINARY_DIR) + "/domain-infer " + args + " 2>" + err_file;
-  Outcome r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr)
-    return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    r.out.append(buf.data(), n);
-  int raw = ::pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  r.err = di::read_file(err_file);
-  std::filesystem::remove(err_file);
-  return r;
-}
-
-std::string data(const std::string& rel) {
-  return std::string(DI_SOURCE_DIR) + "/data/pddl/" + rel;
-}
+using namespace di::cli_test;
 
 TEST(Cli, VersionAndHelpExitZero) {
   Outcome v = run("--version");
@@ -156,17 +121,6 @@ TEST(Cli, BenchPlannerJsonListsCases) {
   EXPECT_GT(j["cases"][0]["median_ms"].get<double>(), 0.0);
 }
 
-std::string shipped(const std::string& rel) {
-  return std::string(DI_SOURCE_DIR) + "/data/" + rel;
-}
-
-void expect_usage_error(const std::string& args, const std::string& fragment) {
-  const Outcome r = run(args);
-  EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-  EXPECT_NE(r.err.find("error: "), std::string::npos) << args << ": " << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << ": " << r.err;
-}
-
 TEST(Cli, GenerateWritesAProblemFile) {
   const std::string path = temp_path("sorting.json");
   const Outcome g = run("generate --task sorting --objects 4 --seed 5 -o " + path + " --json");
@@ -198,9 +152,9 @@ TEST(Cli, SolveProblemFileMatchesSolveTask) {
     ASSERT_EQ(b.status, 0) << b.err;
     const di::Json ja = di::parse_json(a.out, "stdout");
     const di::Json jb = di::parse_json(b.out, "stdout");
-    EXPECT_EQ(jb["success"], true) << task;
+    EXPECT_EQ(jb["solved"], true) << task;
     EXPECT_EQ(jb["problem"], task + "-n3-s2");
-    for (const char* key : {"success", "problem", "plan", "motion_queries", "planner_calls"})
+    for (const char* key : {"solved", "problem", "plan", "motion_queries", "planner_calls"})
       EXPECT_EQ(ja[key], jb[key]) << task << ": " << key;
     EXPECT_GT(jb["plan"].size(), 0u);
     std::filesystem::remove(path);

@@ -1,0 +1,63 @@
+// Helpers of the end-to-end tests of the domain-infer executable: run it, capture what it says.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "core/files.h"
+
+namespace di::cli_test {
+
+struct Outcome {
+  int status = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+inline std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("di-cli-" + std::to_string(::getpid()) + "-" + name))
+      .string();
+}
+
+// Runs domain-infer with `args` (shell words), capturing stdout, stderr and the exit status.
+inline Outcome run(const std::string& args) {
+  std::string err_file = temp_path("stderr");
+  std::string cmd = std::string(DI_BINARY_DIR) + "/domain-infer " + args + " 2>" + err_file;
+  Outcome r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr)
+    return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    r.out.append(buf.data(), n);
+  int raw = ::pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  r.err = di::read_file(err_file);
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+inline std::string data(const std::string& rel) {
+  return std::string(DI_SOURCE_DIR) + "/data/pddl/" + rel;
+}
+
+inline std::string shipped(const std::string& rel) {
+  return std::string(DI_SOURCE_DIR) + "/data/" + rel;
+}
+
+inline void expect_usage_error(const std::string& args, const std::string& fragment) {
+  const Outcome r = run(args);
+  EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+  EXPECT_NE(r.err.find("error: "), std::string::npos) << args << ": " << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << ": " << r.err;
+}
+
+}  // namespace di::cli_test
