@@ -37,8 +37,10 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 if(DI_FUZZ)
-  # A clang build of the parser and its fuzz driver only (see Makefile: make test-fuzz).
+  # A clang build of the parser, the JSON loaders and their fuzz drivers only (see Makefile: make
+  # test-fuzz).
   set(DI_FUZZ_SECONDS 30 CACHE STRING "Seconds the fuzz test runs the parser fuzzer")
+  find_package(Eigen3 REQUIRED NO_MODULE)
   enable_testing()
   add_subdirectory(src/core)
   add_subdirectory(src/pddl)

@@ -1,12 +1,14 @@
 # domain-infer: the two commands of the README, and the pieces they are made of.
 #   make demo   install missing Debian packages, build Release, run the main job on shipped data
-#   make test   same set-up, then the whole suite: Release tests, ASan+UBSan unit tests, parser fuzzing
+#   make test   same set-up, then the whole suite: Release tests, ASan+UBSan unit tests, fuzzing of the
+#               PDDL parser and of every JSON loader
 SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 30
+FUZZ_LOADER_SECONDS ?= 10
 
 .PHONY: all deps build demo test test-release test-asan test-fuzz bench clean
 
@@ -39,10 +41,11 @@ test-asan: deps
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L unit --timeout 900
 
-# libFuzzer on the PDDL parser for a fixed time (clang build of core + pddl only).
+# libFuzzer on the PDDL parser and on each JSON loader for a fixed time (a clang build of core,
+# pddl and the loaders' few files only).
 test-fuzz: deps
 	CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_FUZZ=ON \
-	  -DDI_FUZZ_SECONDS=$(FUZZ_SECONDS)
+	  -DDI_FUZZ_SECONDS=$(FUZZ_SECONDS) -DDI_FUZZ_LOADER_SECONDS=$(FUZZ_LOADER_SECONDS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 	ctest --test-dir $(FUZZ_BUILD) --output-on-failure
 
