@@ -39,7 +39,7 @@ int run_limits_bench(const PlannerBenchFlags& flags) {
     if (!flags.filter.empty() && c.name.find(flags.filter) == std::string::npos)
       continue;
     for (const char* search : {"gbfs-ff", "astar"}) {
-      for (double limit : {0.1, 1.0, 3.0}) {
+      for (double limit : {0.1, 1.0, 3.0, 6.0}) {
         const planner::LimitResult r = planner::run_limit_case(c, search, limit);
         missed += r.kept() ? 0 : 1;
         cases.push_back({{"name", r.name},
@@ -155,7 +155,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto planner_flags = std::make_shared<FlagSet>(*planner_cmd);
   planner_cmd->add_flag("--json", flags->json, "Print one JSON object {\"cases\": [...]}");
   planner_cmd->add_flag("--limits", flags->limits,
-                        "Instead: how closely time limits of 0.1, 1 and 3 s hold on blocksworld "
+                        "Instead: how closely time limits of 0.1, 1, 3 and 6 s hold on blocksworld "
                         "with 200 and 400 blocks (target: within 10 % + 50 ms)");
   planner_cmd
       ->add_option("--ipc", flags->ipc_dir,
