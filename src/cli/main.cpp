@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <regex>
 #include <string_view>
 
 #include "cli/command.h"
@@ -17,19 +16,18 @@
 
 namespace {
 
-// CLI11's wording, in terms of our flags.
+// CLI11's wording, in terms of our flags ("--seed: At Most 1 required but received 2").
 std::string usage_message(const CLI::ParseError& e) {
-  std::string m = e.what();
-  static const std::regex at_most(R"((\S+): At Most (\d+) required but received (\d+))");
-  std::smatch match;
-  if (std::regex_search(m, match, at_most)) {
-    const std::string name = match[1].str();
-    return match[2].str() == "1"
-               ? fmt::format("{} was given {} times; give it once", name, match[3].str())
-               : fmt::format("{} takes at most {} values, got {}", name, match[2].str(),
-                             match[3].str());
-  }
-  return m;
+  const std::string m = e.what();
+  const std::string at_most = ": At Most ", received = " required but received ";
+  const std::size_t a = m.find(at_most), r = m.find(received);
+  if (a == std::string::npos || r == std::string::npos || r < a)
+    return m;
+  const std::string name = m.substr(0, a);
+  const std::string most = m.substr(a + at_most.size(), r - a - at_most.size());
+  const std::string got = m.substr(r + received.size());
+  return most == "1" ? fmt::format("{} was given {} times; give it once", name, got)
+                     : fmt::format("{} takes at most {} values, got {}", name, most, got);
 }
 
 // --json anywhere before "--" asks for JSON errors too, also for errors found while parsing.

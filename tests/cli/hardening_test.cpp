@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -200,8 +199,8 @@ TEST(Hardening, OneValidatorForEveryValueFlag) {
   expect_usage_error(plan + " --heuristic hmax", "give --search astar too");
   EXPECT_EQ(run(plan + " --heuristic hmax --search astar").status, 0);
 
-  // Every value flag shows its default (or is required) in --help.
-  const std::regex option(R"(^\s+(?:-\w,)?(--[\w-]+) (\S+)(?:\s+(REQUIRED))?)");
+  // Every value flag shows its default (or is required) in --help: in CLI11's help an option
+  // line is "  [-x,]--name TYPE[=default] [REQUIRED]   description".
   for (const std::string cmd :
        {"plan", "validate", "render", "infer", "solve", "record", "generate", "abstract", "tasks",
         "vocabulary", "bench planner", "bench tasks", "bench inference", "bench motion"}) {
@@ -210,12 +209,16 @@ TEST(Hardening, OneValidatorForEveryValueFlag) {
     std::istringstream lines(help.out);
     int checked = 0;
     for (std::string line; std::getline(lines, line);) {
-      std::smatch m;
-      if (!std::regex_search(line, m, option) || m[2].str() == "TEXT" ||
-          m[2].str().rfind("TEXT ", 0) == 0)
+      std::istringstream words(line);
+      std::string name, type, next;
+      words >> name >> type >> next;
+      if (name.find("--") == std::string::npos || line.rfind("  -", 0) != 0 ||
+          name == "-h,--help" || type.empty() || line.find(name + " " + type) == std::string::npos)
+        continue;  // not an option line, or a flag without a value
+      if (type.rfind("TEXT", 0) == 0 && type.find('=') == std::string::npos)
         continue;  // free text with no default (a file to read or write, a task name)
       ++checked;
-      EXPECT_TRUE(m[2].str().find('=') != std::string::npos || m[3].matched)
+      EXPECT_TRUE(type.find('=') != std::string::npos || next == "REQUIRED")
           << cmd << ": no default shown: " << line;
     }
     if (cmd == "plan" || cmd == "infer" || cmd == "solve") {
