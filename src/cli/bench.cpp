@@ -23,13 +23,56 @@ namespace {
 
 struct PlannerBenchFlags {
   bool json = false;
+  bool limits = false;
   std::string ipc_dir = DI_SHARED_IPC_DIR;
   std::string filter;
   double time_limit = 30;
   double budget = 0.5;
 };
 
+// How closely time limits hold on problems too large for them (README: the limits table).
+int run_limits_bench(const PlannerBenchFlags& flags) {
+  Json cases = Json::array();
+  int missed = 0;
+  if (!flags.json) {
+    fmt::print("{:<18} {:<8} {:>8} {:>10} {:>10} {:>11} {:>11} {:>6}  {}\n", "case", "search",
+               "limit_s", "elapsed_s", "allowed_s", "grounding_s", "search_s", "kept", "status");
+  }
+  for (const auto& c : planner::limit_benchmark_cases()) {
+    if (!flags.filter.empty() && c.name.find(flags.filter) == std::string::npos)
+      continue;
+    for (const char* search : {"gbfs-ff", "astar"}) {
+      for (double limit : {0.1, 1.0, 3.0, 6.0}) {
+        const planner::LimitResult r = planner::run_limit_case(c, search, limit);
+        missed += r.kept() ? 0 : 1;
+        cases.push_back({{"name", r.name},
+                         {"search", r.search},
+                         {"limit_s", r.limit_s},
+                         {"elapsed_s", r.elapsed_s},
+                         {"overshoot_s", r.overshoot_s()},
+                         {"allowed_s", r.allowed_s()},
+                         {"grounding_s", r.grounding_s},
+                         {"search_s", r.search_s},
+                         {"status", r.status},
+                         {"kept", r.kept()}});
+        if (flags.json) {
+          fmt::print(stderr, "{} {} {} s: {:.3f} s\n", r.name, r.search, r.limit_s, r.elapsed_s);
+        } else {
+          fmt::print("{:<18} {:<8} {:>8.2f} {:>10.3f} {:>10.3f} {:>11.3f} {:>11.3f} {:>6}  {}\n",
+                     r.name, r.search, r.limit_s, r.elapsed_s, r.allowed_s(), r.grounding_s,
+                     r.search_s, r.kept() ? "yes" : "NO", r.status);
+        }
+      }
+    }
+  }
+  if (flags.json)
+    fmt::print("{}\n", Json{{"limits", cases}, {"missed", missed}}.dump());
+  return missed == 0 ? kExitSuccess : kExitNegative;
+}
+
 int run_planner_bench(const PlannerBenchFlags& flags) {
+  if (flags.limits)
+    return run_limits_bench(flags);
   std::optional<std::string> ipc;
   if (!flags.ipc_dir.empty()) {
     std::error_code ec;
@@ -74,6 +117,7 @@ int run_planner_bench(const PlannerBenchFlags& flags) {
 
 struct InferenceBenchFlags {
   bool json = false;
+  ScoresFlags scores;
   std::vector<std::string> tasks;
   std::vector<std::string> methods{"ours", "contraction"};
   experiments::InferenceBenchOptions options;
@@ -81,11 +125,12 @@ struct InferenceBenchFlags {
 
 int run_inference_bench(InferenceBenchFlags& flags) {
   flags.options.tasks = flags.tasks;
+  flags.options.scores = scores_provider(flags.scores);
   flags.options.methods.clear();
   for (const auto& m : flags.methods)
     flags.options.methods.push_back(inference::parse_method(m));
   auto rows = experiments::run_inference_benchmark(flags.options);
-  Json out = experiments::to_json(rows);
+  Json out = experiments::to_json(flags.options, rows);
   if (flags.json) {
     fmt::print("{}\n", out.dump());
   } else {
@@ -138,16 +183,15 @@ int run_estimator_bench(EstimatorBenchFlags& flags) {
 
 struct GeneralisationBenchFlags {
   bool json = false;
-  bool scores_from_oracle = true;  // the only source today; the learned estimator will join it
-  double noise = 0.1;
-  std::uint64_t scores_seed = 0;
+  ScoresFlags scores;
+  std::optional<int> validation_objects;
   bool no_memoize = false;
   experiments::GeneralisationOptions options;
 };
 
 int run_generalisation_bench(GeneralisationBenchFlags& flags) {
-  if (flags.scores_from_oracle)
-    flags.options.scores = experiments::oracle_scores(flags.noise, flags.scores_seed);
+  flags.options.scores = scores_provider(flags.scores);
+  flags.options.validation_objects = flags.validation_objects.value_or(0);
   flags.options.memoize = !flags.no_memoize;
   const auto rows = experiments::run_generalisation_benchmark(flags.options);
   const Json out = experiments::to_json(flags.options, rows);
@@ -199,14 +243,21 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<PlannerBenchFlags>();
   CLI::App* planner_cmd = bench->add_subcommand(
       "planner", "Median in-process parse + ground + search time on generated and IPC problems");
+  auto planner_flags = std::make_shared<FlagSet>(*planner_cmd);
   planner_cmd->add_flag("--json", flags->json, "Print one JSON object {\"cases\": [...]}");
-  planner_cmd->add_option("--ipc", flags->ipc_dir,
-                          "Directory of IPC domains (DOMAIN/domain.pddl + problems)");
+  planner_cmd->add_flag("--limits", flags->limits,
+                        "Instead: how closely time limits of 0.1, 1, 3 and 6 s hold on blocksworld "
+                        "with 200 and 400 blocks (target: within 10 % + 50 ms)");
+  planner_cmd
+      ->add_option("--ipc", flags->ipc_dir,
+                   "Directory of IPC domains (DOMAIN/domain.pddl + problems)")
+      ->capture_default_str();
   planner_cmd->add_option("--filter", flags->filter, "Only cases whose name contains this");
-  planner_cmd->add_option("--time-limit", flags->time_limit, "Seconds per planner call");
-  planner_cmd->add_option("--budget", flags->budget, "Seconds of repetitions per case");
-  planner_cmd->callback(
-      [flags, &exit_code] { exit_code = guarded([&] { return run_planner_bench(*flags); }); });
+  planner_flags->seconds("--time-limit", flags->time_limit, "Seconds per planner call");
+  planner_flags->seconds("--budget", flags->budget, "Seconds of repetitions per case");
+  planner_cmd->callback([flags, planner_flags, &exit_code] {
+    exit_code = guarded(*planner_flags, [&] { return run_planner_bench(*flags); });
+  });
 
   auto motion_json = std::make_shared<bool>(false);
   CLI::App* motion_cmd = bench->add_subcommand(
@@ -220,40 +271,45 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto tasks_flags = std::make_shared<TasksBenchFlags>();
   CLI::App* tasks_cmd = bench->add_subcommand(
       "tasks", "Oracle TAMP solves of the task grid: success rate, median time and motion queries");
+  auto tasks_checked = std::make_shared<FlagSet>(*tasks_cmd);
   tasks_cmd->add_flag("--json", tasks_flags->json, "Print one JSON object {\"tasks\": [...]}");
-  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task");
-  tasks_cmd->add_option("--min-objects", tasks_flags->min_objects, "Smallest object count");
-  tasks_cmd->add_option("--max-objects", tasks_flags->max_objects, "Largest object count");
-  tasks_cmd->add_option("--problems", tasks_flags->problems, "Problems per task and object count");
-  tasks_cmd->add_option("--time-limit", tasks_flags->time_limit, "Seconds per problem");
-  tasks_cmd->add_option("--replans", tasks_flags->replans,
-                        "Replans allowed per problem (0: strict)");
-  tasks_cmd->callback([tasks_flags, &exit_code] {
-    exit_code = guarded([&] { return run_tasks_bench(*tasks_flags); });
+  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task")->default_str("all");
+  tasks_checked->count("--min-objects", tasks_flags->min_objects, 1, 1000, "Smallest object count");
+  tasks_checked->count("--max-objects", tasks_flags->max_objects, 1, 1000, "Largest object count");
+  tasks_checked->count("--problems", tasks_flags->problems, 1, 100000,
+                       "Problems per task and object count");
+  tasks_checked->seconds("--time-limit", tasks_flags->time_limit, "Seconds per problem");
+  tasks_checked->count("--replans", tasks_flags->replans, 0, 1000,
+                       "Replans allowed per problem (0: strict)");
+  tasks_cmd->callback([tasks_flags, tasks_checked, &exit_code] {
+    exit_code = guarded(*tasks_checked, [&] { return run_tasks_bench(*tasks_flags); });
   });
 
   auto inference_flags = std::make_shared<InferenceBenchFlags>();
   CLI::App* inference_cmd = bench->add_subcommand(
       "inference", "Domain search per task and method: motion-planner queries, fresh success");
+  auto inference_checked = std::make_shared<FlagSet>(*inference_cmd);
   inference_cmd->add_flag("--json", inference_flags->json, "Print one JSON object");
-  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks (default: the basic ones)");
-  inference_cmd->add_option("--method", inference_flags->methods,
-                            "Methods (default: ours contraction)");
-  inference_cmd->add_option("--demos", inference_flags->options.demos, "Demonstrations per task");
-  inference_cmd->add_option("--validation", inference_flags->options.validation, "|Q_v|");
-  inference_cmd->add_option("--noise", inference_flags->options.noise, "Score noise sigma");
-  inference_cmd->add_option("--seed", inference_flags->options.seed, "Seed");
+  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks")
+      ->default_str("the basic ones");
+  inference_cmd->add_option("--method", inference_flags->methods, "Methods")
+      ->default_str("ours contraction");
+  inference_checked->count("--demos", inference_flags->options.demos, 1, 100,
+                           "Demonstrations per task");
+  inference_checked->count("--validation", inference_flags->options.validation, 1, 1000, "|Q_v|");
+  add_scores_options(*inference_cmd, *inference_checked, inference_flags->scores);
+  inference_checked->seed("--seed", inference_flags->options.seed, "Seed");
   inference_cmd->add_flag("--memoize", inference_flags->options.memoize,
                           "Answer steps asked again in an identical situation from a memo");
-  add_tester_options(*inference_cmd, inference_flags->options.tie_breakings,
+  add_tester_options(*inference_checked, inference_flags->options.tie_breakings,
                      inference_flags->options.rebound_plans);
-  inference_cmd->add_option("--demo-seed-sets", inference_flags->options.demo_seed_sets,
-                            "Demonstration sets Algorithm 1 is also run from (fresh success at the "
-                            "largest size)");
-  inference_cmd->add_option("--fresh-at-max", inference_flags->options.fresh_at_max,
-                            "Fresh problems of the largest size per demonstration set");
-  inference_cmd->callback([inference_flags, &exit_code] {
-    exit_code = guarded([&] { return run_inference_bench(*inference_flags); });
+  inference_checked->count("--demo-seed-sets", inference_flags->options.demo_seed_sets, 0, 100,
+                           "Demonstration sets Algorithm 1 is also run from (fresh success at "
+                           "the largest size)");
+  inference_checked->count("--fresh-at-max", inference_flags->options.fresh_at_max, 0, 1000,
+                           "Fresh problems of the largest size per demonstration set");
+  inference_cmd->callback([inference_flags, inference_checked, &exit_code] {
+    exit_code = guarded(*inference_checked, [&] { return run_inference_bench(*inference_flags); });
   });
 
   auto estimator_flags = std::make_shared<EstimatorBenchFlags>();
@@ -261,22 +317,20 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "estimator",
       "Relevance estimators on fresh problems: omega_top = oracle per task, precision and recall, "
       "dataset, training and prediction times");
+  auto estimator_checked = std::make_shared<FlagSet>(*estimator_cmd);
   estimator_cmd->add_flag("--json", estimator_flags->json, "Print one JSON object");
   estimator_cmd->add_option("--model", estimator_flags->options.model_path,
                             "Model file (default: data/models/relevance.pt)");
   estimator_cmd->add_option("--task", estimator_flags->options.tasks,
                             "Tasks (default: all twelve)");
-  estimator_cmd
-      ->add_option("--per-count", estimator_flags->options.per_count,
-                   "Fresh problems per task and object count")
-      ->capture_default_str();
-  estimator_cmd
-      ->add_option("--seed", estimator_flags->options.seed, "First seed of the fresh problems")
-      ->capture_default_str();
+  estimator_checked->count("--per-count", estimator_flags->options.per_count, 1, 1000,
+                           "Fresh problems per task and object count");
+  estimator_checked->seed("--seed", estimator_flags->options.seed,
+                          "First seed of the fresh problems");
   estimator_cmd->add_flag("--no-retrain", estimator_flags->no_retrain,
                           "Do not time dataset generation and training");
-  estimator_cmd->callback([estimator_flags, &exit_code] {
-    exit_code = guarded([&] { return run_estimator_bench(*estimator_flags); });
+  estimator_cmd->callback([estimator_flags, estimator_checked, &exit_code] {
+    exit_code = guarded(*estimator_checked, [&] { return run_estimator_bench(*estimator_flags); });
   });
 
   auto gen = std::make_shared<GeneralisationBenchFlags>();
@@ -284,27 +338,27 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "generalisation",
       "Per task and demonstration seed: Algorithm 1 with the default Q_v, then fresh problems at "
       "the largest size and at twice the demonstration's");
+  auto gen_checked = std::make_shared<FlagSet>(*gen_cmd);
   gen_cmd->add_flag("--json", gen->json, "Print one JSON object");
   gen_cmd->add_option("--task", gen->options.tasks, "Tasks (default: all twelve)");
   gen_cmd->add_option("--demo-seeds", gen->options.demo_seeds,
                       "Seeds of the demonstrations, one run each (default: 0 1 2 3 4)");
-  gen_cmd->add_option("--demo-objects", gen->options.demo_objects, "Objects per demonstration");
-  gen_cmd->add_option("--validation", gen->options.validation, "|Q_v|");
-  gen_cmd->add_option("--validation-objects", gen->options.validation_objects,
-                      "Objects per validation problem (default: infer's)");
-  gen_cmd->add_option("--validation-seed", gen->options.validation_seed,
-                      "Seed of the first validation problem");
-  gen_cmd->add_option("--fresh", gen->options.fresh, "Fresh problems per size and run");
-  gen_cmd->add_option("--fresh-seed", gen->options.fresh_seed, "Seed of the first fresh problem");
-  add_tester_options(*gen_cmd, gen->options.tie_breakings, gen->options.rebound_plans);
-  gen_cmd->add_flag("--scores-from-oracle", gen->scores_from_oracle,
-                    "Scores made from the oracle domain: 0.85 / 0.15 plus noise (the default)");
-  gen_cmd->add_option("--noise", gen->noise, "Sigma of the oracle scores' noise");
-  gen_cmd->add_option("--scores-seed", gen->scores_seed, "Seed of the oracle scores' noise");
+  gen_checked->count("--demo-objects", gen->options.demo_objects, 1, 1000,
+                     "Objects per demonstration");
+  gen_checked->count("--validation", gen->options.validation, 1, 1000, "|Q_v|");
+  gen_checked->count("--validation-objects", gen->validation_objects, 1, 1000,
+                     "Objects per validation problem", "infer's");
+  gen_checked->seed("--validation-seed", gen->options.validation_seed,
+                    "Seed of the first validation problem");
+  gen_checked->count("--fresh", gen->options.fresh, 0, 1000, "Fresh problems per size and run");
+  gen_checked->seed("--fresh-seed", gen->options.fresh_seed, "Seed of the first fresh problem");
+  add_tester_options(*gen_checked, gen->options.tie_breakings, gen->options.rebound_plans);
+  add_scores_options(*gen_cmd, *gen_checked, gen->scores);
   gen_cmd->add_flag("--no-memoize", gen->no_memoize,
                     "Pose every query (the counts reported are the paper's either way)");
-  gen_cmd->callback(
-      [gen, &exit_code] { exit_code = guarded([&] { return run_generalisation_bench(*gen); }); });
+  gen_cmd->callback([gen, gen_checked, &exit_code] {
+    exit_code = guarded(*gen_checked, [&] { return run_generalisation_bench(*gen); });
+  });
   add_tracks_bench(*bench, exit_code);
 }
 

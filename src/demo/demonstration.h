@@ -16,17 +16,23 @@
 // are filtered over all frames (logical_states) rather than read off one frame each.
 #pragma once
 
+#include <cstdint>
+#include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/json.h"
 #include "demo/logical.h"
 #include "tamp/problem.h"
-#include "tamp/solver.h"
-#include "tamp/vocabulary.h"
+#include "tamp/vocabulary.h"  // Slack
 #include "world/robot.h"
 #include "world/scene.h"
+
+namespace di::tamp {
+struct SolveResult;  // tamp/solver.h, kept out of this header: the loader needs none of it
+}  // namespace di::tamp
 
 namespace di::demo {
 
@@ -76,13 +82,21 @@ Demonstration record_demonstration(const tamp::TampProblem& problem,
                                    int frames_per_action = 8);
 
 Json demonstration_to_json(const Demonstration& d);
-// Checks everything (format, objects and their types, frames, actions against the vocabulary,
-// segments); throws InputError naming `source` and the offending field.
+// Checks every field (format, objects and their types, frames, actions against the vocabulary's
+// signature, segments as frame indices) through the checked readers; throws InputError naming
+// `source` and the offending field. Neither the task's name nor the robot configurations are
+// checked here (no task list, no robot below this layer's loaders): load_demonstration checks the
+// configurations; the CLI checks the name with tasks::find_task.
+Demonstration demonstration_from_json(const JsonField& json);
 Demonstration demonstration_from_json(const Json& json, const std::string& source);
+// The file, with every robot configuration (the setting's and each frame's) checked against the
+// robot's joint and gripper limits (default: the shipped Panda).
+Demonstration load_demonstration(const std::string& path, const world::Robot& robot);
 Demonstration load_demonstration(const std::string& path);
-// An action segment's fields ({"name", "args", "first", "last"}), read without the checks below;
-// throws InputError naming `where` for a missing or mistyped field.
-ActionSegment action_segment_from_json(const Json& j, const std::string& where);
+// An action segment's fields ({"name", "args", "first", "last"}), read without the checks below
+// (frame numbers only from 0 to max_frame); throws InputError naming the field.
+ActionSegment action_segment_from_json(const JsonField& j,
+                                       std::int64_t max_frame = std::numeric_limits<int>::max());
 // The checks of one action segment (name and arity in the vocabulary, declared arguments of the
 // parameters' types, within `frames`, not before `previous_last`); throws InputError naming
 // `where` ("demo.json: actions[2]").

@@ -328,12 +328,9 @@ std::string gripper_csv(const std::vector<GripperSample>& samples) {
 
 std::vector<ActionSegment> track_actions_from_json(const Json& json, const std::string& source) {
   check_format(json, "track-actions", kActionsVersion, source);
-  const Json& actions = member(json, "actions", source);
-  if (!actions.is_array())
-    fail(source + ": actions", "expected an array");
   std::vector<ActionSegment> out;
-  for (std::size_t i = 0; i < actions.size(); ++i)
-    out.push_back(action_segment_from_json(actions[i], fmt::format("{}: actions[{}]", source, i)));
+  for (const JsonField& a : JsonField(json, source)["actions"].elements())
+    out.push_back(action_segment_from_json(a));
   return out;
 }
 

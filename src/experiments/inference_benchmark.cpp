@@ -33,13 +33,22 @@ bool minimal_for(const DomainBuilder& builder, const DomainSet& set,
 }
 
 // The demonstrations of one set: seeds first_seed, first_seed + 1, …
-DomainBuilder demonstrations(const tasks::TaskInfo& info, const InferenceBenchOptions& options,
-                             std::uint64_t first_seed) {
-  std::vector<demo::LogicalTrajectory> trajectories;
+std::vector<demo::Demonstration> demonstrations(const tasks::TaskInfo& info,
+                                                const InferenceBenchOptions& options,
+                                                std::uint64_t first_seed) {
+  std::vector<demo::Demonstration> demos;
   for (int d = 0; d < options.demos; ++d) {
-    trajectories.push_back(demo::logical_trajectory(record_oracle_demonstration(
-        info.name, options.demo_objects, first_seed + static_cast<std::uint64_t>(d))));
+    demos.push_back(record_oracle_demonstration(info.name, options.demo_objects,
+                                                first_seed + static_cast<std::uint64_t>(d)));
   }
+  return demos;
+}
+
+DomainBuilder builder_of(const tasks::TaskInfo& info,
+                         const std::vector<demo::Demonstration>& demos) {
+  std::vector<demo::LogicalTrajectory> trajectories;
+  for (const demo::Demonstration& d : demos)
+    trajectories.push_back(demo::logical_trajectory(d));
   return DomainBuilder(tamp::Vocabulary::standard().signature(), std::move(trajectories), {},
                        info.name + " demonstrations");
 }
@@ -58,9 +67,9 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
   for (const auto& name : task_names) {
     const tasks::TaskInfo& info = tasks::find_task(name);
     const pddl::Domain& oracle = tasks::oracle_domain(info.name);
-    const DomainBuilder builder = demonstrations(info, options, options.seed);
-    Scores scores = scores_around(signature, domain_set_of(signature, oracle), 0.85, 0.15,
-                                  options.noise, options.seed);
+    const std::vector<demo::Demonstration> demos = demonstrations(info, options, options.seed);
+    const DomainBuilder builder = builder_of(info, demos);
+    const Scores scores = options.scores.provide(info.name, demos);
     // Q_v grows in size (validation_objects, +1, +2, ...): a set of equally small problems lets
     // contraction drop elements that only larger problems need.
     std::vector<tamp::TampProblem> validation;
@@ -110,10 +119,11 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
         for (int j = 0; j < options.demo_seed_sets; ++j) {
           SearchResult other = result;
           if (j > 0) {
-            const DomainBuilder b =
+            const std::vector<demo::Demonstration> set =
                 demonstrations(info, options, options.seed + 100 * static_cast<std::uint64_t>(j));
+            const Scores set_scores = options.scores.provide(info.name, set);
             TampTester t(validation, tester_options);
-            other = search(b, &scores, t, search_options);
+            other = search(builder_of(info, set), &set_scores, t, search_options);
           }
           row.fresh_max_tried += options.fresh_at_max;
           if (!other.solved) {
@@ -138,8 +148,9 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
   return rows;
 }
 
-Json to_json(const std::vector<InferenceBenchRow>& rows) {
-  Json out = {{"scores_source", "oracle"}, {"rows", Json::array()}, {"ratios", Json::object()}};
+Json to_json(const InferenceBenchOptions& options, const std::vector<InferenceBenchRow>& rows) {
+  Json out = {
+      {"scores_source", options.scores.name}, {"rows", Json::array()}, {"ratios", Json::object()}};
   std::map<std::string, std::int64_t> ours, contraction;
   for (const auto& r : rows) {
     out["rows"].push_back({{"task", r.task},

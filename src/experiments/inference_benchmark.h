@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "experiments/protocol.h"
 #include "inference/search.h"
 #include "inference/tamp_tester.h"
 
@@ -24,8 +25,10 @@ struct InferenceBenchOptions {
   int demo_objects = 3;
   int validation = 3;          // |Q_v|
   int validation_objects = 3;  // of the first; each next one has one more object
-  double noise = 0.1;          // σ of the scores around 0.85 (oracle) and 0.15 (others)
-  int fresh_per_count = 2;     // fresh problems per object count for the success rate
+  // Where each search's relevance scores come from (protocol.h): informative scores around the
+  // oracle domain here; `bench inference` hands in the learned estimators' by default.
+  NamedScoresProvider scores = oracle_scores(0.1, 0);
+  int fresh_per_count = 2;  // fresh problems per object count for the success rate
   // Algorithm 1 from `demo_seed_sets` sets of demonstrations (set j: seeds seed + 100 j, +1, …;
   // set 0 is the one of the rows), each domain tried on `fresh_at_max` fresh problems of the
   // task's largest size.
@@ -72,6 +75,6 @@ struct InferenceBenchRow {
 std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options);
 // {"rows": [...], "ratios": {"stacking": ours/contraction queries, ...}}; the ratios compare the
 // paper's count (queries posed plus memoized).
-Json to_json(const std::vector<InferenceBenchRow>& rows);
+Json to_json(const InferenceBenchOptions& options, const std::vector<InferenceBenchRow>& rows);
 
 }  // namespace di::experiments

@@ -1,9 +1,11 @@
 #include "experiments/protocol.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "core/error.h"
 #include "inference/domain_set.h"
+#include "learning/relevance_model.h"
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
@@ -52,6 +54,19 @@ NamedScoresProvider oracle_scores(double noise, std::uint64_t seed) {
             return inference::scores_around(
                 signature, inference::domain_set_of(signature, tasks::oracle_domain(task)), 0.85,
                 0.15, noise, seed ^ h);
+          }};
+}
+
+NamedScoresProvider model_scores(const std::string& model_path) {
+  const tamp::Signature& signature = tamp::Vocabulary::standard().signature();
+  const std::string path = model_path.empty() ? learning::default_model_path() : model_path;
+  auto model = std::make_shared<const learning::RelevanceModel>(
+      learning::RelevanceModel::load(path, signature));
+  return {"model", [model](const std::string&, const std::vector<demo::Demonstration>& demos) {
+            std::vector<demo::LogicalTrajectory> trajectories;
+            for (const demo::Demonstration& d : demos)
+              trajectories.push_back(demo::logical_trajectory(d));
+            return model->predict(trajectories);
           }};
 }
 

@@ -36,6 +36,12 @@ struct NamedScoresProvider {
 // each demonstration gets its own noise, the same on every run). Named "oracle".
 NamedScoresProvider oracle_scores(double noise, std::uint64_t seed);
 
+// The learned relevance estimators' scores (learning/relevance_model.h), predicted from the
+// demonstrations' logical trajectories, as `infer` does by default. The model file (empty: the
+// shipped data/models/relevance.pt) is loaded once, here; throws InputError for a bad file. Named
+// "model".
+NamedScoresProvider model_scores(const std::string& model_path = "");
+
 struct FreshFailure {
   std::string problem;
   std::string reason;  // the solver's: the first refused step ("step 3 (unstack b7 b0) failed: …")

@@ -14,6 +14,7 @@
 #include "inference/domain_builder.h"
 #include "inference/tamp_tester.h"
 #include "pddl/writer.h"
+#include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 

@@ -67,7 +67,6 @@ TampTester::TampTester(std::vector<tamp::TampProblem> problems, TampTesterOption
   options_.solve.keep_trajectory = false;
   options_.solve.memo = memo_.get();
   options_.solve.planner_tie_breaking_seed.reset();
-  options_.solve.first_plan = nullptr;
 }
 
 TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domain,
@@ -90,6 +89,7 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       executed[i].push_back(std::move(r.executed));
       continue;
     }
+    outcome.limit_hit = outcome.limit_hit || r.limit_hit;
     if (outcome.failure.empty())
       outcome.failure = problem.name + ": " + r.reason;
     if (options.stop_at_first_failure)
@@ -107,9 +107,8 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       ++outcome.repeated_plans;
       return;
     }
-    tamp::SolveOptions given = solve;
-    given.first_plan = plan ? &*plan : nullptr;
-    tamp::SolveResult r = solver_.solve(domain, problems_[i], given);
+    tamp::SolveResult r = plan ? solver_.execute(domain, problems_[i], *plan, solve)
+                               : solver_.solve(domain, problems_[i], solve);
     add_costs(r, outcome);
     if (r.success) {
       executed[i].push_back(std::move(r.executed));

@@ -13,6 +13,7 @@ Json to_json(const TestOutcome& outcome) {
   j["repeated_plans"] = outcome.repeated_plans;
   j["failure"] = outcome.failure;
   j["timed_out"] = outcome.timed_out;
+  j["limit_hit"] = outcome.limit_hit;
   return j;
 }
 

@@ -12,6 +12,7 @@
 #include "demo/track_export.h"
 #include "demo/track_import.h"
 #include "demo/track_segmentation.h"
+#include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 

@@ -84,6 +84,7 @@ TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {
   options.demos = 3;
   options.fresh_per_count = 1;
   options.demo_seed_sets = 1;
+  options.scores = model_scores();  // the shipped estimators: nothing known in advance
   const auto rows = run_inference_benchmark(options);
   std::map<std::string, const InferenceBenchRow*> ours, contraction;
   for (const auto& r : rows)
@@ -95,7 +96,8 @@ TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {
     EXPECT_EQ(o->domain_set, c->domain_set) << task;  // both reach the same minimal domain
     EXPECT_LE(o->motion_queries * 5, c->motion_queries) << task;
   }
-  Json j = to_json(rows);
+  Json j = to_json(options, rows);
+  EXPECT_EQ(j["scores_source"], "model");
   EXPECT_EQ(j["ratios"].size(), 9u);
 }
 

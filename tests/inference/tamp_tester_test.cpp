@@ -10,6 +10,7 @@
 #include "inference/search.h"
 #include "pddl/parser.h"
 #include "pddl/validator.h"
+#include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 
