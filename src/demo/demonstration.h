@@ -26,7 +26,7 @@
 #include "core/json.h"
 #include "demo/logical.h"
 #include "tamp/problem.h"
-#include "tamp/vocabulary.h"  // Slack
+#include "tamp/slack.h"
 #include "world/robot.h"
 #include "world/scene.h"
 

@@ -20,6 +20,7 @@
 #include "demo/logical.h"
 #include "motion/skills.h"
 #include "tamp/signature.h"
+#include "tamp/slack.h"
 #include "world/scene.h"
 
 namespace di::tamp {
@@ -34,22 +35,6 @@ inline constexpr double kLabeledLabel = 0.5;
 inline constexpr double kHeavyMass = 0.3;        // kg
 inline constexpr double kRestTolerance = 0.006;  // metres between a bottom and its support
 inline constexpr double kNearDistance = 0.12;    // centre distance in the table plane
-
-// How far a classifier's thresholds move, for hysteresis over the frames of a noisy pose track
-// (demo layer): a positive slack makes every predicate easier to hold (lenient), a negative one
-// harder (strict), zero is the predicate's definition. Each classifier applies it to its own
-// thresholds, so that it stays the one definition of its predicate. A predicate defined by a
-// negation (clear: nothing rests on it) moves its inner test the other way. The sizes behind
-// `smaller` and the attachment behind `holding` and `hand-empty` take no slack.
-struct Slack {
-  double distance =
-      0.0;             // metres: rest tolerances, footprint overlaps, region borders, near, left-of
-  double angle = 0.0;  // radians: upright
-  double fraction = 0.0;  // of each property threshold (clean, cooked, hot, wet, painted, ...)
-
-  Slack operator-() const { return {-distance, -angle, -fraction}; }
-  bool operator==(const Slack&) const = default;
-};
 
 // A scene object a predicate or action argument refers to.
 struct ObjectRef {
