@@ -13,7 +13,7 @@
 #include "core/files.h"
 #include "demo/bop.h"
 #include "demo/fields.h"
-#include "tamp/vocabulary.h"
+#include "tamp/signature.h"
 #include "world/scene_io.h"
 
 namespace di::demo {
@@ -113,7 +113,7 @@ double property_at(const PropertySeries& series, int im_id) {
 TrackObjects track_objects_from_json(const Json& json, const std::string& source,
                                      const std::map<int, Eigen::Vector3d>& models_info) {
   check_format(json, "track-objects", kObjectsVersion, source);
-  const tamp::Vocabulary& v = tamp::Vocabulary::standard();
+  const tamp::Signature& v = tamp::standard_signature();
   TrackObjects t;
   if (json.contains("task"))
     t.task = text(json["task"], source + ": task");
@@ -144,7 +144,7 @@ TrackObjects track_objects_from_json(const Json& json, const std::string& source
     if (!names.insert(o.object.name).second)
       fail(w, fmt::format("object '{}' declared twice", o.object.name));
     o.object.type = text(member(j, "type", w), w + ".type");
-    if (!v.signature().types.find_type(o.object.type))
+    if (!v.types.find_type(o.object.type))
       fail(w + ".type", fmt::format("'{}' is not a type of the vocabulary", o.object.type));
     if (j.contains("fixture")) {
       if (!j["fixture"].is_boolean())

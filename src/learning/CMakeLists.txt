@@ -1,8 +1,8 @@
 # Scene graphs, datasets, the relevance estimators and model files; the networks themselves
 # (GATConv, training, libtorch archives) are a module loaded on first use (learning/backend.h), so
 # that programs that never touch a network do not pay libtorch's start-up.
-add_library(di_learning STATIC scene_graph.cpp graph_batch.cpp dataset.cpp relevance_model.cpp
-                               backend.cpp)
+add_library(di_learning STATIC scene_graph.cpp graph_batch.cpp dataset.cpp dataset_io.cpp
+                               model_metadata.cpp relevance_model.cpp backend.cpp)
 target_link_libraries(di_learning PUBLIC di_inference di_tasks di_demo di_tamp di_core
                                   PRIVATE TBB::tbb ${CMAKE_DL_LIBS})
 target_compile_definitions(di_learning PRIVATE

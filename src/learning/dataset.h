@@ -91,6 +91,11 @@ Dataset generate_dataset(const DatasetOptions& options,
                          const std::function<void(int, int)>& progress = {});
 
 Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature);
+// Every check of a dataset@1 document but one: that each problem's task is a task of this program
+// (which needs the tasks layer). dataset_from_json adds that check; this part builds on its own
+// (learning/dataset_io.cpp, also in the fuzz build).
+Dataset parse_dataset(const Json& json, const tamp::Signature& signature,
+                      const std::string& source);
 Dataset dataset_from_json(const Json& json, const tamp::Signature& signature,
                           const std::string& source);
 Dataset load_dataset(const std::string& path, const tamp::Signature& signature);

@@ -18,33 +18,6 @@ namespace di::learning {
 
 namespace {
 
-constexpr const char* kModelKind = "relevance-model";
-constexpr int kModelVersion = 1;
-
-Json signature_json(const tamp::Signature& signature) {
-  auto elements = [](const std::vector<tamp::ElementSignature>& v) {
-    Json out = Json::array();
-    for (const auto& e : v)
-      out.push_back({{"name", e.name}, {"parameters", e.parameter_types}});
-    return out;
-  };
-  Json types = Json::array();
-  for (const pddl::Type& t : signature.types.types)
-    types.push_back(
-        {{"name", t.name},
-         {"parent", t.parent < 0
-                        ? std::string()
-                        : signature.types.types[static_cast<std::size_t>(t.parent)].name}});
-  return {{"types", std::move(types)},
-          {"predicates", elements(signature.predicates)},
-          {"actions", elements(signature.actions)}};
-}
-
-Json layout_json(const FeatureLayout& layout) {
-  return {{"node_features", layout.node_feature_names()},
-          {"edge_features", layout.edge_feature_names()}};
-}
-
 backend::RelevanceShape shape_of(const FeatureLayout& layout, const Hyperparameters& h) {
   backend::RelevanceShape shape;
   shape.node_features = layout.node_features();
@@ -66,93 +39,7 @@ auto reading(const std::string& source, F&& body) {
   }
 }
 
-void check_hyperparameters(const Hyperparameters& h, const std::string& where) {
-  auto positive = [&](int v, const char* name, int max) {
-    if (v < 1 || v > max)
-      throw InputError(fmt::format("{}: {} must be 1 to {}, not {}", where, name, max, v));
-  };
-  positive(h.layers, "layers", 8);
-  positive(h.hidden, "hidden", 1024);
-  positive(h.heads, "heads", 32);
-  positive(h.mlp_hidden, "mlp_hidden", 4096);
-  positive(h.epochs, "epochs", 100000);
-  positive(h.patience, "patience", 100000);
-  positive(h.batch_size, "batch_size", 100000);
-  if (!(h.dropout >= 0 && h.dropout < 1))
-    throw InputError(fmt::format("{}: dropout must be in [0, 1)", where));
-  if (!(h.learning_rate > 0 && h.learning_rate < 10))
-    throw InputError(fmt::format("{}: learning_rate must be in (0, 10)", where));
-  if (!(h.min_delta >= 0 && h.min_delta < 1))
-    throw InputError(fmt::format("{}: min_delta must be in [0, 1)", where));
-  if (!(h.weight_decay >= 0 && h.weight_decay < 1))
-    throw InputError(fmt::format("{}: weight_decay must be in [0, 1)", where));
-  if (!(h.held_out > 0 && h.held_out < 1))
-    throw InputError(fmt::format("{}: held_out must be in (0, 1)", where));
-}
-
-Hyperparameters hyperparameters_from(const Json& j, const std::string& where) {
-  using field::member;
-  Hyperparameters h;
-  h.layers = field::integer(member(j, "layers", where), where + ".layers");
-  h.hidden = field::integer(member(j, "hidden", where), where + ".hidden");
-  h.heads = field::integer(member(j, "heads", where), where + ".heads");
-  h.mlp_hidden = field::integer(member(j, "mlp_hidden", where), where + ".mlp_hidden");
-  h.dropout = field::number(member(j, "dropout", where), where + ".dropout");
-  h.epochs = field::integer(member(j, "epochs", where), where + ".epochs");
-  h.patience = field::integer(member(j, "patience", where), where + ".patience");
-  h.batch_size = field::integer(member(j, "batch_size", where), where + ".batch_size");
-  h.learning_rate = field::number(member(j, "learning_rate", where), where + ".learning_rate");
-  h.held_out = field::number(member(j, "held_out", where), where + ".held_out");
-  h.min_delta = field::number(member(j, "min_delta", where), where + ".min_delta");
-  h.weight_decay = field::number(member(j, "weight_decay", where), where + ".weight_decay");
-  check_hyperparameters(h, where);
-  return h;
-}
-
-EpochReport report_from(const Json& j, const std::string& where) {
-  using field::member;
-  EpochReport r;
-  r.epoch = field::integer(member(j, "epoch", where), where + ".epoch");
-  r.train_loss = field::number(member(j, "train_loss", where), where + ".train_loss");
-  r.held_out_loss = field::number(member(j, "held_out_loss", where), where + ".held_out_loss");
-  r.held_out_accuracy =
-      field::number(member(j, "held_out_accuracy", where), where + ".held_out_accuracy");
-  r.held_out_exact = field::number(member(j, "held_out_exact", where), where + ".held_out_exact");
-  return r;
-}
-
-Json report_json(const EpochReport& r) {
-  return {{"epoch", r.epoch},
-          {"train_loss", r.train_loss},
-          {"held_out_loss", r.held_out_loss},
-          {"held_out_accuracy", r.held_out_accuracy},
-          {"held_out_exact", r.held_out_exact}};
-}
-
 }  // namespace
-
-Json to_json(const Hyperparameters& h) {
-  return {{"layers", h.layers},
-          {"hidden", h.hidden},
-          {"heads", h.heads},
-          {"mlp_hidden", h.mlp_hidden},
-          {"dropout", h.dropout},
-          {"epochs", h.epochs},
-          {"patience", h.patience},
-          {"batch_size", h.batch_size},
-          {"learning_rate", h.learning_rate},
-          {"held_out", h.held_out},
-          {"min_delta", h.min_delta},
-          {"weight_decay", h.weight_decay}};
-}
-
-Json to_json(const TrainingSummary& s) {
-  return {{"train_problems", s.train_problems},
-          {"held_out_problems", s.held_out_problems},
-          {"epochs", s.epochs},
-          {"best_epoch", s.best_epoch},
-          {"best", report_json(s.best)}};
-}
 
 struct RelevanceModel::Impl {
   Impl(const tamp::Signature& signature, const Hyperparameters& h, std::uint64_t s)
@@ -192,12 +79,7 @@ const TrainingSummary& RelevanceModel::summary() const {
 }
 
 Json RelevanceModel::metadata() const {
-  return {{"format", format_tag(kModelKind, kModelVersion)},
-          {"signature", signature_json(impl_->layout.signature())},
-          {"layout", layout_json(impl_->layout)},
-          {"hyperparameters", to_json(impl_->hyper)},
-          {"seed", impl_->seed},
-          {"training", to_json(impl_->summary)}};
+  return model_metadata_json(impl_->layout, {impl_->hyper, impl_->seed, impl_->summary});
 }
 
 std::string RelevanceModel::to_bytes() const {
@@ -216,35 +98,10 @@ RelevanceModel RelevanceModel::from_bytes(std::string_view bytes, const tamp::Si
                                           const std::string& source) {
   const backend::Backend& torch = backend::get();
   const std::string meta_text = reading(source, [&] { return torch.read_meta(bytes); });
-  const Json meta = parse_json(meta_text, source + ": meta");
-  check_format(meta, kModelKind, kModelVersion, source + ": meta");
-  const Json& sig = field::member(meta, "signature", source + ": meta");
-  if (sig != signature_json(signature))
-    throw InputError(fmt::format(
-        "{}: the model was trained for another vocabulary (its predicates, actions or types "
-        "differ from this program's); retrain it with `domain-infer train`",
-        source));
-  const FeatureLayout layout(signature);
-  if (field::member(meta, "layout", source + ": meta") != layout_json(layout))
-    throw InputError(
-        fmt::format("{}: the model's feature layout differs from this program's", source));
-  const Hyperparameters h = hyperparameters_from(
-      field::member(meta, "hyperparameters", source + ": meta"), source + ": hyperparameters");
-  const Json& seed = field::member(meta, "seed", source + ": meta");
-  if (!seed.is_number_unsigned())
-    field::fail(source + ": meta.seed", "expected a non-negative integer");
-  auto impl = std::make_unique<Impl>(signature, h, seed.get<std::uint64_t>());
-  const Json& training = field::member(meta, "training", source + ": meta");
-  const std::string tw = source + ": meta.training";
-  impl->summary.train_problems =
-      field::integer(field::member(training, "train_problems", tw), tw + ".train_problems");
-  impl->summary.held_out_problems =
-      field::integer(field::member(training, "held_out_problems", tw), tw + ".held_out_problems");
-  impl->summary.epochs = field::integer(field::member(training, "epochs", tw), tw + ".epochs");
-  impl->summary.best_epoch =
-      field::integer(field::member(training, "best_epoch", tw), tw + ".best_epoch");
-  impl->summary.best = report_from(field::member(training, "best", tw), tw + ".best");
-
+  const ModelMetadata m =
+      read_model_metadata(parse_json(meta_text, source + ": meta"), signature, source);
+  auto impl = std::make_unique<Impl>(signature, m.hyperparameters, m.seed);
+  impl->summary = m.summary;
   impl->networks =
       reading(source, [&] { return torch.load(bytes, shape_of(impl->layout, impl->hyper)); });
   return RelevanceModel(std::move(impl));

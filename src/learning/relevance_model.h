@@ -34,23 +34,12 @@
 #include "inference/scores.h"
 #include "learning/dataset.h"
 #include "learning/hyperparameters.h"
+#include "learning/model_metadata.h"
 #include "learning/scene_graph.h"
 #include "tamp/problem.h"
 #include "tamp/signature.h"
 
 namespace di::learning {
-
-Json to_json(const Hyperparameters& h);
-
-struct TrainingSummary {
-  int train_problems = 0;
-  int held_out_problems = 0;
-  int epochs = 0;      // run
-  int best_epoch = 0;  // whose weights were kept
-  EpochReport best;    // its figures
-  bool operator==(const TrainingSummary&) const = default;
-};
-Json to_json(const TrainingSummary& s);
 
 struct TrainOptions;
 

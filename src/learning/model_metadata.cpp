@@ -1,0 +1,173 @@
+// The metadata of a model file (relevance-model@1): written and read through the checked readers,
+// apart from the networks so that it builds without libtorch (the fuzz build).
+#include "learning/model_metadata.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace di::learning {
+
+namespace {
+
+constexpr const char* kModelKind = "relevance-model";
+constexpr int kModelVersion = 1;
+
+Json signature_json(const tamp::Signature& signature) {
+  auto elements = [](const std::vector<tamp::ElementSignature>& v) {
+    Json out = Json::array();
+    for (const auto& e : v)
+      out.push_back({{"name", e.name}, {"parameters", e.parameter_types}});
+    return out;
+  };
+  Json types = Json::array();
+  for (const pddl::Type& t : signature.types.types)
+    types.push_back(
+        {{"name", t.name},
+         {"parent", t.parent < 0
+                        ? std::string()
+                        : signature.types.types[static_cast<std::size_t>(t.parent)].name}});
+  return {{"types", std::move(types)},
+          {"predicates", elements(signature.predicates)},
+          {"actions", elements(signature.actions)}};
+}
+
+Json layout_json(const FeatureLayout& layout) {
+  return {{"node_features", layout.node_feature_names()},
+          {"edge_features", layout.edge_feature_names()}};
+}
+
+}  // namespace
+
+void check_hyperparameters(const Hyperparameters& h, const std::string& where) {
+  auto positive = [&](int v, const char* name, int max) {
+    if (v < 1 || v > max)
+      throw InputError(fmt::format("{}: {} must be 1 to {}, not {}", where, name, max, v));
+  };
+  positive(h.layers, "layers", 8);
+  positive(h.hidden, "hidden", 1024);
+  positive(h.heads, "heads", 32);
+  positive(h.mlp_hidden, "mlp_hidden", 4096);
+  positive(h.epochs, "epochs", 100000);
+  positive(h.patience, "patience", 100000);
+  positive(h.batch_size, "batch_size", 100000);
+  if (!(h.dropout >= 0 && h.dropout < 1))
+    throw InputError(fmt::format("{}: dropout must be in [0, 1)", where));
+  if (!(h.learning_rate > 0 && h.learning_rate < 10))
+    throw InputError(fmt::format("{}: learning_rate must be in (0, 10)", where));
+  if (!(h.min_delta >= 0 && h.min_delta < 1))
+    throw InputError(fmt::format("{}: min_delta must be in [0, 1)", where));
+  if (!(h.weight_decay >= 0 && h.weight_decay < 1))
+    throw InputError(fmt::format("{}: weight_decay must be in [0, 1)", where));
+  if (!(h.held_out > 0 && h.held_out < 1))
+    throw InputError(fmt::format("{}: held_out must be in (0, 1)", where));
+}
+
+namespace {
+
+Hyperparameters hyperparameters_from(const Json& j, const std::string& where) {
+  using field::member;
+  Hyperparameters h;
+  h.layers = field::integer(member(j, "layers", where), where + ".layers");
+  h.hidden = field::integer(member(j, "hidden", where), where + ".hidden");
+  h.heads = field::integer(member(j, "heads", where), where + ".heads");
+  h.mlp_hidden = field::integer(member(j, "mlp_hidden", where), where + ".mlp_hidden");
+  h.dropout = field::number(member(j, "dropout", where), where + ".dropout");
+  h.epochs = field::integer(member(j, "epochs", where), where + ".epochs");
+  h.patience = field::integer(member(j, "patience", where), where + ".patience");
+  h.batch_size = field::integer(member(j, "batch_size", where), where + ".batch_size");
+  h.learning_rate = field::number(member(j, "learning_rate", where), where + ".learning_rate");
+  h.held_out = field::number(member(j, "held_out", where), where + ".held_out");
+  h.min_delta = field::number(member(j, "min_delta", where), where + ".min_delta");
+  h.weight_decay = field::number(member(j, "weight_decay", where), where + ".weight_decay");
+  check_hyperparameters(h, where);
+  return h;
+}
+
+EpochReport report_from(const Json& j, const std::string& where) {
+  using field::member;
+  EpochReport r;
+  r.epoch = field::integer(member(j, "epoch", where), where + ".epoch");
+  r.train_loss = field::number(member(j, "train_loss", where), where + ".train_loss");
+  r.held_out_loss = field::number(member(j, "held_out_loss", where), where + ".held_out_loss");
+  r.held_out_accuracy =
+      field::number(member(j, "held_out_accuracy", where), where + ".held_out_accuracy");
+  r.held_out_exact = field::number(member(j, "held_out_exact", where), where + ".held_out_exact");
+  return r;
+}
+
+Json report_json(const EpochReport& r) {
+  return {{"epoch", r.epoch},
+          {"train_loss", r.train_loss},
+          {"held_out_loss", r.held_out_loss},
+          {"held_out_accuracy", r.held_out_accuracy},
+          {"held_out_exact", r.held_out_exact}};
+}
+
+}  // namespace
+
+Json to_json(const Hyperparameters& h) {
+  return {{"layers", h.layers},
+          {"hidden", h.hidden},
+          {"heads", h.heads},
+          {"mlp_hidden", h.mlp_hidden},
+          {"dropout", h.dropout},
+          {"epochs", h.epochs},
+          {"patience", h.patience},
+          {"batch_size", h.batch_size},
+          {"learning_rate", h.learning_rate},
+          {"held_out", h.held_out},
+          {"min_delta", h.min_delta},
+          {"weight_decay", h.weight_decay}};
+}
+
+Json to_json(const TrainingSummary& s) {
+  return {{"train_problems", s.train_problems},
+          {"held_out_problems", s.held_out_problems},
+          {"epochs", s.epochs},
+          {"best_epoch", s.best_epoch},
+          {"best", report_json(s.best)}};
+}
+
+Json model_metadata_json(const FeatureLayout& layout, const ModelMetadata& m) {
+  return {{"format", format_tag(kModelKind, kModelVersion)},
+          {"signature", signature_json(layout.signature())},
+          {"layout", layout_json(layout)},
+          {"hyperparameters", to_json(m.hyperparameters)},
+          {"seed", m.seed},
+          {"training", to_json(m.summary)}};
+}
+
+ModelMetadata read_model_metadata(const Json& meta, const tamp::Signature& signature,
+                                  const std::string& source) {
+  check_format(meta, kModelKind, kModelVersion, source + ": meta");
+  const Json& sig = field::member(meta, "signature", source + ": meta");
+  if (sig != signature_json(signature))
+    throw InputError(fmt::format(
+        "{}: the model was trained for another vocabulary (its predicates, actions or types "
+        "differ from this program's); retrain it with `domain-infer train`",
+        source));
+  if (field::member(meta, "layout", source + ": meta") != layout_json(FeatureLayout(signature)))
+    throw InputError(
+        fmt::format("{}: the model's feature layout differs from this program's", source));
+  ModelMetadata m;
+  m.hyperparameters = hyperparameters_from(
+      field::member(meta, "hyperparameters", source + ": meta"), source + ": hyperparameters");
+  const Json& seed = field::member(meta, "seed", source + ": meta");
+  if (!seed.is_number_unsigned())
+    field::fail(source + ": meta.seed", "expected a non-negative integer");
+  m.seed = seed.get<std::uint64_t>();
+  const Json& training = field::member(meta, "training", source + ": meta");
+  const std::string tw = source + ": meta.training";
+  m.summary.train_problems =
+      field::integer(field::member(training, "train_problems", tw), tw + ".train_problems");
+  m.summary.held_out_problems =
+      field::integer(field::member(training, "held_out_problems", tw), tw + ".held_out_problems");
+  m.summary.epochs = field::integer(field::member(training, "epochs", tw), tw + ".epochs");
+  m.summary.best_epoch =
+      field::integer(field::member(training, "best_epoch", tw), tw + ".best_epoch");
+  m.summary.best = report_from(field::member(training, "best", tw), tw + ".best");
+  return m;
+}
+
+}  // namespace di::learning

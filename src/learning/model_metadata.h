@@ -1,0 +1,45 @@
+// The metadata of a model file (relevance-model@1, docs/formats.md): the vocabulary signature and
+// feature layout the networks were trained for, the hyperparameters, the training seed and the
+// training's figures. Written by RelevanceModel::metadata and checked by RelevanceModel::load
+// through read_model_metadata; libtorch-free, so the fuzz build reads it too.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/json.h"
+#include "learning/hyperparameters.h"
+#include "learning/scene_graph.h"
+#include "tamp/signature.h"
+
+namespace di::learning {
+
+Json to_json(const Hyperparameters& h);
+// Throws InputError "<where>: <name> must be ..." unless every hyperparameter is in the range
+// training accepts.
+void check_hyperparameters(const Hyperparameters& h, const std::string& where);
+
+struct TrainingSummary {
+  int train_problems = 0;
+  int held_out_problems = 0;
+  int epochs = 0;      // run
+  int best_epoch = 0;  // whose weights were kept
+  EpochReport best;    // its figures
+  bool operator==(const TrainingSummary&) const = default;
+};
+Json to_json(const TrainingSummary& s);
+
+struct ModelMetadata {
+  Hyperparameters hyperparameters;
+  std::uint64_t seed = 0;
+  TrainingSummary summary;
+  bool operator==(const ModelMetadata&) const = default;
+};
+
+Json model_metadata_json(const FeatureLayout& layout, const ModelMetadata& m);
+// Checks the tag, that the signature and the layout are this program's, and every other field
+// (InputError naming `source` and the field).
+ModelMetadata read_model_metadata(const Json& meta, const tamp::Signature& signature,
+                                  const std::string& source);
+
+}  // namespace di::learning
