@@ -1,5 +1,7 @@
-# libFuzzer targets: the PDDL parser and every JSON loader (scene@1, tamp-problem@1,
-# demonstration@1, scores@1). Built only in a clang build directory configured with -DDI_FUZZ=ON
+# libFuzzer targets: the PDDL parser and every loader (scene@1, tamp-problem@1, demonstration@1,
+# scores@1, dataset@1, track-objects@1, track-actions@1, the BOP files, gripper.csv). The model
+# file's libtorch archive is not fuzzed (libtorch is not in this build); its JSON metadata
+# (relevance-model@1) is. Built only in a clang build directory configured with -DDI_FUZZ=ON
 # (see the top-level CMakeLists.txt), e.g.
 #   CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DDI_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 #   cmake --build build-fuzz && ctest --test-dir build-fuzz --output-on-failure
@@ -21,6 +23,12 @@ add_library(di_loaders_fuzz STATIC
             ${DI_SOURCE_DIR}/src/tamp/signature.cpp
             ${DI_SOURCE_DIR}/src/tamp/problem_io.cpp
             ${DI_SOURCE_DIR}/src/demo/demonstration_io.cpp
+            ${DI_SOURCE_DIR}/src/demo/bop.cpp
+            ${DI_SOURCE_DIR}/src/demo/track_files.cpp
+            ${DI_SOURCE_DIR}/src/learning/dataset_io.cpp
+            ${DI_SOURCE_DIR}/src/learning/graph_batch.cpp
+            ${DI_SOURCE_DIR}/src/learning/scene_graph.cpp
+            ${DI_SOURCE_DIR}/src/learning/model_metadata.cpp
             ${DI_SOURCE_DIR}/src/inference/scores.cpp
             ${DI_SOURCE_DIR}/src/inference/domain_set.cpp)
 target_link_libraries(di_loaders_fuzz PUBLIC di_pddl di_core Eigen3::Eigen)
@@ -39,6 +47,17 @@ enable_testing()
 # LoaderRegressions runs and which seeds the fuzzer's corpus.
 function(di_add_fuzzer name)
   cmake_parse_arguments(ARG "" "SOURCE;SECONDS;MAX_LEN;DICT" "LIBS;CORPUS" ${ARGN})
+  set(dict)
+  if(ARG_DICT)
+    set(dict -dict=${ARG_DICT})
+  endif()
+  # A regression folder exists once a finding is kept in it (git keeps no empty folder).
+  set(corpora)
+  foreach(dir ${ARG_CORPUS})
+    if(IS_DIRECTORY ${dir})
+      list(APPEND corpora ${dir})
+    endif()
+  endforeach()
   add_executable(${name} ${ARG_SOURCE})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${DI_FUZZ_SANITIZERS})
@@ -47,8 +66,8 @@ function(di_add_fuzzer name)
   file(MAKE_DIRECTORY ${work})
   add_test(NAME ${name}_run
            COMMAND ${name} -max_total_time=${ARG_SECONDS} -rss_limit_mb=2048 -timeout=10
-                   -max_len=${ARG_MAX_LEN} -dict=${ARG_DICT} -print_final_stats=1
-                   -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ ${work} ${ARG_CORPUS}
+                   -max_len=${ARG_MAX_LEN} ${dict} -print_final_stats=1
+                   -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ ${work} ${corpora}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${name}_run PROPERTIES LABELS "fuzz" TIMEOUT 600
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
@@ -59,10 +78,15 @@ set(DI_FUZZ_LOADER_SECONDS 10 CACHE STRING "Seconds the fuzz test runs each JSON
 di_add_fuzzer(pddl_parser_fuzz SOURCE pddl_parser_fuzz.cpp LIBS di_pddl di_core
               SECONDS ${DI_FUZZ_SECONDS} MAX_LEN 4096 DICT ${CMAKE_CURRENT_SOURCE_DIR}/pddl.dict
               CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-foreach(loader scene problem demonstration scores)
+foreach(loader scene problem demonstration scores dataset model_metadata track_objects track_actions
+               bop)
   di_add_fuzzer(${loader}_loader_fuzz SOURCE ${loader}_loader_fuzz.cpp LIBS di_loaders_fuzz
                 SECONDS ${DI_FUZZ_LOADER_SECONDS} MAX_LEN 8192
                 DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
                 CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus-${loader}
                        ${DI_SOURCE_DIR}/tests/data/json/regressions/${loader})
 endforeach()
+di_add_fuzzer(gripper_csv_loader_fuzz SOURCE gripper_csv_loader_fuzz.cpp LIBS di_loaders_fuzz
+              SECONDS ${DI_FUZZ_LOADER_SECONDS} MAX_LEN 4096
+              CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus-gripper_csv
+                     ${DI_SOURCE_DIR}/tests/data/json/regressions/gripper_csv)
