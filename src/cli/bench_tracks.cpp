@@ -76,31 +76,25 @@ void add_tracks_bench(CLI::App& bench, int& exit_code) {
       "tracks", "Pose tracks with noise and drops: segmentation, inferred domains, import time");
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->add_option("--task", o.tasks, "Tasks (default: the basic ones)");
-  cmd->add_option("--seeds", o.seeds, "Demonstrations per task")->check(CLI::Range(1, 1000));
-  cmd->add_option("--objects", o.objects, "Objects per demonstration");
-  cmd->add_option("--noise-mm", o.noise_mm, "Position noise sigma (mm)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--noise-deg", o.noise_deg, "Rotation noise sigma (degrees)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--drop", o.drop, "Probability that a detection is left out")
-      ->check(CLI::Range(0.0, 0.999));
-  cmd->add_option("--pad", o.pad_s, "Seconds of still video before and after")
-      ->check(CLI::Range(0.0, 60.0));
-  cmd->add_option("--fps", o.fps, "Frame rate of the tracks (0: the recordings' 10)")
-      ->check(CLI::Range(0.0, 1000.0));
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  flags->count("--seeds", o.seeds, 1, 1000, "Demonstrations per task");
+  flags->count("--objects", o.objects, 1, 1000, "Objects per demonstration");
+  flags->number("--noise-mm", o.noise_mm, 0, 1000, "Position noise sigma (mm)");
+  flags->number("--noise-deg", o.noise_deg, 0, 180, "Rotation noise sigma (degrees)");
+  flags->number("--drop", o.drop, 0, 0.999, "Probability that a detection is left out");
+  flags->number("--pad", o.pad_s, 0, 60, "Seconds of still video before and after");
+  flags->number("--fps", o.fps, 0, 1000, "Frame rate of the tracks (0: the recordings' 10)");
   cmd->add_option("--scores", f->scores, "scores@1 for the searches (default: around the oracle)");
-  cmd->add_option("--sweep-max", o.sweep_max_mm, "Largest noise of the sweep (mm)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--sweep-step", o.sweep_step_mm, "Step of the sweep (mm)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--timing-frames", o.timing_frames, "Frames of the timed track")
-      ->check(CLI::Range(2, 1000000));
-  cmd->add_option("--timing-objects", o.timing_objects, "Objects of the timed track (4 to 10)")
-      ->check(CLI::Range(4, 10));
+  flags->number("--sweep-max", o.sweep_max_mm, 0, 1000, "Largest noise of the sweep (mm)");
+  flags->number("--sweep-step", o.sweep_step_mm, 0.001, 1000, "Step of the sweep (mm)");
+  flags->count("--timing-frames", o.timing_frames, 2, 1000000, "Frames of the timed track");
+  flags->count("--timing-objects", o.timing_objects, 4, 10, "Objects of the timed track");
   cmd->add_flag("--no-infer", f->no_infer, "Skip the domain comparison");
   cmd->add_flag("--no-sweep", f->no_sweep, "Skip the noise sweep");
   cmd->add_flag("--no-timing", f->no_timing, "Skip the long-track timing");
-  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_tracks_bench(*f); }); });
+  cmd->callback([f, flags, &exit_code] {
+    exit_code = guarded(*flags, [&] { return run_tracks_bench(*f); });
+  });
 }
 
 }  // namespace di::cli

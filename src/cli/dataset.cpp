@@ -98,16 +98,18 @@ void add_dataset_command(CLI::App& app, int& exit_code) {
       "oracle domains (dataset@1)");
   cmd->add_option("--tasks", f->tasks, "Tasks, or 'basic' for all nine basic ones")
       ->capture_default_str();
-  cmd->add_option("--per-task", f->per_task, "Problems kept per task")->capture_default_str();
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  flags->count("--per-task", f->per_task, 1, 100000, "Problems kept per task");
   cmd->add_option("--objects", f->objects, "Objects per problem: N or MIN-MAX")
       ->capture_default_str();
-  cmd->add_option("--seed", f->seed, "First generator seed")->capture_default_str();
-  cmd->add_option("--threads", f->threads, "Threads (0: all cores; the file does not depend on it)")
-      ->capture_default_str();
-  cmd->add_option("--time-limit", f->time_limit, "Seconds per oracle solve")->capture_default_str();
+  flags->seed("--seed", f->seed, "First generator seed");
+  flags->count("--threads", f->threads, 0, 1024,
+               "Threads (0: all cores; the file does not depend on it)");
+  flags->seconds("--time-limit", f->time_limit, "Seconds per oracle solve");
   cmd->add_option("-o,--output", f->output, "dataset@1 JSON file to write")->required();
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_dataset(*f); }); });
+  cmd->callback(
+      [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_dataset(*f); }); });
 }
 
 }  // namespace di::cli

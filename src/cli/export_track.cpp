@@ -45,20 +45,17 @@ void add_export_track_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "export-track", "Write a demonstration as a pose track (BOP files) with tracker-like noise");
   cmd->add_option("demonstration", f->demo, "demonstration@1 JSON file")->required();
-  cmd->add_option("--noise-mm", f->options.noise_mm, "Position noise sigma (mm, camera frame)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--noise-deg", f->options.noise_deg, "Rotation noise sigma (degrees)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--drop", f->options.drop, "Probability that a detection is left out")
-      ->check(CLI::Range(0.0, 0.999));
-  cmd->add_option("--seed", f->options.seed, "Seed of the noise");
-  cmd->add_option("--pad", f->options.pad_s,
-                  "Seconds of still frames before the first frame and after the last")
-      ->check(CLI::Range(0.0, 3600.0));
-  cmd->add_option("--fps", f->options.fps,
-                  "Frame rate of the track (more frames between the recorded ones; default: the "
-                  "demonstration's)")
-      ->check(CLI::Range(0.0, 1000.0));
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  flags->number("--noise-mm", f->options.noise_mm, 0, 1000,
+                "Position noise sigma (mm, camera frame)");
+  flags->number("--noise-deg", f->options.noise_deg, 0, 180, "Rotation noise sigma (degrees)");
+  flags->number("--drop", f->options.drop, 0, 0.999, "Probability that a detection is left out");
+  flags->seed("--seed", f->options.seed, "Seed of the noise");
+  flags->number("--pad", f->options.pad_s, 0, 3600,
+                "Seconds of still frames before the first frame and after the last");
+  flags->number("--fps", f->options.fps, 0, 1000,
+                "Frame rate of the track (more frames between the recorded ones; 0: the "
+                "demonstration's)");
   cmd->add_option("-o,--output", f->output, "Folder to write the files into")->required();
   cmd->add_flag("--with-actions", f->options.with_actions,
                 "Also write actions.json with the demonstration's segments");
@@ -66,7 +63,8 @@ void add_export_track_command(CLI::App& app, int& exit_code) {
                 "Camera pose in objects.json (camera_in_base), not in scene_camera.json");
   cmd->add_flag("--no-joints", f->no_joints, "gripper.csv without the arm's joints");
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_export(*f); }); });
+  cmd->callback(
+      [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_export(*f); }); });
 }
 
 }  // namespace di::cli

@@ -72,20 +72,18 @@ void add_import_track_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--gripper", f->gripper, "gripper.csv: time,width[,j1..j7]");
   cmd->add_option("--actions", f->actions, "actions.json (track-actions@1): labelled segments");
   cmd->add_option("-o,--output", f->output, "demonstration@1 JSON file to write")->required();
-  cmd->add_option("--max-gap", f->options.max_gap, "Frames an object may go undetected")
-      ->check(CLI::Range(0, 100000));
-  cmd->add_option("--smooth-window", f->options.smooth_window,
-                  "Half-width (frames) of the pose window while held")
-      ->check(CLI::Range(0, 100000));
-  cmd->add_option("--rest-window", f->options.rest_window,
-                  "Half-width (frames) of the pose window at rest")
-      ->check(CLI::Range(0, 100000));
-  cmd->add_option("--gate", f->options.gate, "Metres: association distance gate")
-      ->check(CLI::PositiveNumber);
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  flags->count("--max-gap", f->options.max_gap, 0, 100000, "Frames an object may go undetected");
+  flags->count("--smooth-window", f->options.smooth_window, 0, 100000,
+               "Half-width (frames) of the pose window while held");
+  flags->count("--rest-window", f->options.rest_window, 0, 100000,
+               "Half-width (frames) of the pose window at rest");
+  flags->number("--gate", f->options.gate, 1e-6, 10, "Metres: association distance gate");
   cmd->add_flag("--allow-unexplained", f->allow_unexplained,
                 "Write the demonstration with the explained segments only (exit 1 still)");
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_import(*f); }); });
+  cmd->callback(
+      [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_import(*f); }); });
 }
 
 }  // namespace di::cli

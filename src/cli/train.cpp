@@ -63,28 +63,28 @@ void add_train_command(CLI::App& app, int& exit_code) {
       "train", "Train the predicate and action relevance estimators (GAT) on a dataset@1 file");
   cmd->add_option("--dataset", f->dataset, "dataset@1 file (domain-infer dataset)")->required();
   cmd->add_option("-o,--output", f->output, "Model file to write")->required();
-  cmd->add_option("--seed", f->seed, "Seed of the weights, the split and the batch order")
-      ->capture_default_str();
+  auto flags = std::make_shared<FlagSet>(*cmd);
+  flags->seed("--seed", f->seed, "Seed of the weights, the split and the batch order");
+  // The ranges a model file's hyperparameters are held to when it is loaded.
   learning::Hyperparameters& h = f->hyper;
-  cmd->add_option("--epochs", h.epochs, "Epochs at most")->capture_default_str();
-  cmd->add_option("--patience", h.patience, "Epochs without a better held-out loss before stopping")
-      ->capture_default_str();
-  cmd->add_option("--layers", h.layers, "GATConv layers per encoder")->capture_default_str();
-  cmd->add_option("--hidden", h.hidden, "Channels per attention head")->capture_default_str();
-  cmd->add_option("--heads", h.heads, "Attention heads")->capture_default_str();
-  cmd->add_option("--mlp-hidden", h.mlp_hidden, "Width of the MLP")->capture_default_str();
-  cmd->add_option("--dropout", h.dropout, "Dropout on the attention coefficients")
-      ->capture_default_str();
-  cmd->add_option("--min-delta", h.min_delta, "Held-out loss decrease that counts as better")
-      ->capture_default_str();
-  cmd->add_option("--weight-decay", h.weight_decay, "L2 penalty in Adam")->capture_default_str();
-  cmd->add_option("--batch-size", h.batch_size, "Samples per step")->capture_default_str();
-  cmd->add_option("--learning-rate", h.learning_rate, "Adam's step size")->capture_default_str();
-  cmd->add_option("--held-out", h.held_out, "Fraction of the problems held out")
-      ->capture_default_str();
+  flags->count("--epochs", h.epochs, 1, 100000, "Epochs at most");
+  flags->count("--patience", h.patience, 1, 100000,
+               "Epochs without a better held-out loss before stopping");
+  flags->count("--layers", h.layers, 1, 8, "GATConv layers per encoder");
+  flags->count("--hidden", h.hidden, 1, 1024, "Channels per attention head");
+  flags->count("--heads", h.heads, 1, 32, "Attention heads");
+  flags->count("--mlp-hidden", h.mlp_hidden, 1, 4096, "Width of the MLP");
+  flags->number("--dropout", h.dropout, 0, 0.99, "Dropout on the attention coefficients");
+  flags->number("--min-delta", h.min_delta, 0, 0.99,
+                "Held-out loss decrease that counts as better");
+  flags->number("--weight-decay", h.weight_decay, 0, 0.99, "L2 penalty in Adam");
+  flags->count("--batch-size", h.batch_size, 1, 100000, "Samples per step");
+  flags->number("--learning-rate", h.learning_rate, 1e-9, 9.99, "Adam's step size");
+  flags->number("--held-out", h.held_out, 0.01, 0.99, "Fraction of the problems held out");
   cmd->add_flag("-q,--quiet", f->quiet, "No progress on stderr");
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->callback([f, &exit_code] { exit_code = guarded([&] { return run_train(*f); }); });
+  cmd->callback(
+      [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_train(*f); }); });
 }
 
 }  // namespace di::cli

@@ -230,6 +230,65 @@ TEST(Hardening, OneValidatorForEveryValueFlag) {
   }
 }
 
+// 8, continued: the learning and pose-track subcommands check their value flags with the same
+// validator (exit 2 and the FlagSet's message, before any file is read or written).
+TEST(Hardening, LearningAndTrackSubcommandsUseTheOneValidator) {
+  const std::string never = temp_path("never-written");
+  const std::string dataset = "dataset -o " + never;
+  const std::string train = "train --dataset missing.json -o " + never;
+  const std::string import_track =
+      "import-track --poses p.json --camera c.json --objects o.json -o " + never;
+  const std::string export_track = "export-track missing.json -o " + never;
+  const std::string seed_range = "expected an integer from 0 to 18446744073709551615, got '-1'";
+  for (const std::string& cmd : {dataset, train, export_track})
+    expect_usage_error(cmd + " --seed -1", "--seed: " + seed_range);
+  expect_usage_error(dataset + " --per-task 0",
+                     "--per-task: expected an integer from 1 to 100000, got '0'");
+  expect_usage_error(dataset + " --threads 4294967297",
+                     "--threads: expected an integer from 0 to 1024, got '4294967297'");
+  expect_usage_error(dataset + " --time-limit 0",
+                     "--time-limit: expected seconds, a number > 0 and at most 1000000, got '0'");
+  expect_usage_error(train + " --epochs 0",
+                     "--epochs: expected an integer from 1 to 100000, got '0'");
+  expect_usage_error(train + " --layers 9", "--layers: expected an integer from 1 to 8, got '9'");
+  expect_usage_error(train + " --dropout 1",
+                     "--dropout: expected a number from 0 to 0.99, got '1'");
+  expect_usage_error(train + " --learning-rate nan",
+                     "--learning-rate: expected a number from 1e-09 to 9.99, got 'nan'");
+  expect_usage_error(train + " --held-out 0",
+                     "--held-out: expected a number from 0.01 to 0.99, got '0'");
+  expect_usage_error(import_track + " --max-gap -1",
+                     "--max-gap: expected an integer from 0 to 100000, got '-1'");
+  expect_usage_error(import_track + " --gate 0", "--gate: expected a number from 1e-06 to 10");
+  expect_usage_error(export_track + " --drop 1",
+                     "--drop: expected a number from 0 to 0.999, got '1'");
+  expect_usage_error(export_track + " --noise-mm -1",
+                     "--noise-mm: expected a number from 0 to 1000, got '-1'");
+  expect_usage_error(export_track + " --fps 1e400", "--fps: expected a number from 0 to 1000");
+  expect_usage_error("bench tracks --seeds 0",
+                     "--seeds: expected an integer from 1 to 1000, got '0'");
+  expect_usage_error("bench tracks --objects 2.5",
+                     "--objects: expected an integer from 1 to 1000, got '2.5'");
+  expect_usage_error("bench tracks --timing-objects 11",
+                     "--timing-objects: expected an integer from 4 to 10, got '11'");
+  expect_usage_error("bench tracks --sweep-step 0", "--sweep-step: expected a number from 0.001");
+  EXPECT_FALSE(fs::exists(never));
+
+  // Their --help shows every value flag's default, as the other subcommands' do.
+  for (const std::string cmd :
+       {"dataset", "train", "import-track", "export-track", "bench tracks"}) {
+    const Outcome help = run(cmd + " --help");
+    ASSERT_EQ(help.status, 0) << cmd;
+    for (const std::string flag : {"--seed", "--epochs", "--max-gap", "--drop", "--per-task"}) {
+      const std::size_t at = help.out.find(flag + " ");
+      if (at == std::string::npos)
+        continue;
+      const std::string line = help.out.substr(at, help.out.find('\n', at) - at);
+      EXPECT_NE(line.find('='), std::string::npos) << cmd << ": no default shown: " << line;
+    }
+  }
+}
+
 // 6 and 7. Loaders name the file and the field, for every kind of bad value.
 TEST(Hardening, LoadersNameTheFileAndTheField) {
   const Scratch dir("loaders");
