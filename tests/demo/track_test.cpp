@@ -15,6 +15,7 @@
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
+#include "tests/support/json_mutations.h"
 
 namespace di::demo {
 namespace {
@@ -333,6 +334,72 @@ TEST(Track, BadInputGetsAClearError) {
     const std::string e = error_of([&] { import_track(h.inputs()); });
     EXPECT_NE(e.find(c.expected), std::string::npos)
         << "expected: " << c.expected << "\ngot: " << e;
+  }
+}
+
+// Every field of every pose-track file is read through the checked readers: a value of any other
+// kind anywhere (or a member removed) is an InputError naming the file, never a library exception.
+TEST(Track, AValueOfAnyKindInAnyTrackFileIsAnInputError) {
+  using di::testing::expect_only_input_errors;
+  HandWritten h;
+  // The optional fields too, so that each is mutated.
+  h.objects["task"] = "stacking";
+  h.objects["camera_in_base"] = {{"position", {0.4, 0.0, 1.0}},
+                                 {"quaternion", {1.0, 0.0, 0.0, 0.0}}};
+  h.objects["objects"][0]["at"] = {0.4, 0.1, 0.02};
+  h.objects["objects"][0]["fixture"] = false;
+  h.objects["objects"][0]["properties"] = {{"dirt", 0.5}, {"heat", {{0, 0.1}, {1, 0.9}}}};
+  ASSERT_NO_THROW(track_objects_from_json(h.objects, "objects.json"));
+  EXPECT_GT(expect_only_input_errors(
+                h.objects,
+                [](const Json& j, const std::string& s) { return track_objects_from_json(j, s); }),
+            100);
+  EXPECT_GT(
+      expect_only_input_errors(
+          h.scene_gt, [](const Json& j, const std::string& s) { return bop::read_scene_gt(j, s); }),
+      100);
+  // The streamed reader of the same text, whose errors must name the file as well.
+  EXPECT_GT(expect_only_input_errors(h.scene_gt,
+                                     [](const Json& j, const std::string& s) {
+                                       return bop::read_scene_gt_text(j.dump(), s);
+                                     }),
+            100);
+  EXPECT_GT(expect_only_input_errors(
+                h.scene_camera,
+                [](const Json& j, const std::string& s) { return bop::read_scene_camera(j, s); }),
+            100);
+  const Json models_info =
+      Json::parse(R"({"7": {"size_x": 40, "size_y": 40, "size_z": 40, "diameter": 69.3}})");
+  ASSERT_NO_THROW(bop::read_models_info(models_info, "models_info.json"));
+  EXPECT_GT(expect_only_input_errors(
+                models_info,
+                [](const Json& j, const std::string& s) { return bop::read_models_info(j, s); }),
+            20);
+  const Json actions = Json::parse(R"({"format": "domain-infer/track-actions@1", "actions": [
+      {"name": "pick", "args": ["cube"], "first": 0, "last": 1}]})");
+  ASSERT_NO_THROW(track_actions_from_json(actions, "actions.json"));
+  EXPECT_GT(expect_only_input_errors(
+                actions,
+                [](const Json& j, const std::string& s) { return track_actions_from_json(j, s); }),
+            40);
+}
+
+// gripper.csv: a cell of any other kind, a missing or extra cell, is an error naming the file and
+// the line.
+TEST(Track, AnyBadCellOfTheGripperLogNamesItsLine) {
+  const std::string good =
+      "time,width,j1,j2,j3,j4,j5,j6,j7\n0,0.08,0,0,0,0,0,0,0\n0.1,0.08,0,0,0,0,0,0,0\n";
+  ASSERT_EQ(parse_gripper_csv(good, "gripper.csv").size(), 2u);
+  for (const std::string bad : {"x", "", "nan", "inf", "1e999", "0x1", "1,2", "true", "-"}) {
+    for (int cell = 0; cell < 9; ++cell) {
+      std::string text = "time,width,j1,j2,j3,j4,j5,j6,j7\n0,0.08,0,0,0,0,0,0,0\n";
+      std::vector<std::string> cells(9, "0.2");
+      cells[1] = "0.08";
+      cells[static_cast<std::size_t>(cell)] = bad;
+      text += fmt::format("{}\n", fmt::join(cells, ","));
+      const std::string e = error_of([&] { parse_gripper_csv(text, "gripper.csv"); });
+      EXPECT_NE(e.find("gripper.csv:3"), std::string::npos) << bad << " at " << cell << ": " << e;
+    }
   }
 }
 

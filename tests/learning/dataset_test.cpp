@@ -9,6 +9,7 @@
 #include "inference/scores.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
+#include "tests/support/json_mutations.h"
 
 namespace di::learning {
 namespace {
@@ -138,6 +139,23 @@ TEST(Dataset, MalformedFilesNameTheField) {
     j["vocabulary"]["predicates"].push_back("glued");
     EXPECT_NE(error_of(j).find("another vocabulary"), std::string::npos) << error_of(j);
   }
+}
+
+// Every field is read through the checked readers: a value of any other kind anywhere (or a member
+// removed) is an InputError naming the file, never a library exception.
+TEST(Dataset, AValueOfAnyKindAnywhereIsAnInputError) {
+  Json j = dataset_to_json(small_dataset(), standard());
+  // One problem with one step keeps the test short; every kind of field is still there.
+  j["problems"] = Json::array({j["problems"][0]});
+  j["problems"][0]["steps"] = Json::array({j["problems"][0]["steps"][0]});
+  ASSERT_EQ(error_of(j), "");
+  const int refused = di::testing::expect_only_input_errors(
+      j, [](const Json& v, const std::string& s) { return dataset_from_json(v, standard(), s); });
+  EXPECT_GT(refused, 300);
+  // An unknown task is refused by dataset_from_json, naming the problem's field.
+  j["problems"][0]["task"] = "juggling";
+  EXPECT_NE(error_of(j).find("problems[0].task"), std::string::npos) << error_of(j);
+  EXPECT_NO_THROW(parse_dataset(j, standard(), "d.json"));
 }
 
 }  // namespace

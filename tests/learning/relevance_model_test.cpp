@@ -8,6 +8,7 @@
 #include "inference/domain_set.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
+#include "tests/support/json_mutations.h"
 
 namespace di::learning {
 namespace {
@@ -175,6 +176,22 @@ TEST(RelevanceModel, TruncatedOrCorruptFilesAreInputErrors) {
   EXPECT_GT(refused, 0);
   EXPECT_THROW(RelevanceModel::from_bytes("not a model at all", standard(), "model.pt"),
                InputError);
+}
+
+// The metadata of a model file is read through the checked readers: a value of any other kind
+// anywhere (or a member removed) is an InputError naming the file, never a library exception; what
+// is read back equals what was written.
+TEST(RelevanceModel, AValueOfAnyKindInTheMetadataIsAnInputError) {
+  const Json meta = trained().metadata();
+  const ModelMetadata m = read_model_metadata(meta, standard(), "model.pt");
+  EXPECT_EQ(m.hyperparameters, trained().hyperparameters());
+  EXPECT_EQ(m.seed, trained().seed());
+  EXPECT_EQ(m.summary, trained().summary());
+  EXPECT_EQ(model_metadata_json(trained().layout(), m), meta);
+  const int refused = di::testing::expect_only_input_errors(
+      meta,
+      [](const Json& j, const std::string& s) { return read_model_metadata(j, standard(), s); });
+  EXPECT_GT(refused, 500);
 }
 
 TEST(RelevanceModel, BadHyperparametersAreInputErrors) {
