@@ -20,6 +20,15 @@ function(di_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The layer check (scripts/check_layers.py: every #include "layer/..." in src/ against the layer
+# table of DESIGN.md), and its self-test on a temporary tree with bad includes.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layer_check COMMAND ${Python3_EXECUTABLE} ${DI_SOURCE_DIR}/scripts/check_layers.py
+                                  ${DI_SOURCE_DIR}/src)
+add_test(NAME layer_check_self_test
+         COMMAND ${Python3_EXECUTABLE} ${DI_SOURCE_DIR}/scripts/check_layers.py --self-test)
+set_tests_properties(layer_check layer_check_self_test PROPERTIES LABELS unit)
+
 foreach(layer core pddl planner world motion tamp tasks demo inference learning experiments cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND (TARGET di_${layer} OR layer STREQUAL "cli"))
     add_subdirectory(${layer})

@@ -21,9 +21,9 @@ namespace {
 
 struct Fresh {
   tamp::TampProblem problem;
-  demo::LogicalState initial;
-  demo::LogicalState goal;
-  demo::LogicalState demonstrated;  // what the oracle's solve added; empty if it failed
+  tamp::LogicalState initial;
+  tamp::LogicalState goal;
+  tamp::LogicalState demonstrated;  // what the oracle's solve added; empty if it failed
   bool solved = false;
 };
 
@@ -66,7 +66,7 @@ EstimatorBenchResult run_estimator_benchmark(const EstimatorBenchOptions& option
         f.problem =
             tasks::generate(info.name, n, options.seed + static_cast<std::uint64_t>(1000 * n + k));
         f.initial = vocabulary.abstract(f.problem.scene, f.problem.objects);
-        f.goal = demo::LogicalState(f.problem.goal.begin(), f.problem.goal.end());
+        f.goal = tamp::LogicalState(f.problem.goal.begin(), f.problem.goal.end());
         fresh.push_back(std::move(f));
       }
     }

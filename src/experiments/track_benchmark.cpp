@@ -56,9 +56,9 @@ std::string sequence_difference(const std::vector<ActionSegment>& want,
 }
 
 LogicalTrajectory restricted(const LogicalTrajectory& t, const std::vector<std::string>& only) {
-  auto keep = [&](const demo::LogicalState& s) {
-    demo::LogicalState out;
-    for (const demo::NamedAtom& a : s)
+  auto keep = [&](const tamp::LogicalState& s) {
+    tamp::LogicalState out;
+    for (const tamp::NamedAtom& a : s)
       if (std::find(only.begin(), only.end(), a.predicate) != only.end())
         out.insert(a);
     return out;

@@ -14,8 +14,8 @@ namespace di::inference {
 
 namespace {
 
-using demo::LogicalState;
-using demo::NamedAtom;
+using tamp::LogicalState;
+using tamp::NamedAtom;
 
 std::string atom_text(const NamedAtom& atom) {
   std::string out = "(" + atom.predicate;
@@ -63,7 +63,7 @@ class TrajectoryChecker {
   TrajectoryChecker(const tamp::Signature& signature, const demo::LogicalTrajectory& trajectory,
                     std::string where)
       : signature_(signature), where_(std::move(where)) {
-    for (const demo::ObjectDecl& o : trajectory.objects) {
+    for (const tamp::ObjectDecl& o : trajectory.objects) {
       pddl::TypeId t = type_id(signature, o.type, where_ + ": object '" + o.name + "'");
       if (!objects_.emplace(o.name, t).second)
         fail(fmt::format("object '{}' is declared twice", o.name));
@@ -148,11 +148,11 @@ std::string to_string(const FreeParameter& free) {
                            fmt::join(free.bound_in_demonstrations, " "));
 }
 
-std::string to_string(const demo::NamedAtom& atom) {
+std::string to_string(const tamp::NamedAtom& atom) {
   return atom_text(atom);
 }
 
-std::vector<LiftedAtom> lift(const tamp::Signature& signature, const demo::LogicalState& image,
+std::vector<LiftedAtom> lift(const tamp::Signature& signature, const tamp::LogicalState& image,
                              std::span<const std::string> args) {
   std::set<LiftedAtom> out;
   for (const NamedAtom& atom : image) {
@@ -294,15 +294,15 @@ BuiltDomain build_domain(const tamp::Signature& signature, const DomainSet& set,
   return builder.build(set);
 }
 
-BuiltProblem build_problem(const pddl::Domain& domain, std::span<const demo::ObjectDecl> objects,
-                           const demo::LogicalState& initial, std::span<const demo::NamedAtom> goal,
+BuiltProblem build_problem(const pddl::Domain& domain, std::span<const tamp::ObjectDecl> objects,
+                           const tamp::LogicalState& initial, std::span<const tamp::NamedAtom> goal,
                            const std::string& name) {
   BuiltProblem out;
   pddl::Problem& p = out.problem;
   p.name = name;
   p.domain_name = domain.name;
   std::map<std::string, pddl::ObjectId> ids;
-  for (const demo::ObjectDecl& o : objects) {
+  for (const tamp::ObjectDecl& o : objects) {
     auto t = domain.find_type(o.type);
     if (!t)
       throw InputError(

@@ -108,7 +108,7 @@ BuiltDomain build_domain(const tamp::Signature& signature, const DomainSet& set,
                          const BuildOptions& options = {});
 
 // The lifted image of a logical state for one instance (exposed for tests and diagnostics).
-std::vector<LiftedAtom> lift(const tamp::Signature& signature, const demo::LogicalState& image,
+std::vector<LiftedAtom> lift(const tamp::Signature& signature, const tamp::LogicalState& image,
                              std::span<const std::string> args);
 
 // A PDDL problem over `domain` (typically a built candidate) for a logical initial state and goal.
@@ -118,12 +118,12 @@ std::vector<LiftedAtom> lift(const tamp::Signature& signature, const demo::Logic
 // cannot be planned for. Unknown objects or types, and wrong arities, are InputErrors.
 struct BuiltProblem {
   pddl::Problem problem;
-  std::vector<demo::NamedAtom> unexpressed_goal;
+  std::vector<tamp::NamedAtom> unexpressed_goal;
 };
-BuiltProblem build_problem(const pddl::Domain& domain, std::span<const demo::ObjectDecl> objects,
-                           const demo::LogicalState& initial, std::span<const demo::NamedAtom> goal,
+BuiltProblem build_problem(const pddl::Domain& domain, std::span<const tamp::ObjectDecl> objects,
+                           const tamp::LogicalState& initial, std::span<const tamp::NamedAtom> goal,
                            const std::string& name = "problem");
 
-std::string to_string(const demo::NamedAtom& atom);  // "(on a b)"
+std::string to_string(const tamp::NamedAtom& atom);  // "(on a b)"
 
 }  // namespace di::inference

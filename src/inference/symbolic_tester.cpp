@@ -56,18 +56,18 @@ void apply(const pddl::Domain& domain, State& state, const pddl::PlanStep& step)
     state.insert(ground(a, step.args));
 }
 
-demo::NamedAtom named(const pddl::Domain& domain, const pddl::Problem& problem,
+tamp::NamedAtom named(const pddl::Domain& domain, const pddl::Problem& problem,
                       const pddl::GroundAtom& atom) {
-  demo::NamedAtom out;
+  tamp::NamedAtom out;
   out.predicate = domain.predicates.at(static_cast<std::size_t>(atom.predicate)).name;
   for (pddl::ObjectId o : atom.args)
     out.args.push_back(pddl::object_at(domain, problem, o).name);
   return out;
 }
 
-demo::LogicalState named(const pddl::Domain& domain, const pddl::Problem& problem,
+tamp::LogicalState named(const pddl::Domain& domain, const pddl::Problem& problem,
                          const State& state) {
-  demo::LogicalState out;
+  tamp::LogicalState out;
   for (const pddl::GroundAtom& a : state)
     out.insert(named(domain, problem, a));
   return out;
@@ -109,7 +109,7 @@ LogicalProblem logical_problem_of(const pddl::Domain& domain, const pddl::Proble
   out.name = problem.name;
   for (const pddl::Object& o : problem.objects)
     out.objects.push_back(
-        demo::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
+        tamp::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
   for (const pddl::GroundAtom& a : problem.init)
     out.initial.insert(named(domain, problem, a));
   for (const pddl::GroundLiteral& l : problem.goal) {
@@ -128,7 +128,7 @@ demo::LogicalTrajectory record_trajectory(const pddl::Domain& domain, const pddl
   demo::LogicalTrajectory t;
   for (const pddl::Object& o : problem.objects)
     t.objects.push_back(
-        demo::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
+        tamp::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
   State state(problem.init.begin(), problem.init.end());
   t.initial = named(domain, problem, state);
   for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -153,7 +153,7 @@ SymbolicTester::SymbolicTester(pddl::Domain reference, std::vector<LogicalProble
                                SymbolicTesterOptions options)
     : reference_(std::move(reference)), problems_(std::move(problems)), options_(options) {
   for (const LogicalProblem& p : problems_) {
-    for (const demo::NamedAtom& a : p.initial)
+    for (const tamp::NamedAtom& a : p.initial)
       if (!reference_.find_predicate(a.predicate))
         throw InputError(
             fmt::format("validation problem '{}': initial atom {} uses predicate "

@@ -32,9 +32,9 @@ namespace di::inference {
 // logical state over P, and a conjunctive goal of true atoms.
 struct LogicalProblem {
   std::string name;
-  std::vector<demo::ObjectDecl> objects;
-  demo::LogicalState initial;
-  std::vector<demo::NamedAtom> goal;
+  std::vector<tamp::ObjectDecl> objects;
+  tamp::LogicalState initial;
+  std::vector<tamp::NamedAtom> goal;
   bool operator==(const LogicalProblem&) const = default;
 };
 

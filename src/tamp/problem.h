@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "demo/logical.h"
+#include "tamp/logical_state.h"
 #include "world/scene.h"
 
 namespace di::tamp {
@@ -23,8 +23,8 @@ struct TampProblem {
   std::string task;  // the task family, e.g. "stacking"
   world::Scene scene;
   // Each names a body or fixture of the scene, with its vocabulary type.
-  std::vector<demo::ObjectDecl> objects;
-  std::vector<demo::NamedAtom> goal;
+  std::vector<ObjectDecl> objects;
+  std::vector<NamedAtom> goal;
   std::vector<TaskRule> rules;
 };
 

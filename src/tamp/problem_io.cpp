@@ -34,13 +34,12 @@ std::string plain_name(const JsonField& j) {
   return s;
 }
 
-std::vector<demo::ObjectDecl> objects_from_json(const JsonField& objects,
-                                                const world::Scene& scene) {
+std::vector<ObjectDecl> objects_from_json(const JsonField& objects, const world::Scene& scene) {
   const Signature& sig = standard_signature();
-  std::vector<demo::ObjectDecl> out;
+  std::vector<ObjectDecl> out;
   std::set<std::string> names;
   for (const JsonField& oj : objects.elements()) {
-    demo::ObjectDecl o;
+    ObjectDecl o;
     const JsonField name = oj["name"], type = oj["type"];
     o.name = plain_name(name);
     o.type = type.text();
@@ -71,9 +70,9 @@ std::vector<demo::ObjectDecl> objects_from_json(const JsonField& objects,
   return out;
 }
 
-demo::NamedAtom goal_atom_from_json(const JsonField& j, std::span<const demo::ObjectDecl> objects) {
+NamedAtom goal_atom_from_json(const JsonField& j, std::span<const ObjectDecl> objects) {
   const Signature& sig = standard_signature();
-  demo::NamedAtom atom = atom_from_text(j.text(), j.where());
+  NamedAtom atom = atom_from_text(j.text(), j.where());
   const auto p = sig.find_predicate(atom.predicate);
   if (!p)
     j.fail(fmt::format("unknown predicate '{}' (not in the vocabulary)", atom.predicate));
@@ -86,7 +85,7 @@ demo::NamedAtom goal_atom_from_json(const JsonField& j, std::span<const demo::Ob
   for (std::size_t k = 0; k < atom.args.size(); ++k) {
     const std::string& name = atom.args[k];
     const auto it = std::find_if(objects.begin(), objects.end(),
-                                 [&](const demo::ObjectDecl& o) { return o.name == name; });
+                                 [&](const ObjectDecl& o) { return o.name == name; });
     if (it == objects.end())
       j.fail(fmt::format("unknown object '{}' (not in objects)", name));
     if (!sig.is_a(it->type, types[k])) {
@@ -99,14 +98,14 @@ demo::NamedAtom goal_atom_from_json(const JsonField& j, std::span<const demo::Ob
 
 }  // namespace
 
-std::string atom_to_text(const demo::NamedAtom& atom) {
+std::string atom_to_text(const NamedAtom& atom) {
   std::string s = "(" + atom.predicate;
   for (const std::string& a : atom.args)
     s += " " + a;
   return s + ")";
 }
 
-demo::NamedAtom atom_from_text(std::string_view text, const std::string& where) {
+NamedAtom atom_from_text(std::string_view text, const std::string& where) {
   const auto bad = [&] {
     field::fail(where, fmt::format("'{}' is not an atom like \"(on b1 b0)\"", text));
   };
@@ -137,10 +136,10 @@ demo::NamedAtom atom_from_text(std::string_view text, const std::string& where) 
 
 Json problem_to_json(const TampProblem& problem) {
   Json objects = Json::array();
-  for (const demo::ObjectDecl& o : problem.objects)
+  for (const ObjectDecl& o : problem.objects)
     objects.push_back({{"name", o.name}, {"type", o.type}});
   Json goal = Json::array();
-  for (const demo::NamedAtom& a : problem.goal)
+  for (const NamedAtom& a : problem.goal)
     goal.push_back(atom_to_text(a));
   Json j = {{"format", format_tag(kKind, kVersion)}, {"name", problem.name}};
   if (!problem.task.empty())

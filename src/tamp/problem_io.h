@@ -9,16 +9,16 @@
 #include <string_view>
 
 #include "core/json.h"
-#include "demo/logical.h"
+#include "tamp/logical_state.h"
 #include "tamp/problem.h"
 
 namespace di::tamp {
 
 // "(on b1 b0)", "(hand-empty)".
-std::string atom_to_text(const demo::NamedAtom& atom);
+std::string atom_to_text(const NamedAtom& atom);
 // The inverse of atom_to_text (white space between the names may vary); throws InputError
 // naming `where` unless `text` is a parenthesized predicate name followed by argument names.
-demo::NamedAtom atom_from_text(std::string_view text, const std::string& where);
+NamedAtom atom_from_text(std::string_view text, const std::string& where);
 
 // Everything but the rules.
 Json problem_to_json(const TampProblem& problem);

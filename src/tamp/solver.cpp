@@ -168,7 +168,7 @@ bool build_planning_problem(const pddl::Domain& domain, const TampProblem& probl
   out.name = problem.name;
   out.domain_name = domain.name;
   std::map<std::string, pddl::ObjectId, std::less<>> ids;
-  for (const demo::ObjectDecl& o : problem.objects) {
+  for (const ObjectDecl& o : problem.objects) {
     pddl::TypeId type = pddl::kObjectType;
     for (const std::string& a : ancestors(o.type)) {
       if (const auto t = domain.find_type(a)) {
@@ -183,7 +183,7 @@ bool build_planning_problem(const pddl::Domain& domain, const TampProblem& probl
   for (const pddl::Predicate& p : domain.predicates)
     names.push_back(p.name);
   if (!names.empty()) {
-    for (const demo::NamedAtom& atom : v.abstract(scene, problem.objects, names)) {
+    for (const NamedAtom& atom : v.abstract(scene, problem.objects, names)) {
       const auto p = domain.find_predicate(atom.predicate);
       pddl::GroundAtom g{*p, {}};
       bool fits = true;
@@ -198,7 +198,7 @@ bool build_planning_problem(const pddl::Domain& domain, const TampProblem& probl
         out.init.push_back(std::move(g));
     }
   }
-  for (const demo::NamedAtom& atom : problem.goal) {
+  for (const NamedAtom& atom : problem.goal) {
     const auto p = domain.find_predicate(atom.predicate);
     if (!p || domain.predicates[static_cast<std::size_t>(*p)].arity() !=
                   static_cast<int>(atom.args.size())) {
@@ -222,7 +222,7 @@ bool build_planning_problem(const pddl::Domain& domain, const TampProblem& probl
 
 bool goal_holds(const TampProblem& problem, const world::Scene& scene, std::string* unmet) {
   const Vocabulary& v = Vocabulary::standard();
-  for (const demo::NamedAtom& atom : problem.goal) {
+  for (const NamedAtom& atom : problem.goal) {
     if (!v.holds(scene, atom)) {
       if (unmet)
         *unmet = step_text(atom.predicate, atom.args);

@@ -612,7 +612,7 @@ bool Vocabulary::is_a(std::string_view type, std::string_view parameter) const {
   return signature_.is_a(type, parameter);
 }
 
-bool Vocabulary::holds(const Scene& scene, const demo::NamedAtom& atom) const {
+bool Vocabulary::holds(const Scene& scene, const NamedAtom& atom) const {
   const auto p = signature_.find_predicate(atom.predicate);
   if (!p || signature_.predicates[static_cast<std::size_t>(*p)].parameter_types.size() !=
                 atom.args.size()) {
@@ -629,14 +629,13 @@ bool Vocabulary::holds(const Scene& scene, const demo::NamedAtom& atom) const {
 }
 
 void Vocabulary::for_each_ground(
-    const Scene& scene, std::span<const demo::ObjectDecl> objects,
-    std::span<const std::string> only,
-    const std::function<void(int, std::span<const ObjectRef>,
-                             std::span<const demo::ObjectDecl* const>)>& visit) const {
+    const Scene& scene, std::span<const ObjectDecl> objects, std::span<const std::string> only,
+    const std::function<void(int, std::span<const ObjectRef>, std::span<const ObjectDecl* const>)>&
+        visit) const {
   std::vector<ObjectRef> refs;
-  std::vector<const demo::ObjectDecl*> present;
+  std::vector<const ObjectDecl*> present;
   std::vector<std::optional<pddl::TypeId>> present_type;  // looked up once, not per predicate
-  for (const demo::ObjectDecl& o : objects) {
+  for (const ObjectDecl& o : objects) {
     if (const auto r = resolve(scene, o.name)) {
       refs.push_back(*r);
       present.push_back(&o);
@@ -648,7 +647,7 @@ void Vocabulary::for_each_ground(
            signature_.types.is_subtype(*present_type[o], *parameter);
   };
   std::vector<ObjectRef> args;
-  std::vector<const demo::ObjectDecl*> decls;
+  std::vector<const ObjectDecl*> decls;
   std::vector<std::size_t> pick;
   for (std::size_t p = 0; p < signature_.predicates.size(); ++p) {
     const ElementSignature& sig = signature_.predicates[p];
@@ -684,18 +683,16 @@ void Vocabulary::for_each_ground(
   }
 }
 
-demo::LogicalState Vocabulary::abstract(const Scene& scene,
-                                        std::span<const demo::ObjectDecl> objects,
-                                        std::span<const std::string> only,
-                                        const Slack& slack) const {
-  demo::LogicalState state;
+LogicalState Vocabulary::abstract(const Scene& scene, std::span<const ObjectDecl> objects,
+                                  std::span<const std::string> only, const Slack& slack) const {
+  LogicalState state;
   for_each_ground(
       scene, objects, only,
-      [&](int p, std::span<const ObjectRef> args, std::span<const demo::ObjectDecl* const> decls) {
+      [&](int p, std::span<const ObjectRef> args, std::span<const ObjectDecl* const> decls) {
         if (!classifiers_[static_cast<std::size_t>(p)](scene, args, slack))
           return;
-        demo::NamedAtom atom{signature_.predicates[static_cast<std::size_t>(p)].name, {}};
-        for (const demo::ObjectDecl* d : decls)
+        NamedAtom atom{signature_.predicates[static_cast<std::size_t>(p)].name, {}};
+        for (const ObjectDecl* d : decls)
           atom.args.push_back(d->name);
         state.insert(std::move(atom));
       });
@@ -703,16 +700,16 @@ demo::LogicalState Vocabulary::abstract(const Scene& scene,
 }
 
 std::vector<GroundAtom> Vocabulary::ground_atoms(const Scene& scene,
-                                                 std::span<const demo::ObjectDecl> objects,
+                                                 std::span<const ObjectDecl> objects,
                                                  std::span<const std::string> only) const {
   std::vector<GroundAtom> out;
   for_each_ground(
       scene, objects, only,
-      [&](int p, std::span<const ObjectRef> args, std::span<const demo::ObjectDecl* const> decls) {
+      [&](int p, std::span<const ObjectRef> args, std::span<const ObjectDecl* const> decls) {
         GroundAtom g{p,
                      {args.begin(), args.end()},
                      {signature_.predicates[static_cast<std::size_t>(p)].name, {}}};
-        for (const demo::ObjectDecl* d : decls)
+        for (const ObjectDecl* d : decls)
           g.atom.args.push_back(d->name);
         out.push_back(std::move(g));
       });

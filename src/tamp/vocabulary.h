@@ -17,8 +17,8 @@
 #include <string_view>
 #include <vector>
 
-#include "demo/logical.h"
 #include "motion/skills.h"
+#include "tamp/logical_state.h"
 #include "tamp/signature.h"
 #include "tamp/slack.h"
 #include "world/scene.h"
@@ -47,7 +47,7 @@ struct ObjectRef {
 struct GroundAtom {
   int predicate = 0;
   std::vector<ObjectRef> args;
-  demo::NamedAtom atom;
+  NamedAtom atom;
 };
 
 using Classifier =
@@ -71,26 +71,24 @@ class Vocabulary {
 
   // All true ground atoms over P (or over the predicates named in `only`) for the given objects,
   // each classifier evaluated with `slack`. Objects absent from the scene are skipped.
-  demo::LogicalState abstract(const world::Scene& scene, std::span<const demo::ObjectDecl> objects,
-                              std::span<const std::string> only = {},
-                              const Slack& slack = {}) const;
+  LogicalState abstract(const world::Scene& scene, std::span<const ObjectDecl> objects,
+                        std::span<const std::string> only = {}, const Slack& slack = {}) const;
   // Every ground atom abstract() evaluates for these objects in this scene (one per argument
   // tuple of the parameters' types), for callers that evaluate them many times (holds above) in
   // scenes with the same bodies and fixtures.
   std::vector<GroundAtom> ground_atoms(const world::Scene& scene,
-                                       std::span<const demo::ObjectDecl> objects,
+                                       std::span<const ObjectDecl> objects,
                                        std::span<const std::string> only = {}) const;
   // One atom's truth; false when an argument is not in the scene or the name is not in P.
-  bool holds(const world::Scene& scene, const demo::NamedAtom& atom) const;
+  bool holds(const world::Scene& scene, const NamedAtom& atom) const;
 
  private:
   Vocabulary();
   // Calls `visit` with each ground atom's predicate, resolved arguments and declarations.
-  void for_each_ground(
-      const world::Scene& scene, std::span<const demo::ObjectDecl> objects,
-      std::span<const std::string> only,
-      const std::function<void(int, std::span<const ObjectRef>,
-                               std::span<const demo::ObjectDecl* const>)>& visit) const;
+  void for_each_ground(const world::Scene& scene, std::span<const ObjectDecl> objects,
+                       std::span<const std::string> only,
+                       const std::function<void(int, std::span<const ObjectRef>,
+                                                std::span<const ObjectDecl* const>)>& visit) const;
   Signature signature_;
   std::vector<Classifier> classifiers_;
   motion::SkillLibrary skills_;

@@ -22,8 +22,8 @@
 
 namespace di::tasks {
 
-using demo::NamedAtom;
-using demo::ObjectDecl;
+using tamp::NamedAtom;
+using tamp::ObjectDecl;
 using tamp::TampProblem;
 using world::Body;
 using world::Fixture;

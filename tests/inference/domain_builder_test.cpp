@@ -11,10 +11,10 @@
 namespace di::inference {
 namespace {
 
-using demo::LogicalState;
 using demo::LogicalStep;
 using demo::LogicalTrajectory;
-using demo::NamedAtom;
+using tamp::LogicalState;
+using tamp::NamedAtom;
 
 tamp::Signature make_signature() {
   tamp::Signature s;

@@ -69,14 +69,14 @@ inline DomainSet oracle_set(const tamp::Signature& sig) {
 }
 
 // A random blocksworld state of n blocks b1..bn: towers from a random permutation.
-inline std::vector<demo::NamedAtom> random_towers(int n, Rng& rng) {
+inline std::vector<tamp::NamedAtom> random_towers(int n, Rng& rng) {
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     order[static_cast<std::size_t>(i)] = i + 1;
   for (int i = n - 1; i > 0; --i)
     std::swap(order[static_cast<std::size_t>(i)],
               order[static_cast<std::size_t>(rng.uniform_int(0, i))]);
-  std::vector<demo::NamedAtom> atoms;
+  std::vector<tamp::NamedAtom> atoms;
   auto b = [](int i) { return fmt::format("b{}", i); };
   for (std::size_t i = 0; i < order.size(); ++i) {
     bool new_tower = i == 0 || rng.bernoulli(0.4);
@@ -112,11 +112,11 @@ inline LogicalProblem random_problem(const std::string& name, int n, Rng& rng) {
       p.initial.insert({"near", {fmt::format("b{}", i), fmt::format("b{}", j)}});
   }
   p.initial.insert({"handempty", {}});
-  std::vector<demo::NamedAtom> goal;
+  std::vector<tamp::NamedAtom> goal;
   do {
     goal = random_towers(n, rng);
   } while (std::all_of(goal.begin(), goal.end(),
-                       [&](const demo::NamedAtom& a) { return p.initial.count(a) > 0; }));
+                       [&](const tamp::NamedAtom& a) { return p.initial.count(a) > 0; }));
   p.goal = goal;
   return p;
 }

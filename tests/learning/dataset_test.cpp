@@ -49,7 +49,7 @@ TEST(Dataset, KeepsSolvedProblemsLabelledByTheOracle) {
     for (std::size_t e = 0; e < sig.actions.size(); ++e)
       EXPECT_EQ(p.action_labels[e], oracle.contains_action(static_cast<int>(e)) ? 1.0f : 0.0f);
     // The goal holds in the final state, and the oracle's steps are its state-action pairs.
-    for (const demo::NamedAtom& g : p.goal)
+    for (const tamp::NamedAtom& g : p.goal)
       EXPECT_TRUE(p.final.contains(g)) << p.name;
     ASSERT_FALSE(p.steps.empty());
     EXPECT_EQ(p.steps.front().state, p.initial);

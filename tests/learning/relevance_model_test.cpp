@@ -61,7 +61,7 @@ TEST(RelevanceModel, TrainingReachesLowLossAndFitsItsProblems) {
   EXPECT_GT(s.best.held_out_accuracy, 0.95);
   // ω_top of every training problem is its oracle domain.
   for (const DatasetProblem& p : dataset().problems) {
-    const demo::LogicalState goal(p.goal.begin(), p.goal.end());
+    const tamp::LogicalState goal(p.goal.begin(), p.goal.end());
     const inference::Scores scores = m.predict(p.objects, p.initial, goal);
     EXPECT_EQ(inference::top_domain_set(standard(), scores),
               inference::domain_set_of(standard(), tasks::oracle_domain(p.task)))
@@ -88,7 +88,7 @@ TEST(RelevanceModel, SaveAndLoadGiveIdenticalPredictions) {
   EXPECT_EQ(back.seed(), m.seed());
   EXPECT_EQ(back.summary(), m.summary());
   for (const DatasetProblem& p : dataset().problems) {
-    const demo::LogicalState goal(p.goal.begin(), p.goal.end());
+    const tamp::LogicalState goal(p.goal.begin(), p.goal.end());
     const inference::Scores a = m.predict(p.objects, p.initial, goal);
     const inference::Scores b = back.predict(p.objects, p.initial, goal);
     EXPECT_EQ(a.predicates, b.predicates);
@@ -98,7 +98,7 @@ TEST(RelevanceModel, SaveAndLoadGiveIdenticalPredictions) {
 
 TEST(RelevanceModel, BatchedPredictionEqualsOneByOne) {
   const RelevanceModel& m = trained();
-  std::vector<demo::LogicalState> goals;
+  std::vector<tamp::LogicalState> goals;
   for (const DatasetProblem& p : dataset().problems)
     goals.emplace_back(p.goal.begin(), p.goal.end());
   std::vector<RelevanceModel::Query> queries;

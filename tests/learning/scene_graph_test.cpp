@@ -10,7 +10,7 @@
 namespace di::learning {
 namespace {
 
-using demo::NamedAtom;
+using tamp::NamedAtom;
 
 const tamp::Signature& standard() {
   return tamp::Vocabulary::standard().signature();
@@ -62,8 +62,8 @@ TEST(FeatureLayout, AnotherPredicateChangesOnlyTheLayout) {
 
 TEST(SceneGraph, HandBuiltState) {
   const FeatureLayout layout(standard());
-  const std::vector<demo::ObjectDecl> objects{{"b0", "block"}, {"b1", "block"}, {"sink", "sink"}};
-  const demo::LogicalState state{NamedAtom{"on", {"b1", "b0"}}, NamedAtom{"smaller", {"b1", "b0"}},
+  const std::vector<tamp::ObjectDecl> objects{{"b0", "block"}, {"b1", "block"}, {"sink", "sink"}};
+  const tamp::LogicalState state{NamedAtom{"on", {"b1", "b0"}}, NamedAtom{"smaller", {"b1", "b0"}},
                                  NamedAtom{"clear", {"b1"}},    NamedAtom{"on-table", {"b0"}},
                                  NamedAtom{"hand-empty", {}},   NamedAtom{"in", {"b0", "sink"}},
                                  NamedAtom{"clear", {"sink"}}};
@@ -110,8 +110,8 @@ TEST(SceneGraph, AtomsOfArityThreeArePairwiseEdgesSharingTheirFeature) {
   tamp::Signature sig = standard();
   sig.predicates.push_back({"between", {"item", "item", "item"}});
   const FeatureLayout layout(sig);
-  const std::vector<demo::ObjectDecl> objects{{"a", "block"}, {"b", "block"}, {"c", "block"}};
-  const demo::LogicalState state{NamedAtom{"between", {"b", "a", "c"}}};
+  const std::vector<tamp::ObjectDecl> objects{{"a", "block"}, {"b", "block"}, {"c", "block"}};
+  const tamp::LogicalState state{NamedAtom{"between", {"b", "a", "c"}}};
   const SceneGraph g = scene_graph(layout, objects, state);
   // b->a, b->c, a->c (argument order) and their inverses, sorted by (source, target).
   EXPECT_EQ(g.sources, (std::vector<int>{0, 0, 1, 1, 2, 2}));
@@ -128,15 +128,15 @@ TEST(SceneGraph, AtomsOfArityThreeArePairwiseEdgesSharingTheirFeature) {
 
 TEST(SceneGraph, BadAtomsAreInputErrors) {
   const FeatureLayout layout(standard());
-  const std::vector<demo::ObjectDecl> objects{{"b0", "block"}};
-  EXPECT_THROW(scene_graph(layout, objects, demo::LogicalState{NamedAtom{"under", {"b0"}}}),
+  const std::vector<tamp::ObjectDecl> objects{{"b0", "block"}};
+  EXPECT_THROW(scene_graph(layout, objects, tamp::LogicalState{NamedAtom{"under", {"b0"}}}),
                InputError);
-  EXPECT_THROW(scene_graph(layout, objects, demo::LogicalState{NamedAtom{"clear", {"b9"}}}),
+  EXPECT_THROW(scene_graph(layout, objects, tamp::LogicalState{NamedAtom{"clear", {"b9"}}}),
                InputError);
-  EXPECT_THROW(scene_graph(layout, objects, demo::LogicalState{NamedAtom{"clear", {}}}),
+  EXPECT_THROW(scene_graph(layout, objects, tamp::LogicalState{NamedAtom{"clear", {}}}),
                InputError);
-  const std::vector<demo::ObjectDecl> untyped{{"x", "gizmo"}};
-  EXPECT_THROW(scene_graph(layout, untyped, demo::LogicalState{}), InputError);
+  const std::vector<tamp::ObjectDecl> untyped{{"x", "gizmo"}};
+  EXPECT_THROW(scene_graph(layout, untyped, tamp::LogicalState{}), InputError);
 }
 
 TEST(SceneGraph, DemonstratedGoalIsWhatTheLastFrameAdded) {
@@ -144,16 +144,16 @@ TEST(SceneGraph, DemonstratedGoalIsWhatTheLastFrameAdded) {
   t.initial = {NamedAtom{"clear", {"b0"}}, NamedAtom{"clear", {"b1"}}, NamedAtom{"hand-empty", {}}};
   t.final = {NamedAtom{"clear", {"b1"}}, NamedAtom{"on", {"b1", "b0"}},
              NamedAtom{"hand-empty", {}}};
-  EXPECT_EQ(demonstrated_goal(t), (demo::LogicalState{NamedAtom{"on", {"b1", "b0"}}}));
+  EXPECT_EQ(demonstrated_goal(t), (tamp::LogicalState{NamedAtom{"on", {"b1", "b0"}}}));
 }
 
 TEST(GraphBatch, ConcatenatesAndRenumbers) {
   const FeatureLayout layout(standard());
-  const std::vector<demo::ObjectDecl> two{{"b0", "block"}, {"b1", "block"}};
-  const SceneGraph a = scene_graph(layout, two, demo::LogicalState{NamedAtom{"on", {"b1", "b0"}}});
-  const std::vector<demo::ObjectDecl> three{{"b0", "block"}, {"b1", "block"}, {"b2", "block"}};
+  const std::vector<tamp::ObjectDecl> two{{"b0", "block"}, {"b1", "block"}};
+  const SceneGraph a = scene_graph(layout, two, tamp::LogicalState{NamedAtom{"on", {"b1", "b0"}}});
+  const std::vector<tamp::ObjectDecl> three{{"b0", "block"}, {"b1", "block"}, {"b2", "block"}};
   const SceneGraph b =
-      scene_graph(layout, three, demo::LogicalState{NamedAtom{"on", {"b0", "b2"}}});
+      scene_graph(layout, three, tamp::LogicalState{NamedAtom{"on", {"b0", "b2"}}});
   const std::vector<const SceneGraph*> graphs{&a, &b};
   const GraphBatch batched = batch(graphs, layout);
   EXPECT_EQ(batched.graphs, 2);

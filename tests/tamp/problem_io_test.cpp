@@ -117,11 +117,11 @@ TEST(ProblemFile, TheFileHasTheDocumentedShape) {
 }
 
 TEST(ProblemFile, AtomsReadBackFromTheirText) {
-  const demo::NamedAtom on{"on", {"b1", "b0"}};
+  const NamedAtom on{"on", {"b1", "b0"}};
   EXPECT_EQ(atom_to_text(on), "(on b1 b0)");
   EXPECT_EQ(atom_from_text("(on b1 b0)", "x"), on);
   EXPECT_EQ(atom_from_text("  ( on\tb1   b0 ) ", "x"), on);
-  EXPECT_EQ(atom_from_text("(hand-empty)", "x"), (demo::NamedAtom{"hand-empty", {}}));
+  EXPECT_EQ(atom_from_text("(hand-empty)", "x"), (NamedAtom{"hand-empty", {}}));
   for (const char* bad : {"", "(", ")", "()", "( )", "on b1 b0", "(on b1 b0", "((on b1 b0))",
                           "(on (b1) b0)", "(on b1) b0)"}) {
     EXPECT_THROW(atom_from_text(bad, "x"), InputError) << bad;

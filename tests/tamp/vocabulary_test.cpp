@@ -23,7 +23,7 @@ Body cube(const std::string& name, double x, double y, double bottom = 0.0, doub
 struct VocabularyTest : ::testing::Test {
   const Vocabulary& v = Vocabulary::standard();
   world::Scene scene = world::make_empty_scene(world::Robot::panda().home());
-  std::vector<demo::ObjectDecl> objects;
+  std::vector<ObjectDecl> objects;
   void SetUp() override {
     scene.bodies.push_back(cube("a", 0.5, 0.0));
     scene.bodies.push_back(cube("b", 0.5, 0.0, 0.04, 0.03));  // on a
@@ -80,14 +80,14 @@ TEST_F(VocabularyTest, ClassifiersAgreeWithAHandBuiltScene) {
 }
 
 TEST_F(VocabularyTest, AbstractionListsExactlyTheTrueAtoms) {
-  const demo::LogicalState s = v.abstract(scene, objects);
+  const LogicalState s = v.abstract(scene, objects);
   EXPECT_TRUE(s.contains({"on", {"b", "a"}}));
   EXPECT_TRUE(s.contains({"hand-empty", {}}));
   EXPECT_FALSE(s.contains({"clear", {"a"}}));
-  for (const demo::NamedAtom& atom : s)
+  for (const NamedAtom& atom : s)
     EXPECT_TRUE(v.holds(scene, atom)) << atom.predicate;
   const std::vector<std::string> only = {"on", "clear"};
-  for (const demo::NamedAtom& atom : v.abstract(scene, objects, only)) {
+  for (const NamedAtom& atom : v.abstract(scene, objects, only)) {
     EXPECT_TRUE(atom.predicate == "on" || atom.predicate == "clear");
   }
 }
