@@ -1,5 +1,5 @@
 # Motion planning (OMPL, kept private to this layer) and the skills built on it.
-add_library(di_motion STATIC planner.cpp skills.cpp benchmark.cpp)
+add_library(di_motion STATIC planner.cpp skills.cpp grasp.cpp benchmark.cpp)
 target_include_directories(di_motion PUBLIC ${DI_SOURCE_DIR}/src)
 # Debian's omplConfig.cmake lists the Boost development symlinks (libboost_serialization.so, ...)
 # in OMPL_LIBRARIES, which only the -dev packages install; libompl.so carries its own run-time

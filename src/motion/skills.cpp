@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "motion/grasp.h"
+#include "world/gripper.h"
 #include "world/state.h"
 
 namespace di::motion {
@@ -48,17 +50,10 @@ double lift_offset(const SkillContext& c) {
   return c.options().collision.margin + 0.001;
 }
 
-// Yaw of the tool that the arm reaches most comfortably at a given spot: home's, turned to face it.
-double natural_yaw(const SkillContext& c, const Scene& s, const Eigen::Vector3d& at) {
-  const Pose home = world::tcp_world(s, c.robot(), c.robot().home());
-  const Eigen::Vector3d rel = s.robot.base.inverse() * at;
-  return world::yaw_of(home) + std::atan2(rel.y(), rel.x());
-}
-
 std::vector<Grasp> top_grasps(const Scene& s, int index, SkillContext& c) {
   const Body& b = s.bodies[static_cast<std::size_t>(index)];
   const double max_width = c.robot().max_gripper_width() - 2 * c.options().finger_clearance;
-  const double natural = natural_yaw(c, s, b.pose.translation());
+  const double natural = natural_yaw(c.robot(), s, b.pose.translation());
   const double body_yaw = world::yaw_of(b.pose);
   std::vector<std::pair<double, double>> options;  // (tool yaw, width across the fingers)
   if (b.kind == Body::Kind::Box) {
@@ -68,18 +63,17 @@ std::vector<Grasp> top_grasps(const Scene& s, int index, SkillContext& c) {
       options.emplace_back(body_yaw + k * kPi / 2, width);
     }
   } else {
-    const int n = std::max(1, c.options().grasp_candidates);
-    for (int k = 0; k < n; ++k) {
-      const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2 ...
-      options.emplace_back(natural + step * kPi / 4, b.extents.x());
+    for (double yaw : alternating_yaws(natural, std::max(1, c.options().grasp_candidates))) {
+      options.emplace_back(yaw, b.extents.x());
     }
   }
   std::stable_sort(options.begin(), options.end(), [&](const auto& a, const auto& o) {
     return angle_diff(a.first, natural) < angle_diff(o.first, natural);
   });
   const double depth = std::min(b.height() / 2.0, 0.03);
-  // The finger tips reach 1 cm beyond the tcp and must keep the margin from the support.
-  const double lowest = world::bottom_z(b) + 0.01 + c.options().collision.margin + 0.003;
+  // The finger tips reach beyond the tcp and must keep the margin from the support.
+  const double lowest = world::bottom_z(b) + world::finger_geometry(c.robot()).reach +
+                        c.options().collision.margin + 0.003;
   Eigen::Vector3d at = b.pose.translation();
   at.z() = std::max(world::top_z(b) - depth, lowest);
   std::vector<Grasp> out;
@@ -107,27 +101,6 @@ int occupant(const Scene& s, int moving, const Body& at, double clearance) {
     }
   }
   return -1;
-}
-
-// IK for a world tcp pose, accepting only valid configurations (and, with `near`, ones close to it
-// so that the straight joint motion between them stays short).
-std::optional<JointVector> solve_ik(SkillContext& c, world::CollisionChecker& checker,
-                                    const Scene& s, const Pose& tcp, const JointVector& seed,
-                                    const JointVector* near, int restarts) {
-  world::IkOptions ik = c.options().ik;
-  ik.restarts = restarts;
-  return c.robot().ik_filtered(
-      s.robot.base.inverse() * tcp, seed, c.rng(),
-      [&](const JointVector& q) {
-        return (near == nullptr || (q - *near).cwiseAbs().maxCoeff() < 1.0) && checker.valid(q);
-      },
-      ik);
-}
-
-// How far the fingers open to grasp across `width`: with room to spare, but no wider, so that a
-// body near a wall or a neighbour can be grasped.
-double grasp_opening(const SkillContext& c, double width) {
-  return std::min(c.robot().max_gripper_width(), width + 2 * c.options().grasp_opening_clearance);
 }
 
 // Configurations for a pre-pose and for the target pose straight below it, the second close to the
@@ -173,7 +146,7 @@ SkillResult place_at(const Scene& scene, const std::vector<Placement>& targets, 
   const Body& held = scene.bodies[static_cast<std::size_t>(index)];
   const Pose tcp_to_body = scene.robot.attached->tcp_to_body;
   const double held_width = scene.robot.gripper;
-  const double open = std::min(c.robot().max_gripper_width(), held_width + 0.02);
+  const double open = grasp_opening(c, held_width);
   Failure failure = Failure::NoIk;
   std::string reason = fmt::format("no collision-free configuration puts {} {}", held.name, what);
   int occupied = 0;
@@ -232,18 +205,14 @@ Pose resting_pose(const Body& b, double x, double y, double bottom, double yaw) 
 // Yaws under which a body looks the same (boxes: half turns, quarter turns when square; round
 // bodies: any, so a few).
 std::vector<double> yaw_variants(const Body& b, double yaw, bool quarter_turns) {
+  if (b.kind != Body::Kind::Box) {
+    return alternating_yaws(yaw, 8);
+  }
   std::vector<double> out;
-  if (b.kind == Body::Kind::Box) {
-    const bool square = std::abs(b.extents.x() - b.extents.y()) < 1e-6;
-    const int n = quarter_turns || square ? 4 : 2;
-    for (int k = 0; k < n; ++k) {
-      out.push_back(yaw + k * 2 * kPi / n);
-    }
-  } else {
-    for (int k = 0; k < 8; ++k) {
-      const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);
-      out.push_back(yaw + step * kPi / 4);
-    }
+  const bool square = std::abs(b.extents.x() - b.extents.y()) < 1e-6;
+  const int n = quarter_turns || square ? 4 : 2;
+  for (int k = 0; k < n; ++k) {
+    out.push_back(yaw + k * 2 * kPi / n);
   }
   return out;
 }
@@ -558,9 +527,10 @@ SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext&
     // out again (a body dropped against a wall cannot be grasped from above).
     const double widest =
         held.kind == Body::Kind::Box ? held.extents.head<2>().maxCoeff() : held.extents.x();
-    // The fingers are 1.8 cm thick and keep the collision margin.
+    // The open fingers (as thick as the robot model's) keep the collision margin.
     const double fingers =
-        std::max(0.0, grasp_opening(c, widest) / 2 + 0.02 + c.options().collision.margin - half);
+        std::max(0.0, grasp_opening(c, widest) / 2 + world::finger_geometry(c.robot()).thickness +
+                          c.options().collision.margin - half);
     room = (room - Eigen::Vector2d(fingers, fingers)).cwiseMax(0.0);
   }
   std::vector<Placement> targets;

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "motion/grasp.h"
+#include "world/gripper.h"
 #include "world/state.h"
 
 namespace di::tamp {
@@ -83,20 +85,6 @@ SkillResult fail(const Scene& s, SkillContext& c, Failure f, std::string reason)
   return SkillBuilder(s, c).fail(f, std::move(reason));
 }
 
-std::optional<world::JointVector> solve_ik(SkillContext& c, world::CollisionChecker& checker,
-                                           const Scene& s, const Pose& tcp,
-                                           const world::JointVector& seed,
-                                           const world::JointVector* near, int restarts) {
-  world::IkOptions ik = c.options().ik;
-  ik.restarts = restarts;
-  return c.robot().ik_filtered(
-      s.robot.base.inverse() * tcp, seed, c.rng(),
-      [&](const world::JointVector& q) {
-        return (near == nullptr || (q - *near).cwiseAbs().maxCoeff() < 1.0) && checker.valid(q);
-      },
-      ik);
-}
-
 struct Effect {
   std::string property;
   double value;
@@ -109,9 +97,9 @@ SkillResult touch(const Scene& scene, int target, const std::string& label,
   SkillBuilder b(scene, c);
   const Body& t = body(scene, target);
   const Pose tcp_now = world::tcp_world(scene, c.robot(), scene.robot.joints);
-  // Height of the tcp above the tip that touches: the finger tips reach 1 cm beyond the tcp; a held
+  // Height of the tcp above the tip that touches: the finger tips' reach beyond the tcp; a held
   // tool reaches down to its lowest point.
-  double reach = 0.01;
+  double reach = world::finger_geometry(c.robot()).reach;
   if (scene.robot.attached) {
     reach = tcp_now.translation().z() - world::bottom_z(body(scene, scene.robot.attached->body));
   }
@@ -119,24 +107,20 @@ SkillResult touch(const Scene& scene, int target, const std::string& label,
   const double gap = c.options().collision.margin + 0.02;
   Eigen::Vector3d at = t.pose.translation();
   at.z() = world::top_z(t) + gap + reach;
-  const Pose home = world::tcp_world(scene, c.robot(), c.robot().home());
-  const Eigen::Vector3d rel = scene.robot.base.inverse() * at;
-  const double natural = world::yaw_of(home) + std::atan2(rel.y(), rel.x());
   std::string reason =
       fmt::format("cannot {} {}: no collision-free configuration above it", label, t.name);
   Failure failure = Failure::NoIk;
-  for (int k = 0; k < 6; ++k) {
-    const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);
-    const Pose pose = motion::top_grasp_pose(at, natural + step * kPi / 4);
+  for (double yaw : motion::alternating_yaws(motion::natural_yaw(c.robot(), scene, at), 6)) {
+    const Pose pose = motion::top_grasp_pose(at, yaw);
     Pose pre = pose;
     pre.translation().z() += c.options().approach_height;
     world::CollisionChecker& checker = c.checker_for(scene);
-    const auto q_pre =
-        solve_ik(c, checker, scene, pre, scene.robot.joints, nullptr, c.options().ik.restarts);
+    const auto q_pre = motion::solve_ik(c, checker, scene, pre, scene.robot.joints, nullptr,
+                                        c.options().ik.restarts);
     if (!q_pre)
       continue;
     checker.set_ignored(target, true);
-    const auto q_touch = solve_ik(c, checker, scene, pose, *q_pre, &*q_pre, 4);
+    const auto q_touch = motion::solve_ik(c, checker, scene, pose, *q_pre, &*q_pre, 4);
     if (!q_touch)
       continue;
     SkillBuilder attempt(b);
@@ -175,7 +159,8 @@ SkillResult shake(const Scene& scene, int held, const std::string& label, const 
   Pose up = now;
   up.translation().z() += 0.05;
   world::CollisionChecker& checker = c.checker_for(scene);
-  const auto q = solve_ik(c, checker, scene, up, scene.robot.joints, &scene.robot.joints, 4);
+  const auto q =
+      motion::solve_ik(c, checker, scene, up, scene.robot.joints, &scene.robot.joints, 4);
   if (!q)
     return b.fail(Failure::NoIk,
                   fmt::format("cannot {} {}: no room above", label, body(scene, held).name));
