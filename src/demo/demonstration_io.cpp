@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "demo/demonstration.h"
+#include "tamp/arguments.h"
 #include "tamp/signature.h"
 #include "world/scene_io.h"
 
@@ -114,21 +115,18 @@ void check_action(const ActionSegment& a, std::span<const DemoObject> objects, i
   const auto id = sig.find_action(a.action);
   if (!id)
     field::fail(w + ".name", fmt::format("unknown action '{}'", a.action));
-  const auto& types = sig.actions[static_cast<std::size_t>(*id)].parameter_types;
-  if (a.args.size() != types.size()) {
-    field::fail(w + ".args", fmt::format("'{}' takes {} argument(s), got {}", a.action,
-                                         types.size(), a.args.size()));
-  }
-  for (std::size_t k = 0; k < a.args.size(); ++k) {
-    const std::string& name = a.args[k];
+  std::vector<tamp::ArgumentInfo> args;
+  for (const std::string& name : a.args) {
     const auto it = std::find_if(objects.begin(), objects.end(),
                                  [&](const DemoObject& o) { return o.name == name; });
-    const std::string where = fmt::format("{}.args[{}]", w, k);
     if (it == objects.end())
-      field::fail(where, fmt::format("unknown object '{}'", name));
-    if (!sig.is_a(it->type, types[k]))
-      field::fail(where,
-                  fmt::format("'{}' is a {}, '{}' needs a {}", name, it->type, a.action, types[k]));
+      args.push_back({.name = name, .type = std::nullopt, .fixture = std::nullopt, .known = false});
+    else
+      args.push_back({.name = name, .type = it->type, .fixture = std::nullopt, .known = true});
+  }
+  if (const auto e = tamp::argument_error(sig, sig.actions[static_cast<std::size_t>(*id)], args)) {
+    field::fail(e->argument ? fmt::format("{}.args[{}]", w, *e->argument) : w + ".args",
+                e->message);
   }
   if (a.first < 0 || a.last >= frames) {
     field::fail(w, fmt::format("segment [{}, {}] is out of range (frames 0 to {})", a.first, a.last,

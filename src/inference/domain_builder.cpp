@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "tamp/arguments.h"
 
 namespace di::inference {
 
@@ -91,20 +92,21 @@ class TrajectoryChecker {
 
   void check_args(const std::vector<std::string>& args, const tamp::ElementSignature& sig,
                   const std::string& at) const {
-    if (args.size() != sig.parameter_types.size())
-      fail(fmt::format("{}: '{}' takes {} arguments, got {}", at, sig.name,
-                       sig.parameter_types.size(), args.size()));
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      auto o = objects_.find(args[i]);
-      if (o == objects_.end())
-        fail(fmt::format("{}: undeclared object '{}'", at, args[i]));
-      pddl::TypeId want = type_id(signature_, sig.parameter_types[i], "'" + sig.name + "'");
-      if (!signature_.types.is_subtype(o->second, want))
-        fail(fmt::format("{}: object '{}' of type '{}' cannot be argument {} of '{}' (type '{}')",
-                         at, args[i],
-                         signature_.types.types[static_cast<std::size_t>(o->second)].name, i + 1,
-                         sig.name, sig.parameter_types[i]));
+    std::vector<tamp::ArgumentInfo> infos;
+    for (const std::string& name : args) {
+      const auto o = objects_.find(name);
+      if (o == objects_.end()) {
+        infos.push_back(
+            {.name = name, .type = std::nullopt, .fixture = std::nullopt, .known = false});
+      } else {
+        infos.push_back({.name = name,
+                         .type = signature_.types.types[static_cast<std::size_t>(o->second)].name,
+                         .fixture = std::nullopt,
+                         .known = true});
+      }
     }
+    if (const auto e = tamp::argument_error(signature_, sig, infos))
+      fail(fmt::format("{}: {}", at, e->message));
   }
 
   void check_state(const LogicalState& state, const std::string& what) const {

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "core/error.h"
+#include "tamp/arguments.h"
 #include "tamp/signature.h"
 #include "world/scene_io.h"
 
@@ -76,22 +77,18 @@ NamedAtom goal_atom_from_json(const JsonField& j, std::span<const ObjectDecl> ob
   const auto p = sig.find_predicate(atom.predicate);
   if (!p)
     j.fail(fmt::format("unknown predicate '{}' (not in the vocabulary)", atom.predicate));
-  const std::vector<std::string>& types =
-      sig.predicates[static_cast<std::size_t>(*p)].parameter_types;
-  if (atom.args.size() != types.size()) {
-    j.fail(fmt::format("'{}' takes {} argument(s), got {}", atom.predicate, types.size(),
-                       atom.args.size()));
-  }
-  for (std::size_t k = 0; k < atom.args.size(); ++k) {
-    const std::string& name = atom.args[k];
+  std::vector<ArgumentInfo> args;
+  for (const std::string& name : atom.args) {
     const auto it = std::find_if(objects.begin(), objects.end(),
                                  [&](const ObjectDecl& o) { return o.name == name; });
     if (it == objects.end())
-      j.fail(fmt::format("unknown object '{}' (not in objects)", name));
-    if (!sig.is_a(it->type, types[k])) {
-      j.fail(fmt::format("argument {} of '{}' must be of type {}, and '{}' is a {}", k + 1,
-                         atom.predicate, types[k], name, it->type));
-    }
+      args.push_back({.name = name, .type = std::nullopt, .fixture = std::nullopt, .known = false});
+    else
+      args.push_back({.name = name, .type = it->type, .fixture = std::nullopt, .known = true});
+  }
+  if (const auto e = argument_error(sig, sig.predicates[static_cast<std::size_t>(*p)], args)) {
+    const bool unknown = e->argument && !args[*e->argument].known;
+    j.fail(unknown ? e->message + " (not in objects)" : e->message);
   }
   return atom;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "motion/grasp.h"
+#include "tamp/arguments.h"
 #include "world/gripper.h"
 #include "world/state.h"
 
@@ -604,12 +605,18 @@ bool Vocabulary::holds(const Scene& scene, const NamedAtom& atom) const {
     return false;
   }
   std::vector<ObjectRef> refs;
+  std::vector<ArgumentInfo> args;
   for (const std::string& name : atom.args) {
     const auto r = resolve(scene, name);
     if (!r)
       return false;
     refs.push_back(*r);
+    args.push_back({.name = name, .type = std::nullopt, .fixture = r->fixture, .known = true});
   }
+  // An atom whose arguments are of the wrong kind (a fixture where P reads a body: the classifiers
+  // would read its index as a body's) cannot hold.
+  if (argument_error(signature_, signature_.predicates[static_cast<std::size_t>(*p)], args))
+    return false;
   return holds(*p, scene, refs);
 }
 

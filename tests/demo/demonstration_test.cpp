@@ -158,7 +158,7 @@ TEST_F(BadDemonstration, EachGetsAClearError) {
       {"frames[0].robot.joints: expected an array of 7 element(s), got 6",
        [](Json& j) { j["frames"][0]["robot"]["joints"].erase(0); }},
       {"demonstration@1", [](Json& j) { j["format"] = "domain-infer/scene@1"; }},
-      {"'b0' is a block, 'label' needs a pen",
+      {"actions[0].args[1]: argument 2 of 'label' must be of type pen, and 'b0' is a block",
        [](Json& j) {
          j["actions"][0]["name"] = "label";
          j["actions"][0]["args"] = {"b1", "b0"};

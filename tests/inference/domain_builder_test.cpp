@@ -276,14 +276,14 @@ TEST(DomainBuilder, RejectsMalformedTrajectories) {
     }
   };
   expect_error(trajectory({step("fly", {"a"}, {}, {})}), "unknown action 'fly'");
-  expect_error(trajectory({step("pick", {"a", "b"}, {}, {})}), "takes 1 arguments, got 2");
-  expect_error(trajectory({step("pick", {"z"}, {}, {})}), "undeclared object 'z'");
+  expect_error(trajectory({step("pick", {"a", "b"}, {}, {})}), "takes 1 argument(s), got 2");
+  expect_error(trajectory({step("pick", {"z"}, {}, {})}), "unknown object 'z'");
   expect_error(trajectory({step("pick", {"a"}, {{"shiny", {"a"}}}, {})}),
                "unknown predicate 'shiny'");
-  expect_error(trajectory({step("pick", {"a"}, {}, {{"on", {"a"}}})}), "'on' takes 2 arguments");
+  expect_error(trajectory({step("pick", {"a"}, {}, {{"on", {"a"}}})}), "'on' takes 2 argument(s)");
   LogicalTrajectory bad_type = trajectory({step("pick", {"a"}, {}, {})});
   bad_type.objects[0].type = "item";
-  expect_error(bad_type, "cannot be argument 1 of 'pick'");
+  expect_error(bad_type, "argument 1 of 'pick' must be of type");
   LogicalTrajectory unknown_type = trajectory({});
   unknown_type.objects[0].type = "gadget";
   expect_error(unknown_type, "unknown type 'gadget'");

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "tamp/arguments.h"
 #include "tasks/tasks.h"
 #include "tests/support/json_mutations.h"
 #include "world/scene_io.h"
@@ -126,6 +127,35 @@ TEST(ProblemFile, AtomsReadBackFromTheirText) {
                           "(on (b1) b0)", "(on b1) b0)"}) {
     EXPECT_THROW(atom_from_text(bad, "x"), InputError) << bad;
   }
+}
+
+// Every predicate refuses a goal argument of the wrong type, naming the argument and its type.
+TEST(ProblemFile, EveryPredicateRefusesAWronglyTypedGoalArgument) {
+  const Json good = problem_to_json(tasks::generate("washing", 2, 0));  // sink, f0, f1
+  const std::string path = temp_path("typed.json");
+  const Signature& sig = standard_signature();
+  int refused = 0;
+  for (const ElementSignature& p : sig.predicates) {
+    for (std::size_t k = 0; k < p.parameter_types.size(); ++k) {
+      if (scene_kind(sig, p.parameter_types[k]) == SceneKind::Either)
+        continue;
+      // The sink where a fixture is asked for, f0 where a body is, but the other way at k.
+      std::string text = "(" + p.name;
+      for (std::size_t i = 0; i < p.parameter_types.size(); ++i) {
+        const bool fixture = scene_kind(sig, p.parameter_types[i]) == SceneKind::Fixture;
+        text += (i == k) != fixture ? " sink" : " f0";
+      }
+      text += ")";
+      Json j = good;
+      j["goal"][0] = text;
+      const std::string e = load_error(j.dump(), path);
+      const std::string expected = ": goal[0]: argument " + std::to_string(k + 1) + " of '" +
+                                   p.name + "' must be of type " + p.parameter_types[k];
+      EXPECT_NE(e.find(expected), std::string::npos) << text << ": " << e;
+      ++refused;
+    }
+  }
+  EXPECT_GE(refused, 17);
 }
 
 // Each malformed file gets its own message, naming the file and the field.

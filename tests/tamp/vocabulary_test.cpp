@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "motion/skills.h"
+#include "tamp/arguments.h"
 #include "world/robot.h"
 
 namespace di::tamp {
@@ -77,6 +78,70 @@ TEST_F(VocabularyTest, ClassifiersAgreeWithAHandBuiltScene) {
   EXPECT_FALSE(holds("nonsense", {"a"}));
   scene.bodies[3].properties["dirt"] = 0.8;
   EXPECT_FALSE(holds("clean", {"f"}));
+}
+
+// An argument of the wrong kind (a fixture where P reads a body, a body where it reads a fixture)
+// never holds: the classifiers index bodies and fixtures apart, and near(b, sink) used to read the
+// sink's index as body 0's, which is a, so it held like near(b, a).
+TEST_F(VocabularyTest, ArgumentsOfTheWrongKindNeverHold) {
+  EXPECT_TRUE(holds("near", {"b", "a"}));
+  EXPECT_FALSE(holds("near", {"b", "sink"}));
+  EXPECT_TRUE(holds("left-of", {"c", "a"}));
+  EXPECT_FALSE(holds("left-of", {"c", "sink"}));
+  EXPECT_FALSE(holds("clean", {"sink"}));  // a, body 0, has no dirt
+  EXPECT_TRUE(holds("in", {"f", "sink"}));
+  EXPECT_FALSE(holds("in", {"f", "a"}));
+  // Every predicate, every parameter that names a kind, with every choice of the other arguments.
+  const Signature& sig = v.signature();
+  const std::vector<std::string> names = {"a", "b", "c", "f", "sink"};
+  int checked = 0;
+  for (const ElementSignature& p : sig.predicates) {
+    const std::size_t n = p.parameter_types.size();
+    ASSERT_LE(n, 2u) << p.name << ": the loop below tries the other argument only";
+    for (std::size_t k = 0; k < n; ++k) {
+      const SceneKind kind = scene_kind(sig, p.parameter_types[k]);
+      if (kind == SceneKind::Either)
+        continue;
+      const std::string wrong = kind == SceneKind::Body ? "sink" : "a";
+      for (const std::string& other : names) {
+        std::vector<std::string> args(n, other);
+        args[k] = wrong;
+        EXPECT_FALSE(holds(p.name, args))
+            << p.name << " with " << wrong << " as argument " << k + 1 << " and " << other;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 5 * 17);
+}
+
+TEST(ArgumentError, NamesTheArgumentAndWhatItShouldBe) {
+  const Signature& sig = standard_signature();
+  const ElementSignature& near =
+      sig.predicates[static_cast<std::size_t>(*sig.find_predicate("near"))];
+  auto arg = [](std::string_view name, std::optional<std::string_view> type,
+                std::optional<bool> fixture, bool known = true) {
+    return ArgumentInfo{.name = name, .type = type, .fixture = fixture, .known = known};
+  };
+  const ArgumentInfo fixture[] = {arg("b1", std::nullopt, false), arg("sink", std::nullopt, true)};
+  const auto e = argument_error(sig, near, fixture);
+  ASSERT_TRUE(e);
+  ASSERT_TRUE(e->argument);
+  EXPECT_EQ(*e->argument, 1u);
+  EXPECT_EQ(
+      e->message,
+      "argument 2 of 'near' must be a body of the scene (type item), and 'sink' is a fixture");
+  const ArgumentInfo typed[] = {arg("b1", "block", std::nullopt),
+                                arg("sink", "sink", std::nullopt)};
+  EXPECT_EQ(argument_error(sig, near, typed)->message,
+            "argument 2 of 'near' must be of type item, and 'sink' is a sink");
+  const ArgumentInfo unknown[] = {arg("b1", "block", std::nullopt),
+                                  arg("ghost", std::nullopt, std::nullopt, false)};
+  EXPECT_EQ(argument_error(sig, near, unknown)->message, "unknown object 'ghost'");
+  EXPECT_EQ(argument_error(sig, near, std::span(typed, 1))->message,
+            "'near' takes 2 argument(s), got 1");
+  const ArgumentInfo fine[] = {arg("b1", "block", false), arg("b0", "block", false)};
+  EXPECT_FALSE(argument_error(sig, near, fine));
 }
 
 TEST_F(VocabularyTest, AbstractionListsExactlyTheTrueAtoms) {
