@@ -135,11 +135,15 @@ TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTasks, OracleGrid,
-                         ::testing::Values("stacking", "unstacking", "sorting", "washing",
-                                           "grilling", "cooking", "table-cleaning", "painting",
-                                           "hanoi", "unpack-and-cook", "cook-and-plate",
-                                           "labeling"),
+// Every task of task_list(), so that a new task cannot escape the grid.
+std::vector<std::string> task_names() {
+  std::vector<std::string> out;
+  for (const TaskInfo& t : task_list())
+    out.push_back(t.name);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTasks, OracleGrid, ::testing::ValuesIn(task_names()),
                          [](const auto& info) {
                            std::string s = info.param;
                            for (char& c : s)
