@@ -9,13 +9,14 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "tamp/arguments.h"
 
 namespace di::inference {
 
 namespace {
 
-using demo::LogicalState;
-using demo::NamedAtom;
+using tamp::LogicalState;
+using tamp::NamedAtom;
 
 std::string atom_text(const NamedAtom& atom) {
   std::string out = "(" + atom.predicate;
@@ -63,7 +64,7 @@ class TrajectoryChecker {
   TrajectoryChecker(const tamp::Signature& signature, const demo::LogicalTrajectory& trajectory,
                     std::string where)
       : signature_(signature), where_(std::move(where)) {
-    for (const demo::ObjectDecl& o : trajectory.objects) {
+    for (const tamp::ObjectDecl& o : trajectory.objects) {
       pddl::TypeId t = type_id(signature, o.type, where_ + ": object '" + o.name + "'");
       if (!objects_.emplace(o.name, t).second)
         fail(fmt::format("object '{}' is declared twice", o.name));
@@ -91,20 +92,21 @@ class TrajectoryChecker {
 
   void check_args(const std::vector<std::string>& args, const tamp::ElementSignature& sig,
                   const std::string& at) const {
-    if (args.size() != sig.parameter_types.size())
-      fail(fmt::format("{}: '{}' takes {} arguments, got {}", at, sig.name,
-                       sig.parameter_types.size(), args.size()));
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      auto o = objects_.find(args[i]);
-      if (o == objects_.end())
-        fail(fmt::format("{}: undeclared object '{}'", at, args[i]));
-      pddl::TypeId want = type_id(signature_, sig.parameter_types[i], "'" + sig.name + "'");
-      if (!signature_.types.is_subtype(o->second, want))
-        fail(fmt::format("{}: object '{}' of type '{}' cannot be argument {} of '{}' (type '{}')",
-                         at, args[i],
-                         signature_.types.types[static_cast<std::size_t>(o->second)].name, i + 1,
-                         sig.name, sig.parameter_types[i]));
+    std::vector<tamp::ArgumentInfo> infos;
+    for (const std::string& name : args) {
+      const auto o = objects_.find(name);
+      if (o == objects_.end()) {
+        infos.push_back(
+            {.name = name, .type = std::nullopt, .fixture = std::nullopt, .known = false});
+      } else {
+        infos.push_back({.name = name,
+                         .type = signature_.types.types[static_cast<std::size_t>(o->second)].name,
+                         .fixture = std::nullopt,
+                         .known = true});
+      }
     }
+    if (const auto e = tamp::argument_error(signature_, sig, infos))
+      fail(fmt::format("{}: {}", at, e->message));
   }
 
   void check_state(const LogicalState& state, const std::string& what) const {
@@ -148,11 +150,11 @@ std::string to_string(const FreeParameter& free) {
                            fmt::join(free.bound_in_demonstrations, " "));
 }
 
-std::string to_string(const demo::NamedAtom& atom) {
+std::string to_string(const tamp::NamedAtom& atom) {
   return atom_text(atom);
 }
 
-std::vector<LiftedAtom> lift(const tamp::Signature& signature, const demo::LogicalState& image,
+std::vector<LiftedAtom> lift(const tamp::Signature& signature, const tamp::LogicalState& image,
                              std::span<const std::string> args) {
   std::set<LiftedAtom> out;
   for (const NamedAtom& atom : image) {
@@ -294,15 +296,15 @@ BuiltDomain build_domain(const tamp::Signature& signature, const DomainSet& set,
   return builder.build(set);
 }
 
-BuiltProblem build_problem(const pddl::Domain& domain, std::span<const demo::ObjectDecl> objects,
-                           const demo::LogicalState& initial, std::span<const demo::NamedAtom> goal,
+BuiltProblem build_problem(const pddl::Domain& domain, std::span<const tamp::ObjectDecl> objects,
+                           const tamp::LogicalState& initial, std::span<const tamp::NamedAtom> goal,
                            const std::string& name) {
   BuiltProblem out;
   pddl::Problem& p = out.problem;
   p.name = name;
   p.domain_name = domain.name;
   std::map<std::string, pddl::ObjectId> ids;
-  for (const demo::ObjectDecl& o : objects) {
+  for (const tamp::ObjectDecl& o : objects) {
     auto t = domain.find_type(o.type);
     if (!t)
       throw InputError(

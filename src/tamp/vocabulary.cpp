@@ -6,6 +6,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "motion/grasp.h"
+#include "tamp/arguments.h"
+#include "world/gripper.h"
 #include "world/state.h"
 
 namespace di::tamp {
@@ -83,20 +86,6 @@ SkillResult fail(const Scene& s, SkillContext& c, Failure f, std::string reason)
   return SkillBuilder(s, c).fail(f, std::move(reason));
 }
 
-std::optional<world::JointVector> solve_ik(SkillContext& c, world::CollisionChecker& checker,
-                                           const Scene& s, const Pose& tcp,
-                                           const world::JointVector& seed,
-                                           const world::JointVector* near, int restarts) {
-  world::IkOptions ik = c.options().ik;
-  ik.restarts = restarts;
-  return c.robot().ik_filtered(
-      s.robot.base.inverse() * tcp, seed, c.rng(),
-      [&](const world::JointVector& q) {
-        return (near == nullptr || (q - *near).cwiseAbs().maxCoeff() < 1.0) && checker.valid(q);
-      },
-      ik);
-}
-
 struct Effect {
   std::string property;
   double value;
@@ -109,9 +98,9 @@ SkillResult touch(const Scene& scene, int target, const std::string& label,
   SkillBuilder b(scene, c);
   const Body& t = body(scene, target);
   const Pose tcp_now = world::tcp_world(scene, c.robot(), scene.robot.joints);
-  // Height of the tcp above the tip that touches: the finger tips reach 1 cm beyond the tcp; a held
+  // Height of the tcp above the tip that touches: the finger tips' reach beyond the tcp; a held
   // tool reaches down to its lowest point.
-  double reach = 0.01;
+  double reach = world::finger_geometry(c.robot()).reach;
   if (scene.robot.attached) {
     reach = tcp_now.translation().z() - world::bottom_z(body(scene, scene.robot.attached->body));
   }
@@ -119,24 +108,20 @@ SkillResult touch(const Scene& scene, int target, const std::string& label,
   const double gap = c.options().collision.margin + 0.02;
   Eigen::Vector3d at = t.pose.translation();
   at.z() = world::top_z(t) + gap + reach;
-  const Pose home = world::tcp_world(scene, c.robot(), c.robot().home());
-  const Eigen::Vector3d rel = scene.robot.base.inverse() * at;
-  const double natural = world::yaw_of(home) + std::atan2(rel.y(), rel.x());
   std::string reason =
       fmt::format("cannot {} {}: no collision-free configuration above it", label, t.name);
   Failure failure = Failure::NoIk;
-  for (int k = 0; k < 6; ++k) {
-    const int step = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);
-    const Pose pose = motion::top_grasp_pose(at, natural + step * kPi / 4);
+  for (double yaw : motion::alternating_yaws(motion::natural_yaw(c.robot(), scene, at), 6)) {
+    const Pose pose = motion::top_grasp_pose(at, yaw);
     Pose pre = pose;
     pre.translation().z() += c.options().approach_height;
     world::CollisionChecker& checker = c.checker_for(scene);
-    const auto q_pre =
-        solve_ik(c, checker, scene, pre, scene.robot.joints, nullptr, c.options().ik.restarts);
+    const auto q_pre = motion::solve_ik(c, checker, scene, pre, scene.robot.joints, nullptr,
+                                        c.options().ik.restarts);
     if (!q_pre)
       continue;
     checker.set_ignored(target, true);
-    const auto q_touch = solve_ik(c, checker, scene, pose, *q_pre, &*q_pre, 4);
+    const auto q_touch = motion::solve_ik(c, checker, scene, pose, *q_pre, &*q_pre, 4);
     if (!q_touch)
       continue;
     SkillBuilder attempt(b);
@@ -175,7 +160,8 @@ SkillResult shake(const Scene& scene, int held, const std::string& label, const 
   Pose up = now;
   up.translation().z() += 0.05;
   world::CollisionChecker& checker = c.checker_for(scene);
-  const auto q = solve_ik(c, checker, scene, up, scene.robot.joints, &scene.robot.joints, 4);
+  const auto q =
+      motion::solve_ik(c, checker, scene, up, scene.robot.joints, &scene.robot.joints, 4);
   if (!q)
     return b.fail(Failure::NoIk,
                   fmt::format("cannot {} {}: no room above", label, body(scene, held).name));
@@ -612,31 +598,36 @@ bool Vocabulary::is_a(std::string_view type, std::string_view parameter) const {
   return signature_.is_a(type, parameter);
 }
 
-bool Vocabulary::holds(const Scene& scene, const demo::NamedAtom& atom) const {
+bool Vocabulary::holds(const Scene& scene, const NamedAtom& atom) const {
   const auto p = signature_.find_predicate(atom.predicate);
   if (!p || signature_.predicates[static_cast<std::size_t>(*p)].parameter_types.size() !=
                 atom.args.size()) {
     return false;
   }
   std::vector<ObjectRef> refs;
+  std::vector<ArgumentInfo> args;
   for (const std::string& name : atom.args) {
     const auto r = resolve(scene, name);
     if (!r)
       return false;
     refs.push_back(*r);
+    args.push_back({.name = name, .type = std::nullopt, .fixture = r->fixture, .known = true});
   }
+  // An atom whose arguments are of the wrong kind (a fixture where P reads a body: the classifiers
+  // would read its index as a body's) cannot hold.
+  if (argument_error(signature_, signature_.predicates[static_cast<std::size_t>(*p)], args))
+    return false;
   return holds(*p, scene, refs);
 }
 
 void Vocabulary::for_each_ground(
-    const Scene& scene, std::span<const demo::ObjectDecl> objects,
-    std::span<const std::string> only,
-    const std::function<void(int, std::span<const ObjectRef>,
-                             std::span<const demo::ObjectDecl* const>)>& visit) const {
+    const Scene& scene, std::span<const ObjectDecl> objects, std::span<const std::string> only,
+    const std::function<void(int, std::span<const ObjectRef>, std::span<const ObjectDecl* const>)>&
+        visit) const {
   std::vector<ObjectRef> refs;
-  std::vector<const demo::ObjectDecl*> present;
+  std::vector<const ObjectDecl*> present;
   std::vector<std::optional<pddl::TypeId>> present_type;  // looked up once, not per predicate
-  for (const demo::ObjectDecl& o : objects) {
+  for (const ObjectDecl& o : objects) {
     if (const auto r = resolve(scene, o.name)) {
       refs.push_back(*r);
       present.push_back(&o);
@@ -648,7 +639,7 @@ void Vocabulary::for_each_ground(
            signature_.types.is_subtype(*present_type[o], *parameter);
   };
   std::vector<ObjectRef> args;
-  std::vector<const demo::ObjectDecl*> decls;
+  std::vector<const ObjectDecl*> decls;
   std::vector<std::size_t> pick;
   for (std::size_t p = 0; p < signature_.predicates.size(); ++p) {
     const ElementSignature& sig = signature_.predicates[p];
@@ -684,18 +675,16 @@ void Vocabulary::for_each_ground(
   }
 }
 
-demo::LogicalState Vocabulary::abstract(const Scene& scene,
-                                        std::span<const demo::ObjectDecl> objects,
-                                        std::span<const std::string> only,
-                                        const Slack& slack) const {
-  demo::LogicalState state;
+LogicalState Vocabulary::abstract(const Scene& scene, std::span<const ObjectDecl> objects,
+                                  std::span<const std::string> only, const Slack& slack) const {
+  LogicalState state;
   for_each_ground(
       scene, objects, only,
-      [&](int p, std::span<const ObjectRef> args, std::span<const demo::ObjectDecl* const> decls) {
+      [&](int p, std::span<const ObjectRef> args, std::span<const ObjectDecl* const> decls) {
         if (!classifiers_[static_cast<std::size_t>(p)](scene, args, slack))
           return;
-        demo::NamedAtom atom{signature_.predicates[static_cast<std::size_t>(p)].name, {}};
-        for (const demo::ObjectDecl* d : decls)
+        NamedAtom atom{signature_.predicates[static_cast<std::size_t>(p)].name, {}};
+        for (const ObjectDecl* d : decls)
           atom.args.push_back(d->name);
         state.insert(std::move(atom));
       });
@@ -703,16 +692,16 @@ demo::LogicalState Vocabulary::abstract(const Scene& scene,
 }
 
 std::vector<GroundAtom> Vocabulary::ground_atoms(const Scene& scene,
-                                                 std::span<const demo::ObjectDecl> objects,
+                                                 std::span<const ObjectDecl> objects,
                                                  std::span<const std::string> only) const {
   std::vector<GroundAtom> out;
   for_each_ground(
       scene, objects, only,
-      [&](int p, std::span<const ObjectRef> args, std::span<const demo::ObjectDecl* const> decls) {
+      [&](int p, std::span<const ObjectRef> args, std::span<const ObjectDecl* const> decls) {
         GroundAtom g{p,
                      {args.begin(), args.end()},
                      {signature_.predicates[static_cast<std::size_t>(p)].name, {}}};
-        for (const demo::ObjectDecl* d : decls)
+        for (const ObjectDecl* d : decls)
           g.atom.args.push_back(d->name);
         out.push_back(std::move(g));
       });
