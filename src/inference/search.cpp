@@ -1,6 +1,7 @@
 #include "inference/search.h"
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 #include <fmt/format.h>
@@ -31,8 +32,10 @@ class Run {
     result.method = options.method;
   }
 
+  const DomainBuilder& builder() const { return builder_; }
   const tamp::Signature& signature() const { return builder_.signature(); }
   int problem_count() const { return tester_.problem_count(); }
+  std::vector<std::string> goal_predicates() const { return tester_.goal_predicates(); }
 
   // plan(D, Q_v) for `set`; throws BudgetExhausted, before testing, when a budget is used up.
   TestOutcome test(const DomainSet& set, const std::string& stage, const std::string& change,
@@ -107,8 +110,16 @@ class Run {
 void run_ours(Run& run, const Scores& scores) {
   const tamp::Signature& sig = run.signature();
   DomainSet d = top_domain_set(sig, scores);
+  const GoalSupport support = goal_support(run.builder(), scores, d, run.goal_predicates());
+  for (Element e : support.added)
+    d.insert(e);
+  run.result.goal_support = support.added;
   std::vector<Element> priority = priority_list(sig, scores, d);
-  std::vector<Element> element_list = by_descending_score(sig, scores, d.elements());
+  std::vector<Element> element_list;
+  for (Element e : by_descending_score(sig, scores, d.elements()))
+    if (std::find(support.predicates.begin(), support.predicates.end(), e) ==
+        support.predicates.end())
+      element_list.push_back(e);
   run.current = d;
   bool solved = run.test(d, "initial", "").solved;
   std::size_t next = 0;
@@ -229,7 +240,55 @@ void run_hill_climbing(Run& run, Rng& rng, int plateau_moves) {
   run.contract(d, added);
 }
 
+// Whether demonstrated action `action` adds predicate `predicate`: an atom of its post-image over P
+// that its precondition lacks.
+bool adds(const DomainBuilder& builder, int action, int predicate) {
+  if (builder.instance_count(action) == 0)
+    return false;
+  const std::vector<LiftedAtom>& pre = builder.precondition(action);
+  for (const LiftedAtom& atom : builder.post_image(action))
+    if (atom.predicate == predicate && !std::binary_search(pre.begin(), pre.end(), atom))
+      return true;
+  return false;
+}
+
 }  // namespace
+
+GoalSupport goal_support(const DomainBuilder& builder, const Scores& scores, const DomainSet& top,
+                         const std::vector<std::string>& goal_predicates) {
+  const tamp::Signature& sig = builder.signature();
+  GoalSupport out;
+  DomainSet d = top;
+  for (const std::string& name : goal_predicates) {
+    const std::optional<int> p = sig.find_predicate(name);
+    if (!p)
+      throw InputError(fmt::format(
+          "the validation problems' goals use predicate '{}', which the vocabulary lacks", name));
+    const Element e = Element::predicate(*p);
+    out.predicates.push_back(e);
+    if (!d.contains(e)) {
+      d.insert(e);
+      out.added.push_back(e);
+    }
+  }
+  const int action_count = static_cast<int>(sig.actions.size());
+  for (Element goal : out.predicates) {
+    std::vector<Element> achievers;
+    bool achieved = false;
+    for (int a = 0; a < action_count && !achieved; ++a) {
+      if (!adds(builder, a, goal.index))
+        continue;
+      achieved = d.contains(Element::action(a));
+      achievers.push_back(Element::action(a));
+    }
+    if (achieved || achievers.empty())
+      continue;
+    const Element best = by_descending_score(sig, scores, std::move(achievers)).front();
+    d.insert(best);
+    out.added.push_back(best);
+  }
+  return out;
+}
 
 std::string to_string(Method method) {
   switch (method) {
@@ -287,6 +346,9 @@ Json to_json(const tamp::Signature& signature, const SearchResult& result) {
   j["solved"] = result.solved;
   j["predicates"] = predicate_names(signature, result.domain_set);
   j["actions"] = action_names(signature, result.domain_set);
+  j["goal_support"] = Json::array();
+  for (Element e : result.goal_support)
+    j["goal_support"].push_back(describe(signature, e));
   j["size"] = result.size;
   j["unbuilt_actions"] = result.unbuilt_actions;
   j["free_parameters"] = Json::array();

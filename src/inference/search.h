@@ -4,10 +4,19 @@
 //
 // Methods (all single contraction pass, justified by Assumption 1: once removing e from D fails,
 // removing e from any subset of D fails too, so a removal that failed need not be retried):
-//   kOurs (Algorithm 1): D = ω_top; while plan(D, Q_v) fails: add top(L) to D, append it to the
-//     element list, pop it from L. Then D_optm = D; for each e of the element list (ω_top's
-//     elements by descending score, then the added ones in order): if plan(D_optm − e) succeeds,
-//     D_optm = D_optm − e. Fails if L runs out before D solves Q_v.
+//   kOurs (Algorithm 1): D = ω_top ∪ goal_support (below); while plan(D, Q_v) fails: add top(L)
+//     to D, append it to the element list, pop it from L. Then D_optm = D; for each e of the
+//     element list (D's first elements by descending score, then the added ones in order) except
+//     the goal predicates: if plan(D_optm − e) succeeds, D_optm = D_optm − e. Fails if L runs out
+//     before D solves Q_v.
+//     Goal support (beyond the paper): the estimator cannot score highly what no training task
+//     made relevant, such as the goal predicate of a new task, and Algorithm 1 would then expand
+//     through every better-scored element before reaching it. Two facts need no test: a domain
+//     without a predicate of Q_v's goals cannot state them (every test fails, so the goal
+//     predicates are in every answer and are never tried for removal), and a goal that does not
+//     already hold needs an action that adds its predicate. So D starts with the goal predicates
+//     and, for each one no action of D adds, the best-scored demonstrated action that adds it
+//     (its lifted post-image over P minus its precondition, domain_builder.h).
 //   kRib (random initial, blind): ω = each element of P ∪ A independently with probability
 //     `rib_inclusion` (seeded); while not solved, add a uniformly random element outside ω; then
 //     contract over ω's elements in a random (seeded) order. Scores are not used.
@@ -77,9 +86,20 @@ struct TraceEntry {
   double time_s = 0;  // since the search started
 };
 
+// What goal support adds to ω_top (kOurs): the goal predicates outside it, then the achievers it
+// chose, in that order.
+struct GoalSupport {
+  std::vector<Element> predicates;  // Q_v's goal predicates (all of them, in ω_top or not)
+  std::vector<Element> added;       // elements outside `top` that goal support adds
+};
+// Throws InputError naming a goal predicate the builder's signature lacks.
+GoalSupport goal_support(const DomainBuilder& builder, const Scores& scores, const DomainSet& top,
+                         const std::vector<std::string>& goal_predicates);
+
 struct SearchResult {
   Method method = Method::kOurs;
   DomainSet domain_set;
+  std::vector<Element> goal_support;  // GoalSupport::added (kOurs)
   pddl::Domain domain;                         // built from domain_set
   std::vector<std::string> unbuilt_actions;    // actions of domain_set without demonstrations
   std::vector<FreeParameter> free_parameters;  // of `domain` (domain_builder.h)
@@ -105,7 +125,7 @@ struct SearchResult {
 SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
                     const SearchOptions& options = {});
 
-// {"method", "solved", "predicates", "actions", "size", "unbuilt_actions", "free_parameters":
+// {"method", "solved", "predicates", "actions", "goal_support": ["predicate labeled", …], "size", "unbuilt_actions", "free_parameters":
 //  [{"action", "parameter": "?x2", "bound_in_demonstrations": ["(on ?x1 ?x2)", …]}, …],
 //  "motion_queries", "memoized_motion_queries", "planner_calls", "repeated_plans", "tests",
 //  "time_s", "budget_exhausted", "budget_reason", "limited_tests", "failure", "trace": [{"stage",

@@ -240,4 +240,11 @@ TestOutcome SymbolicTester::test(const DomainSet& /*set*/, const pddl::Domain& d
   return outcome;
 }
 
+std::vector<std::string> SymbolicTester::goal_predicates() const {
+  std::vector<tamp::NamedAtom> goals;
+  for (const LogicalProblem& p : problems_)
+    goals.insert(goals.end(), p.goal.begin(), p.goal.end());
+  return predicate_names_of(goals);
+}
+
 }  // namespace di::inference

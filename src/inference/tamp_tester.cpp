@@ -171,4 +171,11 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
   return outcome;
 }
 
+std::vector<std::string> TampTester::goal_predicates() const {
+  std::vector<tamp::NamedAtom> goals;
+  for (const tamp::TampProblem& p : problems_)
+    goals.insert(goals.end(), p.goal.begin(), p.goal.end());
+  return predicate_names_of(goals);
+}
+
 }  // namespace di::inference

@@ -71,6 +71,7 @@ class TampTester : public Tester {
   explicit TampTester(std::vector<tamp::TampProblem> problems, TampTesterOptions options = {});
 
   int problem_count() const override { return static_cast<int>(problems_.size()); }
+  std::vector<std::string> goal_predicates() const override;
   TestOutcome test(const DomainSet& set, const pddl::Domain& domain,
                    const TestOptions& options = {}) override;
 

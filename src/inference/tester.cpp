@@ -1,5 +1,7 @@
 #include "inference/tester.h"
 
+#include <algorithm>
+
 namespace di::inference {
 
 Json to_json(const TestOutcome& outcome) {
@@ -15,6 +17,15 @@ Json to_json(const TestOutcome& outcome) {
   j["timed_out"] = outcome.timed_out;
   j["limit_hit"] = outcome.limit_hit;
   return j;
+}
+
+std::vector<std::string> predicate_names_of(std::span<const tamp::NamedAtom> goal) {
+  std::vector<std::string> names;
+  for (const tamp::NamedAtom& atom : goal)
+    names.push_back(atom.predicate);
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
 }
 
 }  // namespace di::inference

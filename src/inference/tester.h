@@ -14,12 +14,15 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "core/json.h"
 #include "core/timer.h"
 #include "inference/domain_set.h"
 #include "pddl/model.h"
+#include "tamp/logical_state.h"
 
 namespace di::inference {
 
@@ -54,11 +57,17 @@ struct TestOutcome {
 
 Json to_json(const TestOutcome& outcome);
 
+// The predicate names of `goal`, sorted, each once (for Tester::goal_predicates).
+std::vector<std::string> predicate_names_of(std::span<const tamp::NamedAtom> goal);
+
 class Tester {
  public:
   virtual ~Tester() = default;
   // |Q_v|.
   virtual int problem_count() const = 0;
+  // The predicates Q_v's goals are stated in (names, sorted, each once). A domain that lacks one
+  // cannot state that goal, so it solves no problem that has it.
+  virtual std::vector<std::string> goal_predicates() const = 0;
   // plan(D, Q_v). `set` is ω (the TAMP tester takes the motion planners C_D of ω's actions from
   // it); `domain` is the PDDL domain built from ω. Must be deterministic for the same inputs.
   virtual TestOutcome test(const DomainSet& set, const pddl::Domain& domain,

@@ -101,5 +101,35 @@ TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {
   EXPECT_EQ(j["ratios"].size(), 9u);
 }
 
+// The composed tasks were never trained on: the estimator misses what only they use (labeling's
+// goal predicate and action score near 0), and goal support puts those in D before the first test.
+// From one demonstration each, Algorithm 1 with the shipped estimators finds a domain that solves
+// fresh problems, with at most half the queries of Contraction where Contraction finds one at all.
+TEST(InferenceBenchmark, ComposedTasksFromOneDemonstrationWithTheLearnedScores) {
+  InferenceBenchOptions options;
+  options.tasks = {"unpack-and-cook", "cook-and-plate", "labeling"};
+  options.methods = {Method::kOurs, Method::kContraction};
+  options.demos = 1;
+  options.fresh_per_count = 1;
+  options.demo_seed_sets = 2;
+  options.fresh_at_max = 2;
+  options.scores = model_scores();
+  const auto rows = run_inference_benchmark(options);
+  std::map<std::string, const InferenceBenchRow*> ours, contraction;
+  for (const auto& r : rows)
+    (r.method == Method::kOurs ? ours : contraction)[r.task] = &r;
+  ASSERT_EQ(ours.size(), 3u);
+  for (const auto& [task, o] : ours) {
+    ASSERT_TRUE(o->solved) << task << ": " << o->failure;
+    EXPECT_EQ(o->fresh_solved, o->fresh_tried) << task << ": " << o->fresh_failure;
+    EXPECT_EQ(o->fresh_max_solved, o->fresh_max_tried) << task << ": " << o->fresh_max_failure;
+    EXPECT_EQ(o->fresh_max_tried, 4) << task;
+    const InferenceBenchRow* c = contraction.at(task);
+    if (c->solved) {
+      EXPECT_LE(o->motion_queries * 2, c->motion_queries) << task;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace di::experiments

@@ -1,5 +1,7 @@
 #include "inference/search.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -75,7 +77,7 @@ TEST_F(SearchTest, FullDomainIsComplete) {
 
 TEST_F(SearchTest, OursExpandsAndContractsToTheOracle) {
   Scores s = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
-  set_score(sig, s, "put-down", 0.45);  // an oracle element outside ω_top: expansion must add it
+  set_score(sig, s, "unstack", 0.45);  // an oracle element outside ω_top: expansion must add it
   set_score(sig, s, "painted", 0.7);    // a distractor inside ω_top: contraction must drop it
   SearchResult r = run(Method::kOurs, &s);
   EXPECT_TRUE(r.solved) << r.failure;
@@ -86,11 +88,55 @@ TEST_F(SearchTest, OursExpandsAndContractsToTheOracle) {
   EXPECT_EQ(r.trace[0].stage, "initial");
   EXPECT_FALSE(r.trace[0].outcome.solved);
   EXPECT_EQ(r.trace[1].stage, "expand");
-  EXPECT_EQ(r.trace[1].change, "+action put-down");
+  EXPECT_EQ(r.trace[1].change, "+action unstack");
   EXPECT_TRUE(r.trace[1].outcome.solved);
-  // Contraction tries every element of ω_top ∪ {put-down} once.
-  EXPECT_EQ(r.tests, 2 + oracle.size() + 1);
+  EXPECT_TRUE(r.goal_support.empty());  // ω_top holds the goal predicates and their achievers
+  // Contraction tries every element of ω_top ∪ {unstack} once, except the goal predicates (on,
+  // ontable).
+  EXPECT_EQ(r.tests, 2 + oracle.size() + 1 - 2);
+  for (const TraceEntry& t : r.trace)
+    EXPECT_TRUE(t.change != "-predicate on" && t.change != "-predicate ontable") << t.change;
   expect_consistent(r);
+}
+
+// Whatever element of the oracle domain the estimator misses (scored 0.01, below every
+// distractor), Algorithm 1 still finds the oracle domain. A goal predicate (on, ontable) or the only
+// action that adds one (stack, put-down) costs no expansion at all: goal support puts it in D
+// before the first test.
+TEST_F(SearchTest, GoalSupportAddsMissedGoalPredicatesAndTheirAchieversWithoutATest) {
+  const std::vector<std::string> goal_elements = {"on", "ontable", "stack", "put-down"};
+  for (Element missed : oracle.elements()) {
+    const std::string name = element_name(sig, missed);
+    SCOPED_TRACE(name);
+    Scores s = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
+    set_score(sig, s, name, 0.01);
+    SearchResult r = run(Method::kOurs, &s);
+    ASSERT_TRUE(r.solved) << r.failure;
+    EXPECT_EQ(r.domain_set, oracle) << to_string(sig, r.domain_set);
+    expect_consistent(r);
+    const bool goal_element =
+        std::find(goal_elements.begin(), goal_elements.end(), name) != goal_elements.end();
+    EXPECT_EQ(r.goal_support, goal_element ? std::vector<Element>{missed} : std::vector<Element>{});
+    EXPECT_EQ(r.trace[0].outcome.solved, goal_element);
+  }
+}
+
+// With every goal predicate and every achiever missed at once, goal support restores all four.
+TEST_F(SearchTest, GoalSupportListsGoalPredicatesThenAchievers) {
+  Scores s = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
+  for (const char* name : {"on", "ontable", "stack", "put-down"})
+    set_score(sig, s, name, 0.01);
+  const DomainSet top = top_domain_set(sig, s);
+  SymbolicTester tester(world, validation);
+  EXPECT_EQ(tester.goal_predicates(), (std::vector<std::string>{"on", "ontable"}));
+  GoalSupport g = goal_support(builder, s, top, tester.goal_predicates());
+  auto p = [&](const char* n) { return Element::predicate(*sig.find_predicate(n)); };
+  auto a = [&](const char* n) { return Element::action(*sig.find_action(n)); };
+  EXPECT_EQ(g.predicates, (std::vector<Element>{p("on"), p("ontable")}));
+  EXPECT_EQ(g.added, (std::vector<Element>{p("on"), p("ontable"), a("stack"), a("put-down")}));
+  // With ω_top already holding them, nothing is added.
+  EXPECT_TRUE(goal_support(builder, s, oracle, tester.goal_predicates()).added.empty());
+  EXPECT_THROW(goal_support(builder, s, top, {"no-such-predicate"}), InputError);
 }
 
 TEST_F(SearchTest, OursWithNoisyScoresFindsTheOracleAndGeneralizes) {
