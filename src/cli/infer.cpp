@@ -224,6 +224,12 @@ int run_infer(const InferFlags& flags) {
         fmt::print(" {} {:.2f}", inference::element_name(signature, e), scores->of(e));
       fmt::print("\n");
     }
+    if (!result.goal_support.empty()) {
+      fmt::print("; goal support (Q_v's goals need them):");
+      for (const inference::Element e : result.goal_support)
+        fmt::print(" {}", inference::element_name(signature, e));
+      fmt::print("\n");
+    }
     fmt::print("; {}: {} with {} elements {}\n", inference::to_string(result.method),
                result.solved ? "solved" : "not solved", result.size,
                inference::to_string(signature, result.domain_set));

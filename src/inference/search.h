@@ -99,7 +99,7 @@ GoalSupport goal_support(const DomainBuilder& builder, const Scores& scores, con
 struct SearchResult {
   Method method = Method::kOurs;
   DomainSet domain_set;
-  std::vector<Element> goal_support;  // GoalSupport::added (kOurs)
+  std::vector<Element> goal_support;           // GoalSupport::added (kOurs)
   pddl::Domain domain;                         // built from domain_set
   std::vector<std::string> unbuilt_actions;    // actions of domain_set without demonstrations
   std::vector<FreeParameter> free_parameters;  // of `domain` (domain_builder.h)
@@ -125,7 +125,8 @@ struct SearchResult {
 SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
                     const SearchOptions& options = {});
 
-// {"method", "solved", "predicates", "actions", "goal_support": ["predicate labeled", …], "size", "unbuilt_actions", "free_parameters":
+// {"method", "solved", "predicates", "actions", "goal_support": ["predicate labeled", …], "size",
+// "unbuilt_actions", "free_parameters":
 //  [{"action", "parameter": "?x2", "bound_in_demonstrations": ["(on ?x1 ?x2)", …]}, …],
 //  "motion_queries", "memoized_motion_queries", "planner_calls", "repeated_plans", "tests",
 //  "time_s", "budget_exhausted", "budget_reason", "limited_tests", "failure", "trace": [{"stage",

@@ -221,6 +221,25 @@ TEST(Cli, InferWithTheShippedModelSolvesStackingFromTheShippedDemonstration) {
                      "not both");
 }
 
+// Labeling's goal predicate and action occur in no training task, so the estimators score them near
+// 0; infer still finds the labeling domain, and says which elements Q_v's goals made it take.
+TEST(Cli, InferTakesWhatTheGoalsNeedEvenWhenTheEstimatorsMissIt) {
+  const std::string demo = temp_path("labeling-demo.json");
+  const std::string out = temp_path("labeling.pddl");
+  ASSERT_EQ(run("record --task labeling --objects 3 --seed 0 -o " + demo).status, 0);
+  const Outcome r =
+      run("infer --demo " + demo + " --task labeling --validation 3 -o " + out + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const di::Json j = di::parse_json(r.out, "stdout");
+  EXPECT_EQ(j["solved"], true);
+  EXPECT_LT(j["scores"]["predicates"]["labeled"].get<double>(), 0.5);
+  EXPECT_LT(j["scores"]["actions"]["label"].get<double>(), 0.5);
+  EXPECT_EQ(j["goal_support"], (di::Json{"predicate labeled", "action label"}));
+  EXPECT_NE(di::read_file(out).find("(:action label"), std::string::npos);
+  std::filesystem::remove(demo);
+  std::filesystem::remove(out);
+}
+
 TEST(Cli, PredictWritesScoresFromDemonstrationsOrAProblem) {
   const std::string scores = temp_path("scores.json");
   const Outcome d = run("predict --demo " + shipped("demos/hanoi-n3-s0.json") + " -o " + scores);

@@ -78,7 +78,7 @@ TEST_F(SearchTest, FullDomainIsComplete) {
 TEST_F(SearchTest, OursExpandsAndContractsToTheOracle) {
   Scores s = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
   set_score(sig, s, "unstack", 0.45);  // an oracle element outside ω_top: expansion must add it
-  set_score(sig, s, "painted", 0.7);    // a distractor inside ω_top: contraction must drop it
+  set_score(sig, s, "painted", 0.7);   // a distractor inside ω_top: contraction must drop it
   SearchResult r = run(Method::kOurs, &s);
   EXPECT_TRUE(r.solved) << r.failure;
   EXPECT_FALSE(r.budget_exhausted);
@@ -100,8 +100,8 @@ TEST_F(SearchTest, OursExpandsAndContractsToTheOracle) {
 }
 
 // Whatever element of the oracle domain the estimator misses (scored 0.01, below every
-// distractor), Algorithm 1 still finds the oracle domain. A goal predicate (on, ontable) or the only
-// action that adds one (stack, put-down) costs no expansion at all: goal support puts it in D
+// distractor), Algorithm 1 still finds the oracle domain. A goal predicate (on, ontable) or the
+// only action that adds one (stack, put-down) costs no expansion at all: goal support puts it in D
 // before the first test.
 TEST_F(SearchTest, GoalSupportAddsMissedGoalPredicatesAndTheirAchieversWithoutATest) {
   const std::vector<std::string> goal_elements = {"on", "ontable", "stack", "put-down"};
