@@ -46,26 +46,32 @@ Signature make_standard_signature() {
   pred("heavy", {"item"});
   pred("upright", {"item"});
 
-  auto act = [&](std::string name, std::vector<std::string> types) {
-    sig.actions.push_back({std::move(name), std::move(types)});
-  };
-  act("pick", {"item"});
-  act("put-down", {"item"});
-  act("stack", {"item", "item"});
-  act("unstack", {"item", "item"});
-  act("take-out", {"item", "place"});
-  act("put-in", {"item", "place"});
-  act("wash", {"item", "sink"});
-  act("cook", {"item", "stove"});
-  act("paint", {"item"});
-  act("label", {"item", "pen"});
-  act("move", {"disc", "object", "object"});
-  act("dry", {"item"});
-  act("cool", {"item"});
+  for (const ActionDeclaration& a : standard_actions())
+    sig.actions.push_back({a.name, a.parameter_types});
   return sig;
 }
 
 }  // namespace
+
+const std::vector<ActionDeclaration>& standard_actions() {
+  using enum HandRequirement;
+  static const std::vector<ActionDeclaration> actions = {
+      {"pick", {"item"}, kEmpty},
+      {"put-down", {"item"}, kHoldsFirst},
+      {"stack", {"item", "item"}, kHoldsFirst},
+      {"unstack", {"item", "item"}, kEmpty},
+      {"take-out", {"item", "place"}, kEmpty},
+      {"put-in", {"item", "place"}, kHoldsFirst},
+      {"wash", {"item", "sink"}, kEmpty},
+      {"cook", {"item", "stove"}, kEmpty},
+      {"paint", {"item"}, kEmpty},
+      {"label", {"item", "pen"}, kHoldsLast},
+      {"move", {"disc", "object", "object"}, kEmpty},
+      {"dry", {"item"}, kHoldsFirst},
+      {"cool", {"item"}, kHoldsFirst},
+  };
+  return actions;
+}
 
 const Signature& standard_signature() {
   static const Signature sig = make_standard_signature();

@@ -40,6 +40,26 @@ struct Signature {
   }
 };
 
+// What an action asks of the gripper before its skill runs (the vocabulary's skills check it, so a
+// skill refuses a request the world cannot meet with the reason).
+enum class HandRequirement {
+  kEmpty,       // the gripper holds nothing
+  kHoldsFirst,  // it holds the first argument
+  kHoldsLast,   // it holds the last argument (a tool: label's pen)
+};
+
+// One action of A, declared once: its name, its parameter types (the arity follows) and its hand
+// requirement. Signature::actions and the vocabulary's skills are both made from these; an
+// item-typed parameter must name a body of the scene.
+struct ActionDeclaration {
+  std::string name;
+  std::vector<std::string> parameter_types;
+  HandRequirement hand = HandRequirement::kEmpty;
+};
+
+// The actions of the standard vocabulary, in signature order.
+const std::vector<ActionDeclaration>& standard_actions();
+
 // The signature of the one vocabulary every task draws from (Vocabulary::standard() adds the
 // classifiers and skills): its types, P and A. Built once; cheap to reach, with no world behind it,
 // so loaders of files over the vocabulary need nothing else.

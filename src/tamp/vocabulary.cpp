@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -205,58 +207,12 @@ std::vector<Eigen::Vector2d> free_spots(const Scene& s, const Body& held, SkillC
   return out;
 }
 
-int require_body(const Scene& s, std::string_view name) {
-  return s.find_body(name);
-}
-
 // Something rests on body i; `slack` makes that easier (positive) or harder, like a classifier's.
 bool covered(const Scene& s, int i, const Slack& slack = {}) {
   return !world::bodies_on(s, i, 0.005 + slack.distance, -slack.distance).empty();
 }
 
 using Names = std::span<const std::string>;
-
-std::optional<SkillResult> check_arity(std::string_view name, std::size_t n, Names a,
-                                       const Scene& s, SkillContext& c) {
-  if (a.size() != n) {
-    return fail(s, c, Failure::BadRequest,
-                fmt::format("{} takes {} argument(s), got {}", name, n, a.size()));
-  }
-  return std::nullopt;
-}
-
-// Resolves the body arguments of a skill; fails with BadRequest naming the unknown one.
-std::optional<SkillResult> bodies_of(std::string_view action, Names a, std::size_t count,
-                                     const Scene& s, SkillContext& c, std::vector<int>& out) {
-  for (std::size_t k = 0; k < count; ++k) {
-    const int i = require_body(s, a[k]);
-    if (i < 0) {
-      return fail(s, c, Failure::BadRequest,
-                  fmt::format("cannot {}: no body named '{}'", action, a[k]));
-    }
-    out.push_back(i);
-  }
-  return std::nullopt;
-}
-
-std::optional<SkillResult> not_holding_check(std::string_view action, const Scene& s,
-                                             SkillContext& c) {
-  if (s.robot.attached) {
-    return fail(s, c, Failure::AlreadyHolding,
-                fmt::format("cannot {}: the gripper holds {}", action,
-                            body(s, s.robot.attached->body).name));
-  }
-  return std::nullopt;
-}
-
-std::optional<SkillResult> holding_check(std::string_view action, const Scene& s, int i,
-                                         SkillContext& c) {
-  if (!s.holding(i)) {
-    return fail(s, c, Failure::NotHolding,
-                fmt::format("cannot {} {}: it is not in the gripper", action, body(s, i).name));
-  }
-  return std::nullopt;
-}
 
 SkillResult chain(const Scene& start, const SkillResult& first, const SkillResult& second,
                   SkillContext& c) {
@@ -274,114 +230,82 @@ SkillResult chain(const Scene& start, const SkillResult& first, const SkillResul
   return r;
 }
 
-motion::SkillLibrary make_skills() {
-  motion::SkillLibrary lib;
-  lib.add("pick", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("pick", 1, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("pick", a, 1, s, c, b))
-      return *bad;
-    if (auto bad = not_holding_check("pick", s, c))
-      return *bad;
-    if (!on_table(s, b[0])) {
-      return fail(s, c, Failure::BadRequest,
-                  fmt::format("cannot pick {}: it is not on the table", a[0]));
-    }
-    return motion::pick(s, a[0], c);
-  });
-  lib.add("put-down", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("put-down", 1, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("put-down", a, 1, s, c, b))
-      return *bad;
-    if (auto bad = holding_check("put down", s, b[0], c))
-      return *bad;
-    SkillResult last = fail(s, c, Failure::TargetOccupied,
-                            fmt::format("cannot put down {}: no free spot on the table", a[0]));
-    for (const Eigen::Vector2d& p : free_spots(s, body(s, b[0]), c, 8)) {
-      const double yaw = std::atan2(p.y(), p.x());
-      SkillResult r = motion::place_on_table(s, p.x(), p.y(), yaw, c);
-      if (r.ok())
-        return r;
-      last = r;
-    }
-    return last;
-  });
-  lib.add("stack", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("stack", 2, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("stack", a, 2, s, c, b))
-      return *bad;
-    if (auto bad = holding_check("stack", s, b[0], c))
-      return *bad;
-    return motion::place_on(s, a[1], c);
-  });
-  lib.add("unstack", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("unstack", 2, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("unstack", a, 2, s, c, b))
-      return *bad;
-    if (auto bad = not_holding_check("unstack", s, c))
-      return *bad;
-    if (!world::rests_on(body(s, b[0]), body(s, b[1]), kRestTolerance)) {
-      return fail(s, c, Failure::BadRequest,
-                  fmt::format("cannot unstack {} from {}: it is not on it", a[0], a[1]));
-    }
-    return motion::pick(s, a[0], c);
-  });
-  lib.add("take-out", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("take-out", 2, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("take-out", a, 1, s, c, b))
-      return *bad;
-    if (auto bad = not_holding_check("take out", s, c))
-      return *bad;
-    const int f = s.find_fixture(a[1]);
-    if (f < 0 || !inside_fixture(s, b[0], f)) {
-      return fail(s, c, Failure::BadRequest,
-                  fmt::format("cannot take {} out of {}: it is not in it", a[0], a[1]));
-    }
-    return motion::pick(s, a[0], c);
-  });
-  lib.add("put-in", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("put-in", 2, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("put-in", a, 1, s, c, b))
-      return *bad;
-    if (auto bad = holding_check("put", s, b[0], c))
-      return *bad;
-    // Plans against neighbours made wider by the room the open fingers need, so that whatever is
-    // put in can be taken out again (conservative: a path clear of the wider bodies is clear).
-    Scene wide = s;
-    for (std::size_t i = 0; i < wide.bodies.size(); ++i) {
-      if (!wide.holding(static_cast<int>(i))) {
-        wide.bodies[i].extents.head<2>() += Eigen::Vector2d(0.05, 0.05);
-      }
-    }
-    SkillResult r = motion::place_in(wide, a[1], c);
-    if (r.ok()) {
-      for (std::size_t i = 0; i < r.scene.bodies.size(); ++i)
-        r.scene.bodies[i].extents = s.bodies[i].extents;
-      return r;
-    }
-    // Crowded: the true neighbours.
-    return motion::place_in(s, a[1], c);
-  });
+// The part of a skill its declaration does not say. It runs after the arity, the bodies and the
+// hand requirement have been checked; `b` holds the scene index of each item-typed argument, in
+// order.
+using SkillBody =
+    std::function<SkillResult(const Scene&, Names, const std::vector<int>& b, SkillContext&)>;
+
+struct SkillDefinition {
+  std::string verb;  // in messages: "cannot put down b1: …"
+  SkillBody body;
+};
+
+// The skill bodies, by action name.
+std::map<std::string, SkillDefinition, std::less<>> skill_definitions() {
+  std::map<std::string, SkillDefinition, std::less<>> defs;
+  defs["pick"] = {"pick", [](const Scene& s, Names a, const std::vector<int>& b, SkillContext& c) {
+                    if (!on_table(s, b[0])) {
+                      return fail(s, c, Failure::BadRequest,
+                                  fmt::format("cannot pick {}: it is not on the table", a[0]));
+                    }
+                    return motion::pick(s, a[0], c);
+                  }};
+  defs["put-down"] = {
+      "put down", [](const Scene& s, Names a, const std::vector<int>& b, SkillContext& c) {
+        SkillResult last = fail(s, c, Failure::TargetOccupied,
+                                fmt::format("cannot put down {}: no free spot on the table", a[0]));
+        for (const Eigen::Vector2d& p : free_spots(s, body(s, b[0]), c, 8)) {
+          const double yaw = std::atan2(p.y(), p.x());
+          SkillResult r = motion::place_on_table(s, p.x(), p.y(), yaw, c);
+          if (r.ok())
+            return r;
+          last = r;
+        }
+        return last;
+      }};
+  defs["stack"] = {"stack", [](const Scene& s, Names a, const std::vector<int>&, SkillContext& c) {
+                     return motion::place_on(s, a[1], c);
+                   }};
+  defs["unstack"] = {
+      "unstack", [](const Scene& s, Names a, const std::vector<int>& b, SkillContext& c) {
+        if (!world::rests_on(body(s, b[0]), body(s, b[1]), kRestTolerance)) {
+          return fail(s, c, Failure::BadRequest,
+                      fmt::format("cannot unstack {} from {}: it is not on it", a[0], a[1]));
+        }
+        return motion::pick(s, a[0], c);
+      }};
+  defs["take-out"] = {
+      "take out", [](const Scene& s, Names a, const std::vector<int>& b, SkillContext& c) {
+        const int f = s.find_fixture(a[1]);
+        if (f < 0 || !inside_fixture(s, b[0], f)) {
+          return fail(s, c, Failure::BadRequest,
+                      fmt::format("cannot take {} out of {}: it is not in it", a[0], a[1]));
+        }
+        return motion::pick(s, a[0], c);
+      }};
+  defs["put-in"] = {"put", [](const Scene& s, Names a, const std::vector<int>&, SkillContext& c) {
+                      // Plans against neighbours made wider by the room the open fingers need, so
+                      // that whatever is put in can be taken out again (conservative: a path clear
+                      // of the wider bodies is clear).
+                      Scene wide = s;
+                      for (std::size_t i = 0; i < wide.bodies.size(); ++i) {
+                        if (!wide.holding(static_cast<int>(i))) {
+                          wide.bodies[i].extents.head<2>() += Eigen::Vector2d(0.05, 0.05);
+                        }
+                      }
+                      SkillResult r = motion::place_in(wide, a[1], c);
+                      if (r.ok()) {
+                        for (std::size_t i = 0; i < r.scene.bodies.size(); ++i)
+                          r.scene.bodies[i].extents = s.bodies[i].extents;
+                        return r;
+                      }
+                      // Crowded: the true neighbours.
+                      return motion::place_in(s, a[1], c);
+                    }};
   auto at_fixture = [](std::string action, Fixture::Kind kind, std::vector<Effect> effects) {
-    return [action, kind, effects](const Scene& s, Names a, SkillContext& c) {
-      if (auto bad = check_arity(action, 2, a, s, c))
-        return *bad;
-      std::vector<int> b;
-      if (auto bad = bodies_of(action, a, 1, s, c, b))
-        return *bad;
-      if (auto bad = not_holding_check(action, s, c))
-        return *bad;
+    SkillBody run = [action, kind, effects](const Scene& s, Names a, const std::vector<int>& b,
+                                            SkillContext& c) {
       const int f = s.find_fixture(a[1]);
       if (f < 0 || fixture(s, f).kind != kind) {
         return fail(
@@ -394,83 +318,127 @@ motion::SkillLibrary make_skills() {
       }
       return touch(s, b[0], action, effects, c);
     };
+    return SkillDefinition{action, std::move(run)};
   };
-  lib.add("wash", at_fixture("wash", Fixture::Kind::Sink, {{"dirt", 0.0}, {"wetness", 1.0}}));
-  lib.add("cook",
-          at_fixture("cook", Fixture::Kind::Stove, {{"temperature", 90.0}, {"doneness", 1.0}}));
-  lib.add("paint", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("paint", 1, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("paint", a, 1, s, c, b))
-      return *bad;
-    if (auto bad = not_holding_check("paint", s, c))
-      return *bad;
-    if (covered(s, b[0])) {
-      return fail(s, c, Failure::Covered,
-                  fmt::format("cannot paint {}: it is covered by {}", a[0],
-                              body(s, world::bodies_on(s, b[0])[0]).name));
-    }
-    return touch(s, b[0], "paint", {{"paint", 1.0}}, c);
-  });
-  lib.add("label", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("label", 2, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("label", a, 2, s, c, b))
-      return *bad;
-    if (!s.holding(b[1])) {
-      return fail(s, c, Failure::NotHolding,
-                  fmt::format("cannot label {}: the pen {} is not in the gripper", a[0], a[1]));
-    }
-    if (s.holding(b[0]) || covered(s, b[0])) {
-      return fail(s, c, Failure::Covered,
-                  fmt::format("cannot label {}: its top is not free", a[0]));
-    }
-    return touch(s, b[0], "label", {{"label", 1.0}}, c);
-  });
-  lib.add("move", [](const Scene& s, Names a, SkillContext& c) {
-    if (auto bad = check_arity("move", 3, a, s, c))
-      return *bad;
-    std::vector<int> b;
-    if (auto bad = bodies_of("move", a, 1, s, c, b))
-      return *bad;
-    if (auto bad = not_holding_check("move", s, c))
-      return *bad;
-    const auto from = resolve(s, a[1]);
-    const auto to = resolve(s, a[2]);
-    if (!from || !to) {
-      return fail(s, c, Failure::BadRequest,
-                  fmt::format("cannot move {}: unknown {}", a[0], !from ? a[1] : a[2]));
-    }
-    const bool on_from = from->fixture
-                             ? rests_on_fixture(s, b[0], from->index)
-                             : world::rests_on(body(s, b[0]), body(s, from->index), kRestTolerance);
-    if (!on_from) {
-      return fail(s, c, Failure::BadRequest,
-                  fmt::format("cannot move {} from {}: it is not on it", a[0], a[1]));
-    }
-    const SkillResult up = motion::pick(s, a[0], c);
-    if (!up.ok())
-      return up;
-    const SkillResult down =
-        to->fixture ? motion::place_in(up.scene, a[2], c) : motion::place_on(up.scene, a[2], c);
-    return chain(s, up, down, c);
-  });
+  defs["wash"] = at_fixture("wash", Fixture::Kind::Sink, {{"dirt", 0.0}, {"wetness", 1.0}});
+  defs["cook"] =
+      at_fixture("cook", Fixture::Kind::Stove, {{"temperature", 90.0}, {"doneness", 1.0}});
+  defs["paint"] = {"paint",
+                   [](const Scene& s, Names a, const std::vector<int>& b, SkillContext& c) {
+                     if (covered(s, b[0])) {
+                       return fail(s, c, Failure::Covered,
+                                   fmt::format("cannot paint {}: it is covered by {}", a[0],
+                                               body(s, world::bodies_on(s, b[0])[0]).name));
+                     }
+                     return touch(s, b[0], "paint", {{"paint", 1.0}}, c);
+                   }};
+  defs["label"] = {"label",
+                   [](const Scene& s, Names a, const std::vector<int>& b, SkillContext& c) {
+                     if (s.holding(b[0]) || covered(s, b[0])) {
+                       return fail(s, c, Failure::Covered,
+                                   fmt::format("cannot label {}: its top is not free", a[0]));
+                     }
+                     return touch(s, b[0], "label", {{"label", 1.0}}, c);
+                   }};
+  defs["move"] = {
+      "move", [](const Scene& s, Names a, const std::vector<int>& b, SkillContext& c) {
+        const auto from = resolve(s, a[1]);
+        const auto to = resolve(s, a[2]);
+        if (!from || !to) {
+          return fail(s, c, Failure::BadRequest,
+                      fmt::format("cannot move {}: unknown {}", a[0], !from ? a[1] : a[2]));
+        }
+        const bool on_from =
+            from->fixture ? rests_on_fixture(s, b[0], from->index)
+                          : world::rests_on(body(s, b[0]), body(s, from->index), kRestTolerance);
+        if (!on_from) {
+          return fail(s, c, Failure::BadRequest,
+                      fmt::format("cannot move {} from {}: it is not on it", a[0], a[1]));
+        }
+        const SkillResult up = motion::pick(s, a[0], c);
+        if (!up.ok())
+          return up;
+        const SkillResult down =
+            to->fixture ? motion::place_in(up.scene, a[2], c) : motion::place_on(up.scene, a[2], c);
+        return chain(s, up, down, c);
+      }};
   auto held_effect = [](std::string action, Effect effect) {
-    return [action, effect](const Scene& s, Names a, SkillContext& c) {
-      if (auto bad = check_arity(action, 1, a, s, c))
-        return *bad;
-      std::vector<int> b;
-      if (auto bad = bodies_of(action, a, 1, s, c, b))
-        return *bad;
-      if (auto bad = holding_check(action, s, b[0], c))
-        return *bad;
-      return shake(s, b[0], action, effect, c);
-    };
+    SkillBody run = [action, effect](const Scene& s, Names, const std::vector<int>& b,
+                                     SkillContext& c) { return shake(s, b[0], action, effect, c); };
+    return SkillDefinition{action, std::move(run)};
   };
-  lib.add("dry", held_effect("dry", {"wetness", 0.0}));
-  lib.add("cool", held_effect("cool", {"temperature", 20.0}));
+  defs["dry"] = held_effect("dry", {"wetness", 0.0});
+  defs["cool"] = held_effect("cool", {"temperature", 20.0});
+  return defs;
+}
+
+// The checks every skill begins with, from its declaration: the arity, a body for each item-typed
+// argument, the hand requirement. Then the body runs.
+motion::SkillFunction checked_skill(const ActionDeclaration& declared, const Signature& signature,
+                                    SkillDefinition definition) {
+  std::vector<std::size_t> body_arguments;
+  for (std::size_t k = 0; k < declared.parameter_types.size(); ++k)
+    if (signature.is_a(declared.parameter_types[k], "item"))
+      body_arguments.push_back(k);
+  return [declared, body_arguments, definition = std::move(definition)](
+             const Scene& s, Names a, SkillContext& c) -> SkillResult {
+    const std::size_t arity = declared.parameter_types.size();
+    if (a.size() != arity) {
+      return fail(s, c, Failure::BadRequest,
+                  fmt::format("{} takes {} argument(s), got {}", declared.name, arity, a.size()));
+    }
+    std::vector<int> b;
+    for (std::size_t k : body_arguments) {
+      const int i = s.find_body(a[k]);
+      if (i < 0) {
+        return fail(s, c, Failure::BadRequest,
+                    fmt::format("cannot {}: no body named '{}'", declared.name, a[k]));
+      }
+      b.push_back(i);
+    }
+    const std::string& verb = definition.verb;
+    switch (declared.hand) {
+      case HandRequirement::kEmpty:
+        if (s.robot.attached) {
+          return fail(s, c, Failure::AlreadyHolding,
+                      fmt::format("cannot {}: the gripper holds {}", verb,
+                                  body(s, s.robot.attached->body).name));
+        }
+        break;
+      case HandRequirement::kHoldsFirst:
+        if (!s.holding(b.front())) {
+          return fail(s, c, Failure::NotHolding,
+                      fmt::format("cannot {} {}: it is not in the gripper", verb, a[0]));
+        }
+        break;
+      case HandRequirement::kHoldsLast:
+        if (!s.holding(b.back())) {
+          return fail(s, c, Failure::NotHolding,
+                      fmt::format("cannot {} {}: the {} {} is not in the gripper", verb, a[0],
+                                  declared.parameter_types.back(), a.back()));
+        }
+        break;
+    }
+    return definition.body(s, a, b, c);
+  };
+}
+
+// One skill per declared action; a declaration without a skill body, or a body without a
+// declaration, is a bug found at start-up.
+motion::SkillLibrary make_skills(const Signature& signature) {
+  motion::SkillLibrary lib;
+  auto definitions = skill_definitions();
+  for (const ActionDeclaration& declared : standard_actions()) {
+    auto it = definitions.find(declared.name);
+    if (it == definitions.end())
+      throw std::logic_error(
+          fmt::format("action '{}' is declared but has no skill", declared.name));
+    lib.add(declared.name, checked_skill(declared, signature, std::move(it->second)));
+    definitions.erase(it);
+  }
+  if (!definitions.empty())
+    throw std::logic_error(
+        fmt::format("skill '{}' has no action declaration", definitions.begin()->first));
   return lib;
 }
 
@@ -506,7 +474,7 @@ bool inside_fixture(const Scene& s, int i, int f, const Slack& slack) {
          centre_in_region(fx, b, slack.distance);
 }
 
-Vocabulary::Vocabulary() : signature_(standard_signature()), skills_(make_skills()) {
+Vocabulary::Vocabulary() : signature_(standard_signature()), skills_(make_skills(signature_)) {
   classifiers_.resize(signature_.predicates.size());
   // Each predicate of the signature gets its classifier; the types are the signature's, repeated
   // here so that a classifier is read next to the arguments it takes.

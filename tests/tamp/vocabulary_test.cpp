@@ -1,5 +1,6 @@
 #include "tamp/vocabulary.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "motion/skills.h"
@@ -171,6 +172,65 @@ TEST_F(VocabularyTest, HoldingFollowsTheGripper) {
   // Skills check their situation: b is not on the table.
   const std::string covered[] = {"a"};
   EXPECT_FALSE(v.skills().run("pick", scene, covered, context).ok());
+}
+
+// Every action's skill begins with the checks its declaration implies (standard_actions()): the
+// arity, a body for each item-typed argument, the hand requirement; each refusal says why.
+TEST_F(VocabularyTest, EveryDeclaredActionChecksItsArityBodiesAndHand) {
+  world::Robot robot = world::Robot::panda();
+  motion::MotionPlanner planner;
+  Rng rng(3);
+  motion::SkillContext context(robot, planner, rng);
+  const std::string c[] = {"c"};
+  const world::Scene holding_c = v.skills().run("pick", scene, c, context).scene;
+  ASSERT_TRUE(holding_c.robot.attached);
+  ASSERT_EQ(standard_actions().size(), v.signature().actions.size());
+  for (std::size_t i = 0; i < standard_actions().size(); ++i) {
+    const ActionDeclaration& declared = standard_actions()[i];
+    SCOPED_TRACE(declared.name);
+    EXPECT_EQ(v.signature().actions[i].name, declared.name);
+    EXPECT_EQ(v.signature().actions[i].parameter_types, declared.parameter_types);
+    // Arguments of the right arity: the held block for items, the sink for places, a otherwise.
+    std::vector<std::string> args;
+    for (const std::string& type : declared.parameter_types)
+      args.push_back(v.is_a(type, "item") ? "c" : v.is_a(type, "place") ? "sink" : "a");
+    auto run = [&](const world::Scene& in, const std::vector<std::string>& a) {
+      return v.skills().run(declared.name, in, a, context);
+    };
+    std::vector<std::string> longer = args;
+    longer.push_back("a");
+    const motion::SkillResult too_many = run(scene, longer);
+    EXPECT_EQ(too_many.failure, motion::Failure::BadRequest);
+    EXPECT_NE(too_many.reason.find(fmt::format("{} takes {} argument(s), got {}", declared.name,
+                                               args.size(), longer.size())),
+              std::string::npos)
+        << too_many.reason;
+    std::vector<std::string> unknown = args;
+    unknown[0] = "nobody";
+    EXPECT_NE(run(scene, unknown).reason.find("no body named 'nobody'"), std::string::npos);
+    switch (declared.hand) {
+      case HandRequirement::kEmpty: {
+        std::vector<std::string> other = args;
+        other[0] = "a";
+        const motion::SkillResult r = run(holding_c, other);
+        EXPECT_EQ(r.failure, motion::Failure::AlreadyHolding) << r.reason;
+        EXPECT_NE(r.reason.find("the gripper holds c"), std::string::npos) << r.reason;
+        break;
+      }
+      case HandRequirement::kHoldsFirst: {
+        const motion::SkillResult r = run(scene, args);
+        EXPECT_EQ(r.failure, motion::Failure::NotHolding) << r.reason;
+        EXPECT_NE(r.reason.find("c: it is not in the gripper"), std::string::npos) << r.reason;
+        break;
+      }
+      case HandRequirement::kHoldsLast: {
+        const motion::SkillResult r = run(scene, args);
+        EXPECT_EQ(r.failure, motion::Failure::NotHolding) << r.reason;
+        EXPECT_NE(r.reason.find("c is not in the gripper"), std::string::npos) << r.reason;
+        break;
+      }
+    }
+  }
 }
 
 }  // namespace
