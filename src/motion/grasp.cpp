@@ -7,6 +7,17 @@
 
 namespace di::motion {
 
+world::Pose top_grasp_pose(const Eigen::Vector3d& position, double yaw) {
+  world::Pose p = world::Pose::Identity();
+  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d z(0.0, 0.0, -1.0);
+  p.linear().col(0) = x;
+  p.linear().col(1) = z.cross(x);
+  p.linear().col(2) = z;
+  p.translation() = position;
+  return p;
+}
+
 double natural_yaw(const world::Robot& robot, const world::Scene& scene,
                    const Eigen::Vector3d& at) {
   const world::Pose home = world::tcp_world(scene, robot, robot.home());

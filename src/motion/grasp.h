@@ -1,8 +1,8 @@
 // Grasp geometry, in one place for every skill (motion's pick and place, the vocabulary's task
 // actions): the yaw the arm reaches most comfortably, the order in which other tool yaws are
 // tried, how far the fingers open around a body, and IK for a tool centre point pose that accepts
-// only collision-free configurations. The tool pose of a top grasp is top_grasp_pose
-// (motion/skills.h); the fingers' size comes from the robot model (world/gripper.h).
+// only collision-free configurations, and the tool pose of a top grasp. The fingers' size comes
+// from the robot model (world/gripper.h).
 #pragma once
 
 #include <numbers>
@@ -13,6 +13,10 @@
 #include "world/gripper.h"
 
 namespace di::motion {
+
+// The tool centre point pose of a top grasp: pointing straight down, its x axis at `yaw`, the
+// fingers closing along its y axis.
+world::Pose top_grasp_pose(const Eigen::Vector3d& position, double yaw);
 
 // Yaw of the tool that the arm reaches most comfortably at `at` (world frame): the yaw of the tool
 // at the robot's home configuration, turned about the base to face `at`.

@@ -16,17 +16,6 @@ using world::Body;
 using world::Pose;
 using world::Scene;
 
-Pose top_grasp_pose(const Eigen::Vector3d& position, double yaw) {
-  Pose p = Pose::Identity();
-  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0);
-  const Eigen::Vector3d z(0.0, 0.0, -1.0);
-  p.linear().col(0) = x;
-  p.linear().col(1) = z.cross(x);
-  p.linear().col(2) = z;
-  p.translation() = position;
-  return p;
-}
-
 namespace {
 
 constexpr double kPi = std::numbers::pi;

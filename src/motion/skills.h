@@ -140,10 +140,6 @@ class SkillBuilder {
   std::string problem_;
 };
 
-// The tool centre point pose of a top grasp: pointing straight down, its x axis at `yaw`, the
-// fingers closing along its y axis.
-world::Pose top_grasp_pose(const Eigen::Vector3d& position, double yaw);
-
 SkillResult pick(const world::Scene& scene, std::string_view body, SkillContext& context);
 // Puts the grasped body upright on the table with its centre at (x, y) and the given yaw.
 SkillResult place_on_table(const world::Scene& scene, double x, double y, double yaw,

@@ -62,7 +62,9 @@ class Vocabulary {
   // Skills by action name; each takes its action's arguments (object names).
   const motion::SkillLibrary& skills() const { return skills_; }
 
-  // The classifier of predicate `index` (into signature().predicates) on resolved arguments.
+  // The classifier of predicate `predicate` (into signature().predicates) on resolved arguments.
+  // The caller vouches for their kinds (ground_atoms gives only well-typed tuples); a fixture
+  // where the predicate reads a body would be read as a body's index.
   bool holds(int predicate, const world::Scene& scene, std::span<const ObjectRef> args,
              const Slack& slack = {}) const;
 
@@ -79,7 +81,9 @@ class Vocabulary {
   std::vector<GroundAtom> ground_atoms(const world::Scene& scene,
                                        std::span<const ObjectDecl> objects,
                                        std::span<const std::string> only = {}) const;
-  // One atom's truth; false when an argument is not in the scene or the name is not in P.
+  // One atom's truth; false when the name is not in P, the arity is wrong, an argument is not in
+  // the scene, or an argument is of the wrong kind (a fixture where the predicate reads a body, or
+  // the reverse).
   bool holds(const world::Scene& scene, const NamedAtom& atom) const;
 
  private:
