@@ -7,11 +7,11 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rng.h"
 #include "learning/backend.h"
-#include "planner/benchmarks.h"
 #include "tamp/vocabulary.h"
 
 namespace di::learning {
@@ -253,7 +253,7 @@ RelevanceModel train_relevance_model(const Dataset& dataset, const tamp::Signatu
 }
 
 std::string default_model_path() {
-  return planner::data_dir() + "/models/relevance.pt";
+  return data_path("models/relevance.pt");
 }
 
 }  // namespace di::learning

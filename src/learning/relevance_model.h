@@ -101,7 +101,8 @@ struct TrainOptions {
 RelevanceModel train_relevance_model(const Dataset& dataset, const tamp::Signature& signature,
                                      const TrainOptions& options = {});
 
-// data/models/relevance.pt of the data directory ($DI_DATA_DIR, else the source tree's data/).
+// models/relevance.pt of the data directory (core/data_dir.h: $DI_DATA_DIR, else the source tree's
+// data/).
 std::string default_model_path();
 
 }  // namespace di::learning

@@ -1,4 +1,3 @@
 add_library(di_planner STATIC grounding.cpp heuristics.cpp successor_generator.cpp search.cpp
                               planner.cpp benchmarks.cpp)
 target_link_libraries(di_planner PUBLIC di_pddl)
-target_compile_definitions(di_planner PRIVATE DI_DEFAULT_DATA_DIR="${DI_SOURCE_DIR}/data")

@@ -3,26 +3,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 
+#include "core/data_dir.h"
 #include "core/files.h"
 #include "core/rng.h"
 
-#ifndef DI_DEFAULT_DATA_DIR
-#define DI_DEFAULT_DATA_DIR "data"
-#endif
-
 namespace di::planner {
 
-std::string data_dir() {
-  if (const char* env = std::getenv("DI_DATA_DIR"); env != nullptr && *env != '\0')
-    return env;
-  return DI_DEFAULT_DATA_DIR;
-}
-
 std::string shipped_domain(const std::string& name) {
-  return read_file(data_dir() + "/pddl/" + name + "/domain.pddl");
+  return read_file(data_path("pddl/" + name + "/domain.pddl"));
 }
 
 namespace {

@@ -11,9 +11,7 @@
 
 namespace di::planner {
 
-// The shipped data directory: $DI_DATA_DIR if set, else the source tree's data/ (compiled in).
-std::string data_dir();
-// Text of data/pddl/<name>/domain.pddl.
+// Text of data/pddl/<name>/domain.pddl of the data directory (core/data_dir.h).
 std::string shipped_domain(const std::string& name);
 
 // Random initial and goal towers of `blocks` blocks.

@@ -10,15 +10,12 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "pddl/parser.h"
 #include "tamp/problem_io.h"
 #include "world/robot.h"
-
-#ifndef DI_DATA_DIR
-#define DI_DATA_DIR "data"
-#endif
 
 namespace di::tasks {
 
@@ -438,7 +435,7 @@ TampProblem load_problem(const std::string& path) {
 }
 
 std::string oracle_domain_path(std::string_view task) {
-  return fmt::format("{}/domains/{}.pddl", DI_DATA_DIR, find_task(task).name);
+  return data_path(fmt::format("domains/{}.pddl", find_task(task).name));
 }
 
 const pddl::Domain& oracle_domain(std::string_view task) {

@@ -51,7 +51,8 @@ void check_task(std::string_view task, const std::string& file);
 // and for a start configuration outside the Panda's joint limits.
 tamp::TampProblem load_problem(const std::string& path);
 
-// The shipped oracle domain (parsed once and kept).
+// The shipped oracle domain, domains/<task>.pddl of the data directory (core/data_dir.h), parsed
+// once and kept.
 std::string oracle_domain_path(std::string_view task);
 const pddl::Domain& oracle_domain(std::string_view task);
 

@@ -2,7 +2,6 @@
 # FCL, KDL, urdfdom and cairo stay private: no public header of this layer includes them.
 add_library(di_world STATIC robot.cpp gripper.cpp scene.cpp scene_io.cpp collision.cpp render.cpp)
 target_include_directories(di_world PUBLIC ${DI_SOURCE_DIR}/src)
-target_compile_definitions(di_world PRIVATE DI_DATA_DIR="${DI_SOURCE_DIR}/data")
 target_link_libraries(di_world PUBLIC di_core Eigen3::Eigen
                                PRIVATE urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES} fcl
                                        PkgConfig::CAIRO PkgConfig::FONTCONFIG)

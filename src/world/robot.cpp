@@ -12,12 +12,9 @@
 #include <map>
 #include <numbers>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/files.h"
-
-#ifndef DI_DATA_DIR
-#define DI_DATA_DIR "data"
-#endif
 
 namespace di::world {
 
@@ -301,7 +298,7 @@ Robot Robot::load(const std::string& urdf_path, const std::string& base_link,
 }
 
 std::string Robot::default_urdf_path() {
-  return std::string(DI_DATA_DIR) + "/robots/panda.urdf";
+  return data_path("robots/panda.urdf");
 }
 
 Robot Robot::panda() {

@@ -38,7 +38,7 @@ class Robot {
   // with seven revolute joints from `base_link` to `tcp_link`.
   static Robot load(const std::string& urdf_path, const std::string& base_link = "panda_link0",
                     const std::string& tcp_link = "panda_hand_tcp");
-  // The shipped Panda (data/robots/panda.urdf of the source tree this was built from).
+  // The shipped Panda (robots/panda.urdf of the data directory, core/data_dir.h), loaded once.
   static Robot panda();
   static std::string default_urdf_path();
 

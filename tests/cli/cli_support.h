@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/data_dir.h"
 #include "core/files.h"
 
 namespace di::cli_test {
@@ -45,12 +46,13 @@ inline Outcome run(const std::string& args) {
   return r;
 }
 
+// A file of the shipped data directory (core/data_dir.h): data/pddl/<rel>, data/<rel>.
 inline std::string data(const std::string& rel) {
-  return std::string(DI_SOURCE_DIR) + "/data/pddl/" + rel;
+  return di::data_path("pddl/" + rel);
 }
 
 inline std::string shipped(const std::string& rel) {
-  return std::string(DI_SOURCE_DIR) + "/data/" + rel;
+  return di::data_path(rel);
 }
 
 inline void expect_usage_error(const std::string& args, const std::string& fragment) {

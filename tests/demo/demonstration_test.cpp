@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
@@ -215,7 +216,7 @@ TEST_F(BadDemonstration, ConfigurationsOutsideTheJointLimitsAreRefusedAtLoad) {
 
 TEST(Demonstration, ShippedExamplesLoad) {
   for (const char* name : {"stacking-n3-s0.json", "hanoi-n3-s0.json"}) {
-    const Demonstration d = load_demonstration(std::string(DI_SOURCE_DIR) + "/data/demos/" + name);
+    const Demonstration d = load_demonstration(data_path("demos/" + std::string(name)));
     EXPECT_FALSE(d.actions.empty()) << name;
     EXPECT_EQ(logical_trajectory(d).steps.size(), d.actions.size());
   }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/data_dir.h"
 #include "demo/demonstration.h"
 #include "inference/domain_builder.h"
 #include "inference/scores.h"
@@ -179,8 +180,7 @@ TEST(TampTester, ACandidateThatFailsTheFirstPlanCostsWhatItCostWithOnePlan) {
 
 // The shipped stacking demonstration (3 blocks) and noisy scores around the stacking oracle.
 DomainBuilder shipped_stacking_demonstration() {
-  demo::Demonstration d =
-      demo::load_demonstration(std::string(DI_SOURCE_DIR) + "/data/demos/stacking-n3-s0.json");
+  demo::Demonstration d = demo::load_demonstration(data_path("demos/stacking-n3-s0.json"));
   return DomainBuilder(signature(), {demo::logical_trajectory(d)});
 }
 Scores stacking_scores() {

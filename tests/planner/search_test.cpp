@@ -64,10 +64,9 @@ int shortest_plan_length(const testing::Instance& i) {
 
 TEST(Search, BothSearchesSolveShippedProblemsWithValidPlans) {
   for (const char* name : {"blocksworld/p5", "hanoi/p3", "switches/p4"}) {
-    std::string dir =
-        data_dir() + "/pddl/" + std::string(name).substr(0, std::string(name).find('/'));
-    auto i =
-        parse(read_file(dir + "/domain.pddl"), read_file(data_dir() + "/pddl/" + name + ".pddl"));
+    std::string dir = data_path("pddl/" + std::string(name).substr(0, std::string(name).find('/')));
+    auto i = parse(read_file(dir + "/domain.pddl"),
+                   read_file(data_path("pddl/" + std::string(name) + ".pddl")));
     for (auto kind : {SearchKind::kGbfsFF, SearchKind::kAstar}) {
       Result r = solve_and_validate(i, search_options(kind));
       EXPECT_TRUE(r.solved()) << name << " " << to_string(kind);
@@ -170,7 +169,7 @@ TEST(Search, UnsolvableProblemsAreProvenUnsolvableByBothSearches) {
   (:init (handempty) (ontable a) (ontable b) (on c b) (clear a) (clear c))
   (:goal (on a a))))");
   // Switches: the goal cell is blocked, and the way round does not exist.
-  auto switches = parse(read_file(data_dir() + "/pddl/switches/domain.pddl"), R"(
+  auto switches = parse(read_file(data_path("pddl/switches/domain.pddl")), R"(
 (define (problem walled) (:domain switches) (:objects c1 c2 - cell)
   (:init (at hall) (adjacent hall c1) (adjacent c1 hall) (adjacent c1 c2) (blocked c2))
   (:goal (at c2))))");
@@ -184,8 +183,8 @@ TEST(Search, UnsolvableProblemsAreProvenUnsolvableByBothSearches) {
 }
 
 TEST(Search, NegativeGoalsAndPreconditionsAreRespected) {
-  auto i = parse(read_file(data_dir() + "/pddl/switches/domain.pddl"),
-                 read_file(data_dir() + "/pddl/switches/p4.pddl"));
+  auto i = parse(read_file(data_path("pddl/switches/domain.pddl")),
+                 read_file(data_path("pddl/switches/p4.pddl")));
   for (auto kind : {SearchKind::kGbfsFF, SearchKind::kAstar}) {
     Result r = solve_and_validate(i, search_options(kind));
     ASSERT_TRUE(r.solved());

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/data_dir.h"
 #include "core/files.h"
 #include "pddl/parser.h"
 #include "pddl/validator.h"

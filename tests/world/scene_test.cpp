@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rng.h"
@@ -122,7 +123,7 @@ TEST(Scene, AValueOfAnyKindAnywhereIsAnInputError) {
   const int refused = di::testing::expect_only_input_errors(
       j, [](const Json& v, const std::string& source) { return scene_from_json(v, source); });
   EXPECT_GT(refused, 300);
-  const Json shipped = read_json_file(std::string(DI_SOURCE_DIR) + "/data/scenes/tabletop.json");
+  const Json shipped = read_json_file(data_path("scenes/tabletop.json"));
   EXPECT_GT(di::testing::expect_only_input_errors(shipped,
                                                   [](const Json& v, const std::string& source) {
                                                     return scene_from_json(v, source);
