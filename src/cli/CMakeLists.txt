@@ -1,5 +1,5 @@
 # One file per subcommand; each only parses flags, calls a layer and prints.
-add_executable(domain-infer main.cpp command.cpp flags.cpp plan.cpp validate.cpp bench.cpp render.cpp bench_motion.cpp infer.cpp
+add_executable(domain-infer main.cpp command.cpp exit_status.cpp flags.cpp plan.cpp validate.cpp bench.cpp render.cpp bench_motion.cpp infer.cpp
   tasks.cpp vocabulary.cpp solve.cpp bench_tasks.cpp record.cpp abstract.cpp
   generate.cpp dataset.cpp train.cpp predict.cpp
   import_track.cpp export_track.cpp bench_tracks.cpp)

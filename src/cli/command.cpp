@@ -50,25 +50,17 @@ void report_error(const std::string& what, const SourceLocation& where, int exit
   fmt::print("{}\n", j.dump(-1, ' ', false, Ordered::error_handler_t::replace));
 }
 
-void report_error(const InputError& e, int exit_code) {
-  if (e.where().file.empty())
-    report_error(e.what(), {}, exit_code);
-  else
-    report_error(e.detail(), e.where(), exit_code);
+int report_current_exception() {
+  const ErrorReport r = describe_exception(std::current_exception());
+  report_error(r.what, r.where, r.exit_status);
+  return r.exit_status;
 }
 
 int guarded(const std::function<int()>& body) {
   try {
     return body();
-  } catch (const InputError& e) {
-    report_error(e, kExitBadInput);
-    return kExitBadInput;
-  } catch (const std::bad_alloc&) {
-    report_error("out of memory", {}, kExitLimit);
-    return kExitLimit;
-  } catch (const std::exception& e) {
-    report_error(std::string("internal error: ") + e.what(), {}, kExitBadInput);
-    return kExitBadInput;
+  } catch (...) {
+    return report_current_exception();
   }
 }
 

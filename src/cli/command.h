@@ -1,6 +1,6 @@
 // Shared plumbing of the domain-infer subcommands: each subcommand lives in its own file, registers
-// itself on the CLI11 app, and reports its exit status through `exit_code` (DESIGN.md: 0 success,
-// 1 a negative answer, 2 bad input or usage, 3 a limit hit).
+// itself on the CLI11 app, and reports its exit status through `exit_code` (cli/exit_status.h:
+// 0 success, 1 a negative answer, 2 bad input or usage, 3 a limit hit, 4 an internal error).
 //
 // Conventions every subcommand follows through the helpers here:
 //   - value flags go through a FlagSet (cli/flags.h), checked before the body runs;
@@ -15,16 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "cli/exit_status.h"
 #include "cli/flags.h"
 #include "core/error.h"
 #include "experiments/protocol.h"
 
 namespace di::cli {
-
-inline constexpr int kExitSuccess = 0;
-inline constexpr int kExitNegative = 1;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitLimit = 3;
 
 // Set by main from the whole command line, before any subcommand runs.
 void set_json_errors(bool on);  // --json was given: errors are JSON objects too
@@ -36,10 +32,12 @@ int verbosity();
 //   {"error": "<what>", "file": "<file>"|null, "line": n|null, "column": n|null, "exit": n}
 // where <what> is the message without its location.
 void report_error(const std::string& what, const SourceLocation& where, int exit_code);
-void report_error(const InputError& e, int exit_code);
+// Reports the exception being handled as describe_exception() says and returns its exit status.
+int report_current_exception();
 
-// Runs a subcommand body; bad input (di::InputError, also a FlagSet value) is reported and gives 2,
-// running out of memory gives 3, any other exception is an "internal error" with 2: never a crash.
+// Runs a subcommand body; an exception is reported and gives its status (cli/exit_status.h): bad
+// input (di::InputError, also a FlagSet value) 2, running out of memory 3, any other exception an
+// "internal error (a bug in domain-infer)" with 4: never a crash.
 int guarded(const std::function<int()>& body);
 // flags.check() first, inside the same guard.
 int guarded(const FlagSet& flags, const std::function<int()>& body);

@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     di::cli::report_error(usage_message(e) + " (see --help)", {}, di::cli::kExitBadInput);
     return di::cli::kExitBadInput;
+  } catch (...) {
+    // Subcommand bodies are guarded; this catches what escapes the set-up around them.
+    return di::cli::report_current_exception();
   }
   // Output is buffered: a full disk or a closed file shows only here.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
