@@ -28,16 +28,25 @@ struct SolveFlags {
   std::string render;
 };
 
-// Exactly one of the two ways to name the problem.
-tamp::TampProblem problem_of(const SolveFlags& f) {
+// Every check of the flags alone, before any file is read: a bad combination is reported as such,
+// also when a file it names is missing or malformed.
+void check_flags(const SolveFlags& f) {
+  // Exactly one of the two ways to name the problem.
   if (!f.problem.empty()) {
     if (!f.generated.task.empty() || f.objects_given)
       throw InputError("give either --problem F or --task T [--objects N], not both");
-    return tasks::load_problem(f.problem);
-  }
-  const GeneratorFlags& g = f.generated;
-  if (g.task.empty())
+  } else if (f.generated.task.empty()) {
     throw InputError("give the problem: --task T [--objects N] [--seed S], or --problem F");
+  }
+  if (!f.plan.empty() && f.replans > 0)
+    throw InputError("--replans applies to planning, not to executing a given --plan");
+}
+
+// After check_flags.
+tamp::TampProblem problem_of(const SolveFlags& f) {
+  if (!f.problem.empty())
+    return tasks::load_problem(f.problem);
+  const GeneratorFlags& g = f.generated;
   return tasks::generate(g.task, g.objects, g.seed);
 }
 
@@ -49,6 +58,8 @@ void render_execution(const tamp::TampProblem& problem, const tamp::SolveResult&
     auto more = motion::trajectory_frames(s.before, s.trajectory, robot, 2);
     frames.push_back(more.back());
   }
+  // Eight of the scenes at the steps' ends. motion::trajectory_frames thins the dense states
+  // within one trajectory (to the nearest index); this is across the steps, and keeps its picture.
   if (frames.size() > 8) {
     std::vector<world::Scene> pick;
     for (int k = 0; k < 8; ++k)
@@ -62,6 +73,7 @@ void render_execution(const tamp::TampProblem& problem, const tamp::SolveResult&
 }
 
 int run_solve(const SolveFlags& f) {
+  check_flags(f);
   std::vector<NamedPath> inputs;
   for (const auto& [flag, path] :
        {std::pair{"--problem", f.problem},
@@ -86,8 +98,6 @@ int run_solve(const SolveFlags& f) {
   options.keep_trajectory = !f.render.empty();
   tamp::SolveResult r;
   if (!f.plan.empty()) {
-    if (f.replans > 0)
-      throw InputError("--replans applies to planning, not to executing a given --plan");
     pddl::Problem planning;
     std::string why;
     (void)tamp::build_planning_problem(domain, problem, problem.scene, planning, why);

@@ -164,6 +164,26 @@ TEST(Cli, SolveProblemFileMatchesSolveTask) {
   }
 }
 
+// solve checks its flags before it reads a file: a bad combination is reported as such, not as the
+// missing file it names.
+TEST(Cli, SolveChecksFlagsBeforeReadingAnyFile) {
+  const std::string problem = temp_path("no-such-problem.json");
+  const std::string plan = temp_path("no-such-plan.txt");
+  const std::string domain = temp_path("no-such-domain.pddl");
+  for (const std::string& args :
+       {"solve --problem " + problem + " --plan " + plan + " --replans 2",
+        "solve --task stacking --domain " + domain + " --plan " + plan + " --replans 1",
+        "solve --problem " + problem + " --task stacking --domain " + domain}) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_TRUE(r.err.find("--replans applies to planning") != std::string::npos ||
+                r.err.find("not both") != std::string::npos)
+        << args << ": " << r.err;
+    for (const std::string& missing : {problem, plan, domain})
+      EXPECT_EQ(r.err.find(missing), std::string::npos) << args << ": " << r.err;
+  }
+}
+
 TEST(Cli, SolveTakesTheTaskOrAProblemFileNotBoth) {
   const std::string path = temp_path("both.json");
   ASSERT_EQ(run("generate --task stacking --objects 2 -o " + path).status, 0);
