@@ -41,11 +41,40 @@ DemoObject object_from_json(const JsonField& j, const world::Scene& setting) {
   return o;
 }
 
-Frame frame_from_json(const JsonField& j, const std::vector<const DemoObject*>& movable,
-                      const std::set<std::string>& names) {
-  Frame f;
-  f.time = j["time"].number();
-  const JsonField objects = j["objects"];
+// The movable objects (not fixtures), in their order: the order of a frame's poses.
+std::vector<const DemoObject*> movable_objects(std::span<const DemoObject> objects) {
+  std::vector<const DemoObject*> movable;
+  for (const DemoObject& o : objects)
+    if (!o.fixture)
+      movable.push_back(&o);
+  return movable;
+}
+
+// "setting": the scene without its movable bodies (the frames give their poses).
+world::Scene setting_from_json(const JsonField& j) {
+  world::Scene setting = world::scene_from_json(j);
+  setting.bodies.clear();
+  setting.robot.attached.reset();
+  return setting;
+}
+
+// "objects": at least one, no name twice.
+std::vector<DemoObject> objects_from_json(const JsonField& j, const world::Scene& setting) {
+  std::vector<DemoObject> objects;
+  std::set<std::string> names;
+  for (const JsonField& oj : j.elements(1)) {
+    DemoObject o = object_from_json(oj, setting);
+    if (!names.insert(o.name).second)
+      oj.fail(fmt::format("object '{}' declared twice", o.name));
+    objects.push_back(std::move(o));
+  }
+  return objects;
+}
+
+// A frame's "objects": the pose and properties of every movable object, and no unknown name.
+void object_states_from_json(const JsonField& objects,
+                             const std::vector<const DemoObject*>& movable,
+                             const std::set<std::string>& names, Frame& f) {
   for (const DemoObject* o : movable) {
     if (!objects.has(o->name.c_str()))
       objects.fail(fmt::format("missing the pose of '{}'", o->name));
@@ -58,8 +87,12 @@ Frame frame_from_json(const JsonField& j, const std::vector<const DemoObject*>& 
     if (!names.contains(key))
       value.fail(fmt::format("unknown object '{}'", key));
   }
-  const JsonField robot = j["robot"];
-  const std::vector<JsonField> joints = robot["joints"].elements(7, 7);
+}
+
+// A frame's "robot": the arm's joints, the gripper width and what the hand holds.
+void robot_state_from_json(const JsonField& robot, const std::vector<const DemoObject*>& movable,
+                           Frame& f) {
+  const std::vector<JsonField> joints = robot["joints"].elements(world::kArmDof, world::kArmDof);
   for (std::size_t k = 0; k < joints.size(); ++k)
     f.joints[static_cast<Eigen::Index>(k)] = joints[k].number();
   f.gripper = robot["gripper"].number();
@@ -79,7 +112,31 @@ Frame frame_from_json(const JsonField& j, const std::vector<const DemoObject*>& 
       f.held = static_cast<int>(it - movable.begin());
     }
   }
+}
+
+Frame frame_from_json(const JsonField& j, const std::vector<const DemoObject*>& movable,
+                      const std::set<std::string>& names) {
+  Frame f;
+  f.time = j["time"].number();
+  object_states_from_json(j["objects"], movable, names, f);
+  robot_state_from_json(j["robot"], movable, f);
   return f;
+}
+
+// "frames": at least one, in time order, each over `objects`.
+std::vector<Frame> frames_from_json(const JsonField& j, std::span<const DemoObject> objects) {
+  const std::vector<const DemoObject*> movable = movable_objects(objects);
+  std::set<std::string> names;
+  for (const DemoObject& o : objects)
+    names.insert(o.name);
+  std::vector<Frame> frames;
+  for (const JsonField& fj : j.elements(1)) {
+    Frame f = frame_from_json(fj, movable, names);
+    if (!frames.empty() && f.time < frames.back().time)
+      fj["time"].fail("time goes backwards");
+    frames.push_back(std::move(f));
+  }
+  return frames;
 }
 
 Json slack_to_json(const tamp::Slack& s) {
@@ -94,6 +151,21 @@ tamp::Slack slack_from_json(const JsonField& j) {
   if (s.fraction < 0 || s.fraction >= 1)
     j["fraction"].fail("expected a fraction from 0 to below 1");
   return s;
+}
+
+// "actions": segments over the frames, each checked against the vocabulary and the objects, in
+// order.
+std::vector<ActionSegment> actions_from_json(const JsonField& j,
+                                             std::span<const DemoObject> objects, int frames) {
+  std::vector<ActionSegment> actions;
+  int previous_last = 0;
+  for (const JsonField& aj : j.elements()) {
+    ActionSegment a = action_segment_from_json(aj, frames - 1);
+    check_action(a, objects, frames, previous_last, aj.where());
+    previous_last = a.last;
+    actions.push_back(std::move(a));
+  }
+  return actions;
 }
 
 }  // namespace
@@ -149,10 +221,7 @@ Json demonstration_to_json(const Demonstration& d) {
                        {"shape", o.shape},
                        {"size", {o.size.x(), o.size.y(), o.size.z()}}});
   }
-  std::vector<const DemoObject*> movable;
-  for (const DemoObject& o : d.objects)
-    if (!o.fixture)
-      movable.push_back(&o);
+  const std::vector<const DemoObject*> movable = movable_objects(d.objects);
   Json frames = Json::array();
   for (const Frame& f : d.frames) {
     Json objs = Json::object();
@@ -163,8 +232,9 @@ Json demonstration_to_json(const Demonstration& d) {
         o["properties"][k] = v;
       objs[movable[i]->name] = o;
     }
-    Json robot = {{"joints", std::vector<double>(f.joints.data(), f.joints.data() + 7)},
-                  {"gripper", f.gripper}};
+    Json robot = {
+        {"joints", std::vector<double>(f.joints.data(), f.joints.data() + world::kArmDof)},
+        {"gripper", f.gripper}};
     if (f.held) {
       robot["held"] =
           *f.held < 0 ? Json(nullptr) : Json(movable[static_cast<std::size_t>(*f.held)]->name);
@@ -183,41 +253,18 @@ Json demonstration_to_json(const Demonstration& d) {
   return out;
 }
 
+// The sections in the order their errors are reported.
 Demonstration demonstration_from_json(const JsonField& json) {
   json.check_format(kKind, kFormatVersion);
   Demonstration d;
   if (const auto task = json.optional("task"))
     d.task = task->text();
-  d.setting = world::scene_from_json(json["setting"]);
-  d.setting.bodies.clear();
-  d.setting.robot.attached.reset();
-  std::set<std::string> names;
-  for (const JsonField& oj : json["objects"].elements(1)) {
-    DemoObject o = object_from_json(oj, d.setting);
-    if (!names.insert(o.name).second)
-      oj.fail(fmt::format("object '{}' declared twice", o.name));
-    d.objects.push_back(std::move(o));
-  }
-  std::vector<const DemoObject*> movable;
-  for (const DemoObject& o : d.objects)
-    if (!o.fixture)
-      movable.push_back(&o);
-  for (const JsonField& fj : json["frames"].elements(1)) {
-    Frame f = frame_from_json(fj, movable, names);
-    if (!d.frames.empty() && f.time < d.frames.back().time)
-      fj["time"].fail("time goes backwards");
-    d.frames.push_back(std::move(f));
-  }
+  d.setting = setting_from_json(json["setting"]);
+  d.objects = objects_from_json(json["objects"], d.setting);
+  d.frames = frames_from_json(json["frames"], d.objects);
   if (const auto hysteresis = json.optional("hysteresis"))
     d.hysteresis = slack_from_json(*hysteresis);
-  int previous_last = 0;
-  const int frames = static_cast<int>(d.frames.size());
-  for (const JsonField& aj : json["actions"].elements()) {
-    ActionSegment a = action_segment_from_json(aj, frames - 1);
-    check_action(a, d.objects, frames, previous_last, aj.where());
-    previous_last = a.last;
-    d.actions.push_back(std::move(a));
-  }
+  d.actions = actions_from_json(json["actions"], d.objects, static_cast<int>(d.frames.size()));
   return d;
 }
 
