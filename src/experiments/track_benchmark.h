@@ -20,7 +20,8 @@
 namespace di::experiments {
 
 // Relevance scores for a task's search; the default (empty) is scores_around the oracle domain
-// (0.85 / 0.15, σ = 0.1, seeded), what the repository has until the learned estimator.
+// (0.85 / 0.15, σ = 0.1, seeded). The bench compares the domain inferred from a track with the one
+// inferred from its clean recording, so both searches get the same scores, whoever made them.
 using ScoresFor = std::function<inference::Scores(const std::string& task, std::uint64_t seed)>;
 
 struct TrackBenchOptions {
