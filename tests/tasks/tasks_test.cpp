@@ -119,13 +119,22 @@ TEST(Tasks, LoadedProblemsOfNoTaskHaveNoRulesAndUnknownTasksAreRefused) {
   std::filesystem::remove(path);
 }
 
-// The oracle solves 10 problems at every object count with plans the validator accepts.
+// The oracle solves 10 problems at every object count with plans the validator accepts. Under the
+// sanitizers, which make a solve several times slower (Hanoi's grid alone took 350 s), the grid
+// takes the first 3 seeds per count: the same code paths, checked for memory errors and undefined
+// behaviour, while the Release run checks all 10.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSeedsPerCount = 3;
+#else
+constexpr int kSeedsPerCount = 10;
+#endif
+
 class OracleGrid : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
   const TaskInfo& info = find_task(GetParam());
   for (int n = info.min_objects; n <= info.max_objects; ++n) {
-    for (int seed = 0; seed < 10; ++seed) {
+    for (int seed = 0; seed < kSeedsPerCount; ++seed) {
       const ProblemOutcome o =
           run_oracle_problem(info.name, n, static_cast<std::uint64_t>(seed), 30.0);
       const std::string id =
