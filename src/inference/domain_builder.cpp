@@ -240,6 +240,14 @@ const std::vector<LiftedAtom>& DomainBuilder::post_image(int action) const {
   return models_.at(static_cast<std::size_t>(action)).post;
 }
 
+bool DomainBuilder::adds(int action, int predicate) const {
+  const ActionModel& m = models_.at(static_cast<std::size_t>(action));
+  for (const LiftedAtom& atom : difference(m.post, m.pre))
+    if (atom.predicate == predicate)
+      return true;
+  return false;
+}
+
 BuiltDomain DomainBuilder::build(const DomainSet& set) const {
   BuiltDomain out;
   pddl::Domain& d = out.domain;

@@ -89,6 +89,10 @@ class DomainBuilder {
   // The lifted precondition and post-image intersection over all of P (before restriction to ω).
   const std::vector<LiftedAtom>& precondition(int action) const;
   const std::vector<LiftedAtom>& post_image(int action) const;
+  // Whether signature action `action` adds predicate `predicate` in every domain built with both:
+  // an atom of its post-image over P that its precondition lacks (restriction to ω keeps or drops
+  // it with the predicate). False for an action without demonstrations.
+  bool adds(int action, int predicate) const;
 
  private:
   struct ActionModel {

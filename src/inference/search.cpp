@@ -115,11 +115,11 @@ void run_ours(Run& run, const Scores& scores) {
     d.insert(e);
   run.result.goal_support = support.added;
   std::vector<Element> priority = priority_list(sig, scores, d);
-  std::vector<Element> element_list;
-  for (Element e : by_descending_score(sig, scores, d.elements()))
-    if (std::find(support.predicates.begin(), support.predicates.end(), e) ==
-        support.predicates.end())
-      element_list.push_back(e);
+  // The goal predicates are never tried for removal: without one, no problem of Q_v can be stated.
+  DomainSet removable = d;
+  for (Element e : support.predicates)
+    removable.erase(e);
+  std::vector<Element> element_list = by_descending_score(sig, scores, removable.elements());
   run.current = d;
   bool solved = run.test(d, "initial", "").solved;
   std::size_t next = 0;
@@ -240,18 +240,6 @@ void run_hill_climbing(Run& run, Rng& rng, int plateau_moves) {
   run.contract(d, added);
 }
 
-// Whether demonstrated action `action` adds predicate `predicate`: an atom of its post-image over P
-// that its precondition lacks.
-bool adds(const DomainBuilder& builder, int action, int predicate) {
-  if (builder.instance_count(action) == 0)
-    return false;
-  const std::vector<LiftedAtom>& pre = builder.precondition(action);
-  for (const LiftedAtom& atom : builder.post_image(action))
-    if (atom.predicate == predicate && !std::binary_search(pre.begin(), pre.end(), atom))
-      return true;
-  return false;
-}
-
 }  // namespace
 
 GoalSupport goal_support(const DomainBuilder& builder, const Scores& scores, const DomainSet& top,
@@ -276,7 +264,7 @@ GoalSupport goal_support(const DomainBuilder& builder, const Scores& scores, con
     std::vector<Element> achievers;
     bool achieved = false;
     for (int a = 0; a < action_count && !achieved; ++a) {
-      if (!adds(builder, a, goal.index))
+      if (!builder.adds(a, goal.index))
         continue;
       achieved = d.contains(Element::action(a));
       achievers.push_back(Element::action(a));
