@@ -136,6 +136,7 @@ struct PlanStep {
   ActionId action = 0;
   std::vector<ObjectId> args;
   bool operator==(const PlanStep&) const = default;
+  auto operator<=>(const PlanStep&) const = default;
 };
 using Plan = std::vector<PlanStep>;
 

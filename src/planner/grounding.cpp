@@ -3,8 +3,14 @@
 // each new ground action are reached in turn, until nothing changes. Static atoms (of predicates no
 // action changes), equality and parameter types are checked exactly; negative preconditions on
 // fluents are kept for the search but ignored for reachability (a sound over-approximation).
+//
+// The fixpoint is semi-naive: a pass of an action skips every combination of atoms that its
+// previous pass already joined (all of them older than that pass), so each round joins only what
+// involves an atom reached since. Only whole subtrees of the nested-loop join are skipped, so the
+// ground actions and facts are found in exactly the order of the naive fixpoint.
 #include <algorithm>
 #include <cassert>
+#include <span>
 
 #include "planner/task.h"
 #include "planner/tuple_set.h"
@@ -34,6 +40,17 @@ struct JoinPlan {
   std::vector<std::vector<char>> fits;  // fits[param][object]
 };
 
+// The key of an atom (head: its predicate) or a ground action (head: its action) in a TupleSet.
+void tuple_key(int head, std::span<const int> args, std::vector<int>& out) {
+  out.clear();
+  out.push_back(head);
+  out.insert(out.end(), args.begin(), args.end());
+}
+
+ObjectId value(const Term& t, std::span<const ObjectId> binding) {
+  return t.is_parameter() ? binding[static_cast<std::size_t>(t.index)] : t.index;
+}
+
 class Grounder {
  public:
   Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const Deadline& deadline,
@@ -48,6 +65,7 @@ class Grounder {
         fluent_[static_cast<std::size_t>(a.predicate)] = 1;
     }
     tuples_by_predicate_.resize(domain.predicates.size());
+    atom_ids_by_predicate_.resize(domain.predicates.size());
   }
 
   GroundTask run() {
@@ -58,17 +76,21 @@ class Grounder {
     for (const auto& action : domain_.actions)
       plans.push_back(make_plan(action));
 
+    // Per action: how many atoms had been reached when its latest pass began (-1: none yet).
+    std::vector<int> pass_start(domain_.actions.size(), -1);
     bool changed = true;
     while (changed) {
       changed = false;
       for (std::size_t a = 0; a < domain_.actions.size(); ++a) {
-        action_ = static_cast<int>(a);
-        binding_.assign(domain_.actions[a].parameters.size(), -1);
-        plan_ = &plans[a];
-        if (!checks_hold(plan_->ground_checks))
+        Join join{static_cast<int>(a), plans[a],
+                  std::vector<ObjectId>(domain_.actions[a].parameters.size(), -1),
+                  std::max(pass_start[a], 0)};
+        const bool first_pass = pass_start[a] < 0;
+        pass_start[a] = static_cast<int>(reached_.size());
+        if (!checks_hold(join.plan.ground_checks, join.binding))
           continue;
         std::size_t before = reached_.size();
-        join(0);
+        extend(join, 0, first_pass);
         if (reached_.size() != before)
           changed = true;
       }
@@ -158,20 +180,15 @@ class Grounder {
     return plan;
   }
 
-  ObjectId value(const Term& t) const {
-    return t.is_parameter() ? binding_[static_cast<std::size_t>(t.index)] : t.index;
-  }
-
-  bool checks_hold(const std::vector<JoinPlan::Check>& checks) {
+  bool checks_hold(const std::vector<JoinPlan::Check>& checks, std::span<const ObjectId> binding) {
     for (const auto& c : checks) {
       const Literal& lit = *c.literal;
       bool holds;
       if (lit.atom.predicate == pddl::kEquality) {
-        holds = value(lit.atom.args[0]) == value(lit.atom.args[1]);
+        holds = value(lit.atom.args[0], binding) == value(lit.atom.args[1], binding);
       } else {
         // A static atom (negative literal here): true iff in the initial state.
-        instantiate(lit.atom);
-        holds = reached_.find(scratch_) >= 0;
+        holds = reached_.find(bound_key(lit.atom, binding)) >= 0;
       }
       if (holds != lit.positive)
         return false;
@@ -179,12 +196,16 @@ class Grounder {
     return true;
   }
 
-  // scratch_ = (predicate, args...) of the atom under the current binding.
-  void instantiate(const Atom& atom) {
-    scratch_.clear();
-    scratch_.push_back(atom.predicate);
+  // The key of `atom` under `binding` (in a scratch buffer, valid until the next call).
+  std::span<const int> bound_key(const Atom& atom, std::span<const ObjectId> binding) {
+    args_scratch_.clear();
     for (const auto& t : atom.args)
-      scratch_.push_back(value(t));
+      args_scratch_.push_back(value(t, binding));
+    return key(atom.predicate, args_scratch_);
+  }
+  std::span<const int> key(int head, std::span<const int> args) {
+    tuple_key(head, args, key_scratch_);
+    return key_scratch_;
   }
 
   // One step of work (a join call, a tuple scanned, an operator built): every 4096 steps, well
@@ -203,152 +224,181 @@ class Grounder {
     std::size_t bytes = reached_.memory_bytes() + ground_actions_.memory_bytes() + built_bytes_;
     for (const auto& t : tuples_by_predicate_)
       bytes += t.capacity() * sizeof(int);
+    for (const auto& ids : atom_ids_by_predicate_)
+      bytes += ids.capacity() * sizeof(int);
     return bytes;
   }
 
-  void join(std::size_t depth) {
+  // One pass of an action's join: the action, its plan, the binding built so far, and the atoms
+  // its previous pass already combined (ids below old_atoms).
+  struct Join {
+    int action;
+    const JoinPlan& plan;
+    std::vector<ObjectId> binding;
+    int old_atoms;
+  };
+
+  // Whether a step from `from` on may match an atom reached since the previous pass.
+  bool may_match_new_atom(const Join& join, std::size_t from) const {
+    for (std::size_t d = from; d < join.plan.steps.size(); ++d) {
+      const Atom* atom = join.plan.steps[d].atom;
+      if (atom == nullptr)
+        continue;
+      const auto& ids = atom_ids_by_predicate_[static_cast<std::size_t>(atom->predicate)];
+      if (!ids.empty() && ids.back() >= join.old_atoms)
+        return true;
+    }
+    return false;
+  }
+
+  // Binds the parameters of step `depth` and on in every way the reached atoms allow, emitting a
+  // ground action for each complete binding. `uses_new_atom`: the steps before `depth` matched an
+  // atom reached since the previous pass (or this is the first pass); a combination of old atoms
+  // only was joined before, so those subtrees are skipped.
+  void extend(Join& join, std::size_t depth, bool uses_new_atom) {
     tick();
-    if (depth == plan_->steps.size()) {
-      emit();
+    const auto& steps = join.plan.steps;
+    if (depth == steps.size()) {
+      if (uses_new_atom)
+        emit(join);
       return;
     }
-    const JoinPlan::Step& step = plan_->steps[depth];
+    if (!uses_new_atom && !may_match_new_atom(join, depth))
+      return;
+    const JoinPlan::Step& step = steps[depth];
+    auto& binding = join.binding;
     if (step.atom == nullptr) {
       auto p = static_cast<std::size_t>(step.free_parameter);
-      const auto& fits = plan_->fits[p];
+      const auto& fits = join.plan.fits[p];
       for (ObjectId o = 0; o < object_count_; ++o) {
         if (!fits[static_cast<std::size_t>(o)])
           continue;
-        binding_[p] = o;
-        if (checks_hold(step.checks))
-          join(depth + 1);
+        binding[p] = o;
+        if (checks_hold(step.checks, binding))
+          extend(join, depth + 1, uses_new_atom);
       }
-      binding_[p] = -1;
+      binding[p] = -1;
       return;
     }
     const Atom& atom = *step.atom;
     bool all_bound = true;
     for (const auto& t : atom.args)
       all_bound =
-          all_bound && (!t.is_parameter() || binding_[static_cast<std::size_t>(t.index)] >= 0);
+          all_bound && (!t.is_parameter() || binding[static_cast<std::size_t>(t.index)] >= 0);
     if (all_bound) {
-      instantiate(atom);
-      if (reached_.find(scratch_) >= 0 && checks_hold(step.checks))
-        join(depth + 1);
+      int id = reached_.find(bound_key(atom, binding));
+      if (id >= 0 && checks_hold(step.checks, binding))
+        extend(join, depth + 1, uses_new_atom || id >= join.old_atoms);
       return;
     }
     const std::size_t arity = atom.args.size();
-    const auto& tuples = tuples_by_predicate_[static_cast<std::size_t>(atom.predicate)];
+    const auto predicate = static_cast<std::size_t>(atom.predicate);
+    const auto& tuples = tuples_by_predicate_[predicate];
+    const auto& ids = atom_ids_by_predicate_[predicate];
+    // With only old atoms so far and none possible after this step, only the new atoms of this
+    // step's predicate can make a new combination.
+    std::size_t first = 0;
+    if (!uses_new_atom && !may_match_new_atom(join, depth + 1))
+      first = static_cast<std::size_t>(std::lower_bound(ids.begin(), ids.end(), join.old_atoms) -
+                                       ids.begin());
     // Tuples appended during this loop (by emit) are reachable too; indices stay valid.
     std::vector<int> newly_bound;
-    for (std::size_t start = 0; start < tuples.size(); start += arity) {
+    for (std::size_t i = first; i < ids.size(); ++i) {
       tick();
+      const std::size_t start = i * arity;
       newly_bound.clear();
       bool match = true;
-      for (std::size_t i = 0; i < arity && match; ++i) {
-        ObjectId v = tuples[start + i];
-        const Term& t = atom.args[i];
+      for (std::size_t a = 0; a < arity && match; ++a) {
+        ObjectId v = tuples[start + a];
+        const Term& t = atom.args[a];
         if (!t.is_parameter()) {
           match = t.index == v;
           continue;
         }
         auto p = static_cast<std::size_t>(t.index);
-        if (binding_[p] >= 0) {
-          match = binding_[p] == v;
-        } else if (!plan_->fits[p][static_cast<std::size_t>(v)]) {
+        if (binding[p] >= 0) {
+          match = binding[p] == v;
+        } else if (!join.plan.fits[p][static_cast<std::size_t>(v)]) {
           match = false;
         } else {
-          binding_[p] = v;
+          binding[p] = v;
           newly_bound.push_back(t.index);
         }
       }
-      if (match && checks_hold(step.checks))
-        join(depth + 1);
+      if (match && checks_hold(step.checks, binding))
+        extend(join, depth + 1, uses_new_atom || ids[i] >= join.old_atoms);
       for (int p : newly_bound)
-        binding_[static_cast<std::size_t>(p)] = -1;
+        binding[static_cast<std::size_t>(p)] = -1;
     }
   }
 
-  void emit() {
-    scratch_.clear();
-    scratch_.push_back(action_);
-    scratch_.insert(scratch_.end(), binding_.begin(), binding_.end());
-    if (!ground_actions_.insert(scratch_).second)
+  void emit(const Join& join) {
+    if (!ground_actions_.insert(key(join.action, join.binding)).second)
       return;
-    for (const auto& atom : domain_.actions[static_cast<std::size_t>(action_)].add_effects) {
-      std::vector<int> args;
-      args.reserve(atom.args.size());
+    std::vector<int> args;
+    for (const auto& atom : domain_.actions[static_cast<std::size_t>(join.action)].add_effects) {
+      args.clear();
       for (const auto& t : atom.args)
-        args.push_back(value(t));
+        args.push_back(value(t, join.binding));
       reach(atom.predicate, args);
     }
   }
 
-  void reach(int predicate, const std::vector<int>& args) {
-    std::vector<int> key;
-    key.reserve(args.size() + 1);
-    key.push_back(predicate);
-    key.insert(key.end(), args.begin(), args.end());
-    if (reached_.insert(key).second) {
+  void reach(int predicate, std::span<const int> args) {
+    auto [id, fresh] = reached_.insert(key(predicate, args));
+    if (fresh) {
       auto& tuples = tuples_by_predicate_[static_cast<std::size_t>(predicate)];
       tuples.insert(tuples.end(), args.begin(), args.end());
+      atom_ids_by_predicate_[static_cast<std::size_t>(predicate)].push_back(id);
     }
   }
 
   GroundTask build_task() {
     GroundTask task;
     // Fluent facts get dense ids in the order they were reached.
-    std::vector<int> fact_of_atom(reached_.size(), -1);
+    std::vector<FactId> fact_of_atom(reached_.size());
     for (std::size_t id = 0; id < reached_.size(); ++id) {
       tick();
       auto tuple = reached_[static_cast<int>(id)];
       if (!fluent_[static_cast<std::size_t>(tuple[0])])
         continue;
-      fact_of_atom[id] = task.fact_count();
+      fact_of_atom[id] = task.facts.next_id();
       task.facts.push_back({tuple[0], std::vector<ObjectId>(tuple.begin() + 1, tuple.end())});
       built_bytes_ += sizeof(pddl::GroundAtom) + list_bytes(tuple.size() - 1);
     }
-    auto fact_of = [&](int predicate, const std::vector<int>& args) {
-      scratch_.clear();
-      scratch_.push_back(predicate);
-      scratch_.insert(scratch_.end(), args.begin(), args.end());
-      int atom = reached_.find(scratch_);
-      return atom < 0 ? -1 : fact_of_atom[static_cast<std::size_t>(atom)];
+    auto fact_id = [&](std::span<const int> atom_key) {
+      int atom = reached_.find(atom_key);
+      return atom < 0 ? FactId::none() : fact_of_atom[static_cast<std::size_t>(atom)];
     };
 
-    std::vector<int> pre_true, pre_false, add, del, args;
+    std::vector<FactId> pre_true, pre_false, add, del;
     for (std::size_t g = 0; g < ground_actions_.size(); ++g) {
       tick();
       auto tuple = ground_actions_[static_cast<int>(g)];
       const auto& action = domain_.actions[static_cast<std::size_t>(tuple[0])];
-      binding_.assign(tuple.begin() + 1, tuple.end());
+      const std::vector<ObjectId> binding(tuple.begin() + 1, tuple.end());
       pre_true.clear();
       pre_false.clear();
       add.clear();
       del.clear();
-      auto ground_args = [&](const Atom& atom) {
-        args.clear();
-        for (const auto& t : atom.args)
-          args.push_back(value(t));
-        return args;
-      };
+      auto fact_of = [&](const Atom& atom) { return fact_id(bound_key(atom, binding)); };
       for (const auto& lit : action.precondition) {
         if (lit.atom.predicate == pddl::kEquality ||
             !fluent_[static_cast<std::size_t>(lit.atom.predicate)])
           continue;  // decided exactly during the join
-        int f = fact_of(lit.atom.predicate, ground_args(lit.atom));
+        FactId f = fact_of(lit.atom);
         if (lit.positive) {
-          assert(f >= 0);
+          assert(f.valid());
           pre_true.push_back(f);
-        } else if (f >= 0) {
+        } else if (f.valid()) {
           pre_false.push_back(f);  // an unreachable atom is always false: nothing to check
         }
       }
       for (const auto& atom : action.add_effects)
-        add.push_back(fact_of(atom.predicate, ground_args(atom)));
+        add.push_back(fact_of(atom));
       for (const auto& atom : action.delete_effects) {
-        int f = fact_of(atom.predicate, ground_args(atom));
-        if (f >= 0)
+        FactId f = fact_of(atom);
+        if (f.valid())
           del.push_back(f);
       }
       for (auto* list : {&pre_true, &pre_false, &add, &del}) {
@@ -358,9 +408,9 @@ class Grounder {
       // PDDL applies deletes before adds: an atom both added and deleted ends up true.
       del.erase(
           std::remove_if(del.begin(), del.end(),
-                         [&](int f) { return std::binary_search(add.begin(), add.end(), f); }),
+                         [&](FactId f) { return std::binary_search(add.begin(), add.end(), f); }),
           del.end());
-      bool contradictory = std::any_of(pre_false.begin(), pre_false.end(), [&](int f) {
+      bool contradictory = std::any_of(pre_false.begin(), pre_false.end(), [&](FactId f) {
         return std::binary_search(pre_true.begin(), pre_true.end(), f);
       });
       if (contradictory)
@@ -372,13 +422,13 @@ class Grounder {
       task.del.add(del);
       built_bytes_ +=
           sizeof(pddl::PlanStep) + list_bytes(tuple.size() - 1) +
-          (pre_true.size() + pre_false.size() + add.size() + del.size() + 4) * sizeof(int);
+          (pre_true.size() + pre_false.size() + add.size() + del.size() + 4) * sizeof(FactId);
     }
 
     for (const auto& atom : problem_.init) {
       if (!fluent_[static_cast<std::size_t>(atom.predicate)])
         continue;
-      task.initial.push_back(fact_of(atom.predicate, atom.args));
+      task.initial.push_back(fact_id(key(atom.predicate, atom.args)));
     }
     std::sort(task.initial.begin(), task.initial.end());
     task.initial.erase(std::unique(task.initial.begin(), task.initial.end()), task.initial.end());
@@ -390,22 +440,19 @@ class Grounder {
           task.goal_unreachable = true;
         continue;
       }
-      int f = fact_of(atom.predicate, atom.args);
       if (!fluent_[static_cast<std::size_t>(atom.predicate)]) {
         // Static: holds iff it is an initial atom.
-        scratch_.clear();
-        scratch_.push_back(atom.predicate);
-        scratch_.insert(scratch_.end(), atom.args.begin(), atom.args.end());
-        if ((reached_.find(scratch_) >= 0) != lit.positive)
+        if ((reached_.find(key(atom.predicate, atom.args)) >= 0) != lit.positive)
           task.goal_unreachable = true;
         continue;
       }
+      FactId f = fact_id(key(atom.predicate, atom.args));
       if (lit.positive) {
-        if (f < 0)
+        if (!f.valid())
           task.goal_unreachable = true;
         else
           task.goal_true.push_back(f);
-      } else if (f >= 0) {
+      } else if (f.valid()) {
         task.goal_false.push_back(f);
       }
     }
@@ -417,13 +464,12 @@ class Grounder {
   const Deadline& deadline_;
   int object_count_ = 0;
   std::vector<char> fluent_;
-  TupleSet reached_;                                   // (predicate, args...) of reached atoms
-  std::vector<std::vector<int>> tuples_by_predicate_;  // args of reached atoms, flat by arity
-  TupleSet ground_actions_;                            // (action, args...)
-  int action_ = 0;
-  const JoinPlan* plan_ = nullptr;
-  std::vector<ObjectId> binding_;
-  std::vector<int> scratch_;
+  TupleSet reached_;                                     // (predicate, args...) of reached atoms
+  std::vector<std::vector<int>> tuples_by_predicate_;    // args of reached atoms, flat by arity
+  std::vector<std::vector<int>> atom_ids_by_predicate_;  // their ids in reached_, ascending
+  TupleSet ground_actions_;                              // (action, args...)
+  std::vector<int> args_scratch_;
+  std::vector<int> key_scratch_;
   std::uint64_t work_ = 0;
   std::size_t memory_bytes_ = 0;  // 0: no limit
   std::size_t built_bytes_ = 0;   // of the task under construction (its fact and operator lists)
@@ -437,10 +483,10 @@ GroundTask ground(const pddl::Domain& domain, const pddl::Problem& problem,
 }
 
 std::size_t GroundTask::memory_bytes() const {
-  std::size_t bytes =
-      facts.capacity() * sizeof(pddl::GroundAtom) + operators.capacity() * sizeof(pddl::PlanStep) +
-      pre_true.memory_bytes() + pre_false.memory_bytes() + add.memory_bytes() + del.memory_bytes() +
-      (initial.capacity() + goal_true.capacity() + goal_false.capacity()) * sizeof(FactId);
+  std::size_t bytes = capacity_bytes(facts) + capacity_bytes(operators) + pre_true.memory_bytes() +
+                      pre_false.memory_bytes() + add.memory_bytes() + del.memory_bytes() +
+                      capacity_bytes(initial) + capacity_bytes(goal_true) +
+                      capacity_bytes(goal_false);
   for (const auto& f : facts)
     bytes += list_bytes(f.args.capacity());
   for (const auto& o : operators)

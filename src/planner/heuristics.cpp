@@ -4,108 +4,87 @@
 
 namespace di::planner {
 
-RelaxedHeuristics::RelaxedHeuristics(const GroundTask& task) : task_(task) {
-  const auto facts = static_cast<std::size_t>(task.fact_count());
-  const auto ops = static_cast<std::size_t>(task.operator_count());
+RelaxedExploration::RelaxedExploration(const GroundTask& task) : task_(task) {
+  const auto facts = task.facts.size();
+  const auto ops = task.operators.size();
   precondition_of_.resize(facts);
-  for (std::size_t o = 0; o < ops; ++o) {
+  for (OperatorId o : task.operator_ids()) {
     auto pre = task.pre_true[o];
     if (pre.empty())
-      no_precondition_ops_.push_back(static_cast<OperatorId>(o));
+      no_precondition_ops_.push_back(o);
     for (FactId f : pre)
-      precondition_of_[static_cast<std::size_t>(f)].push_back(static_cast<OperatorId>(o));
+      precondition_of_[f].push_back(o);
   }
   fact_cost_.resize(facts);
   supporter_.resize(facts);
+  goal_pending_.resize(facts);
   unsatisfied_.resize(ops);
   op_cost_.resize(ops);
-  fact_marked_.resize(facts);
-  op_marked_.resize(ops);
-  cut_cost_.resize(ops);
-  goal_zone_.resize(facts);
-  reached_before_cut_.resize(facts);
-  memory_bytes_ =
-      (no_precondition_ops_.capacity() + supporter_.capacity() + unsatisfied_.capacity() +
-       op_cost_.capacity() + cut_cost_.capacity() + fact_cost_.capacity()) *
-          sizeof(int) +
-      fact_marked_.capacity() + op_marked_.capacity() + goal_zone_.capacity() +
-      reached_before_cut_.capacity() + precondition_of_.capacity() * sizeof(precondition_of_[0]);
-  for (const auto& v : precondition_of_)
-    memory_bytes_ += v.capacity() * sizeof(OperatorId);
 }
 
-bool RelaxedHeuristics::applicable(StateView state, OperatorId op) const {
-  for (FactId f : task_.pre_true[static_cast<std::size_t>(op)])
-    if (!holds(state, f))
-      return false;
-  for (FactId f : task_.pre_false[static_cast<std::size_t>(op)])
-    if (holds(state, f))
-      return false;
-  return true;
+std::size_t RelaxedExploration::memory_bytes() const {
+  std::size_t bytes = capacity_bytes(precondition_of_) + capacity_bytes(no_precondition_ops_) +
+                      capacity_bytes(fact_cost_) + capacity_bytes(supporter_) +
+                      capacity_bytes(unsatisfied_) + capacity_bytes(op_cost_) +
+                      capacity_bytes(goal_pending_);
+  for (const auto& ops : precondition_of_)
+    bytes += capacity_bytes(ops);
+  return bytes;
 }
 
-int RelaxedHeuristics::explore(StateView state, Combine combine, bool stop_at_goal) {
-  const bool use_cut_costs = !stop_at_goal && combine == Combine::kMax && lm_mode_;
+int RelaxedExploration::explore(StateView state, Combine combine, bool stop_at_goal,
+                                const IdVector<OperatorId, int>* operator_costs) {
   std::fill(fact_cost_.begin(), fact_cost_.end(), kInfinity);
-  std::fill(supporter_.begin(), supporter_.end(), -1);
-  for (std::size_t o = 0; o < unsatisfied_.size(); ++o) {
+  std::fill(supporter_.begin(), supporter_.end(), OperatorId::none());
+  for (OperatorId o : task_.operator_ids()) {
     unsatisfied_[o] = static_cast<int>(task_.pre_true[o].size());
     op_cost_[o] = 0;
   }
   while (!queue_.empty())
     queue_.pop();
-  auto op_base = [&](OperatorId o) {
-    return use_cut_costs ? cut_cost_[static_cast<std::size_t>(o)] : 1;
-  };
+  auto op_base = [&](OperatorId o) { return operator_costs ? (*operator_costs)[o] : 1; };
   auto fire = [&](OperatorId o) {
-    int cost = op_cost_[static_cast<std::size_t>(o)] + op_base(o);
-    for (FactId g : task_.add[static_cast<std::size_t>(o)]) {
-      auto gi = static_cast<std::size_t>(g);
-      if (cost < fact_cost_[gi]) {
-        fact_cost_[gi] = cost;
-        supporter_[gi] = o;
+    int cost = op_cost_[o] + op_base(o);
+    for (FactId g : task_.add[o]) {
+      if (cost < fact_cost_[g]) {
+        fact_cost_[g] = cost;
+        supporter_[g] = o;
         queue_.push({cost, g});
       }
     }
   };
-  const std::size_t words = state.size();
-  for (std::size_t w = 0; w < words; ++w) {
-    for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1) {
-      auto f = static_cast<FactId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits)));
-      fact_cost_[static_cast<std::size_t>(f)] = 0;
-      queue_.push({0, f});
-    }
-  }
+  for_each_true_fact(state, [&](FactId f) {
+    fact_cost_[f] = 0;
+    queue_.push({0, f});
+  });
   for (OperatorId o : no_precondition_ops_)
     fire(o);
 
   int goals_left = static_cast<int>(task_.goal_true.size());
   if (stop_at_goal) {
-    std::fill(fact_marked_.begin(), fact_marked_.end(), 0);
+    std::fill(goal_pending_.begin(), goal_pending_.end(), 0);
     for (FactId g : task_.goal_true)
-      fact_marked_[static_cast<std::size_t>(g)] = 1;
+      goal_pending_[g] = 1;
   }
   while (!queue_.empty()) {
     auto [cost, f] = queue_.top();
     queue_.pop();
-    auto fi = static_cast<std::size_t>(f);
-    if (cost > fact_cost_[fi])
+    if (cost > fact_cost_[f])
       continue;
-    if (stop_at_goal && fact_marked_[fi]) {
-      fact_marked_[fi] = 0;
+    if (stop_at_goal && goal_pending_[f]) {
+      goal_pending_[f] = 0;
       if (--goals_left == 0)
         break;
     }
-    for (OperatorId o : precondition_of_[fi]) {
-      auto oi = static_cast<std::size_t>(o);
-      op_cost_[oi] = combine == Combine::kMax ? std::max(op_cost_[oi], cost) : op_cost_[oi] + cost;
-      if (--unsatisfied_[oi] == 0)
+    for (OperatorId o : precondition_of_[f]) {
+      op_cost_[o] = combine == Combine::kMax ? std::max(op_cost_[o], cost) : op_cost_[o] + cost;
+      if (--unsatisfied_[o] == 0)
         fire(o);
     }
   }
   int total = 0;
   for (FactId g : task_.goal_true) {
-    int c = fact_cost_[static_cast<std::size_t>(g)];
+    int c = fact_cost_[g];
     if (c == kInfinity)
       return kInfinity;
     total = combine == Combine::kMax ? std::max(total, c) : total + c;
@@ -113,25 +92,34 @@ int RelaxedHeuristics::explore(StateView state, Combine combine, bool stop_at_go
   return total;
 }
 
-int RelaxedHeuristics::h_max(StateView state) {
-  return explore(state, Combine::kMax, true);
-}
-
-int RelaxedHeuristics::h_add(StateView state) {
-  return explore(state, Combine::kSum, true);
-}
-
-int RelaxedHeuristics::h_ff(StateView state, std::vector<OperatorId>* preferred) {
+int MaxHeuristic::evaluate(StateView state, std::vector<OperatorId>* preferred) {
   if (preferred)
     preferred->clear();
-  if (explore(state, Combine::kSum, true) == kInfinity)
+  return exploration_.explore(state, RelaxedExploration::Combine::kMax, true);
+}
+
+FFHeuristic::FFHeuristic(const GroundTask& task)
+    : task_(task),
+      exploration_(task),
+      fact_marked_(task.facts.size()),
+      op_marked_(task.operators.size()) {}
+
+std::size_t FFHeuristic::memory_bytes() const {
+  return exploration_.memory_bytes() + capacity_bytes(fact_marked_) + capacity_bytes(op_marked_) +
+         capacity_bytes(stack_);
+}
+
+int FFHeuristic::evaluate(StateView state, std::vector<OperatorId>* preferred) {
+  if (preferred)
+    preferred->clear();
+  if (exploration_.explore(state, RelaxedExploration::Combine::kSum, true) == kInfinity)
     return kInfinity;
   std::fill(fact_marked_.begin(), fact_marked_.end(), 0);
   std::fill(op_marked_.begin(), op_marked_.end(), 0);
   stack_.clear();
   for (FactId g : task_.goal_true) {
-    if (!fact_marked_[static_cast<std::size_t>(g)]) {
-      fact_marked_[static_cast<std::size_t>(g)] = 1;
+    if (!fact_marked_[g]) {
+      fact_marked_[g] = 1;
       stack_.push_back(g);
     }
   }
@@ -139,85 +127,96 @@ int RelaxedHeuristics::h_ff(StateView state, std::vector<OperatorId>* preferred)
   while (!stack_.empty()) {
     FactId f = stack_.back();
     stack_.pop_back();
-    OperatorId o = supporter_[static_cast<std::size_t>(f)];
-    if (fact_cost_[static_cast<std::size_t>(f)] == 0 || o < 0)
+    OperatorId o = exploration_.supporter(f);
+    if (exploration_.fact_cost(f) == 0 || !o.valid())
       continue;  // true in the state
-    if (op_marked_[static_cast<std::size_t>(o)])
+    if (op_marked_[o])
       continue;
-    op_marked_[static_cast<std::size_t>(o)] = 1;
+    op_marked_[o] = 1;
     ++h;
     bool all_true = true;
-    for (FactId p : task_.pre_true[static_cast<std::size_t>(o)]) {
-      if (fact_cost_[static_cast<std::size_t>(p)] != 0)
+    for (FactId p : task_.pre_true[o]) {
+      if (exploration_.fact_cost(p) != 0)
         all_true = false;
-      if (!fact_marked_[static_cast<std::size_t>(p)]) {
-        fact_marked_[static_cast<std::size_t>(p)] = 1;
+      if (!fact_marked_[p]) {
+        fact_marked_[p] = 1;
         stack_.push_back(p);
       }
     }
-    if (preferred && all_true && applicable(state, o))
+    if (preferred && all_true && is_applicable(task_, state, o))
       preferred->push_back(o);
   }
   return h;
 }
 
-int RelaxedHeuristics::lm_cut(StateView state) {
-  // Helmert & Domshlak (2009) with unit action costs. An artificial goal operator, with the goal
-  // facts as preconditions and cost 0, ends every cut; operators without preconditions hang off an
-  // artificial initial fact, which is never in the goal zone.
-  const auto ops = static_cast<std::size_t>(task_.operator_count());
+LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
+    : task_(task),
+      exploration_(task),
+      cut_cost_(task.operators.size()),
+      goal_zone_(task.facts.size()),
+      reached_before_cut_(task.facts.size()),
+      op_visited_(task.operators.size()) {}
+
+std::size_t LmCutHeuristic::memory_bytes() const {
+  return exploration_.memory_bytes() + capacity_bytes(cut_cost_) + capacity_bytes(goal_zone_) +
+         capacity_bytes(reached_before_cut_) + capacity_bytes(op_visited_) +
+         capacity_bytes(frontier_);
+}
+
+int LmCutHeuristic::evaluate(StateView state, std::vector<OperatorId>* preferred) {
+  // Unit operator costs. An artificial goal operator, with the goal facts as preconditions and
+  // cost 0, ends every cut; operators without preconditions hang off an artificial initial fact,
+  // which is never in the goal zone.
+  if (preferred)
+    preferred->clear();
+  const auto ops = task_.operators.size();
   std::fill(cut_cost_.begin(), cut_cost_.end(), 1);
-  lm_mode_ = true;
   int h = 0;
-  std::vector<FactId>& frontier = stack_;
   while (true) {
-    if (clock_ && clock_->charge(ops + task_.pre_true.total())) {
-      lm_mode_ = false;
+    if (clock_ && clock_->charge(ops + task_.pre_true.total()))
       throw SearchTimeout{};
-    }
-    int goal_cost = explore(state, Combine::kMax, false);
-    if (goal_cost == kInfinity) {
-      lm_mode_ = false;
+    int goal_cost =
+        exploration_.explore(state, RelaxedExploration::Combine::kMax, false, &cut_cost_);
+    if (goal_cost == kInfinity)
       return h == 0 ? kInfinity : h;
-    }
     if (goal_cost == 0)
       break;
     // Precondition choice function: the costliest precondition of each reachable operator.
-    auto pcf = [&](std::size_t o) {
-      FactId best = -1;
+    auto pcf = [&](OperatorId o) {
+      FactId best;
       int best_cost = -1;
       for (FactId p : task_.pre_true[o]) {
-        int c = fact_cost_[static_cast<std::size_t>(p)];
+        int c = exploration_.fact_cost(p);
         if (c > best_cost) {
           best_cost = c;
           best = p;
         }
       }
-      return best;  // -1: the artificial initial fact
+      return best;  // none: the artificial initial fact
     };
     // Goal zone: facts that reach the goal through zero-cost justification edges.
     std::fill(goal_zone_.begin(), goal_zone_.end(), 0);
-    FactId goal_pcf = -1;
+    FactId goal_pcf;
     int goal_pcf_cost = -1;
     for (FactId g : task_.goal_true) {
-      if (fact_cost_[static_cast<std::size_t>(g)] > goal_pcf_cost) {
-        goal_pcf_cost = fact_cost_[static_cast<std::size_t>(g)];
+      if (exploration_.fact_cost(g) > goal_pcf_cost) {
+        goal_pcf_cost = exploration_.fact_cost(g);
         goal_pcf = g;
       }
     }
-    goal_zone_[static_cast<std::size_t>(goal_pcf)] = 1;
+    goal_zone_[goal_pcf] = 1;
     bool grew = true;
     while (grew) {
       grew = false;
-      for (std::size_t o = 0; o < ops; ++o) {
-        if (cut_cost_[o] != 0 || unsatisfied_[o] != 0)
+      for (OperatorId o : task_.operator_ids()) {
+        if (cut_cost_[o] != 0 || !exploration_.reached(o))
           continue;
         FactId p = pcf(o);
-        if (p < 0 || goal_zone_[static_cast<std::size_t>(p)])
+        if (!p.valid() || goal_zone_[p])
           continue;
         for (FactId g : task_.add[o]) {
-          if (goal_zone_[static_cast<std::size_t>(g)]) {
-            goal_zone_[static_cast<std::size_t>(p)] = 1;
+          if (goal_zone_[g]) {
+            goal_zone_[p] = 1;
             grew = true;
             break;
           }
@@ -227,57 +226,49 @@ int RelaxedHeuristics::lm_cut(StateView state) {
     // Facts reachable from the state without entering the goal zone; the cut is every operator
     // leaving that region into the goal zone.
     std::fill(reached_before_cut_.begin(), reached_before_cut_.end(), 0);
-    frontier.clear();
-    const std::size_t words = state.size();
-    for (std::size_t w = 0; w < words; ++w) {
-      for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1) {
-        auto f = static_cast<FactId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits)));
-        reached_before_cut_[static_cast<std::size_t>(f)] = 1;
-        frontier.push_back(f);
-      }
-    }
+    frontier_.clear();
+    for_each_true_fact(state, [&](FactId f) {
+      reached_before_cut_[f] = 1;
+      frontier_.push_back(f);
+    });
     std::vector<OperatorId> cut;
-    std::fill(op_marked_.begin(), op_marked_.end(), 0);
+    std::fill(op_visited_.begin(), op_visited_.end(), 0);
     auto visit = [&](OperatorId o) {
-      auto oi = static_cast<std::size_t>(o);
-      if (op_marked_[oi])
+      if (op_visited_[o])
         return;
-      op_marked_[oi] = 1;
+      op_visited_[o] = 1;
       bool in_cut = false;
-      for (FactId g : task_.add[oi]) {
-        auto gi = static_cast<std::size_t>(g);
-        if (goal_zone_[gi]) {
+      for (FactId g : task_.add[o]) {
+        if (goal_zone_[g]) {
           in_cut = true;
-        } else if (!reached_before_cut_[gi]) {
-          reached_before_cut_[gi] = 1;
-          frontier.push_back(g);
+        } else if (!reached_before_cut_[g]) {
+          reached_before_cut_[g] = 1;
+          frontier_.push_back(g);
         }
       }
       if (in_cut)
         cut.push_back(o);
     };
-    for (OperatorId o : no_precondition_ops_)
+    for (OperatorId o : exploration_.no_precondition_operators())
       visit(o);
-    while (!frontier.empty()) {
-      FactId f = frontier.back();
-      frontier.pop_back();
-      for (OperatorId o : precondition_of_[static_cast<std::size_t>(f)]) {
-        auto oi = static_cast<std::size_t>(o);
-        if (unsatisfied_[oi] != 0 || pcf(oi) != f)
+    while (!frontier_.empty()) {
+      FactId f = frontier_.back();
+      frontier_.pop_back();
+      for (OperatorId o : exploration_.precondition_of(f)) {
+        if (!exploration_.reached(o) || pcf(o) != f)
           continue;
         visit(o);
       }
     }
     int m = kInfinity;
     for (OperatorId o : cut)
-      m = std::min(m, cut_cost_[static_cast<std::size_t>(o)]);
+      m = std::min(m, cut_cost_[o]);
     if (cut.empty() || m == 0 || m == kInfinity)
       break;  // cannot happen for a valid exploration
     h += m;
     for (OperatorId o : cut)
-      cut_cost_[static_cast<std::size_t>(o)] -= m;
+      cut_cost_[o] -= m;
   }
-  lm_mode_ = false;
   return h;
 }
 

@@ -1,16 +1,19 @@
-// Delete-relaxation heuristics over a GroundTask: h_max (admissible), h_add, FF (relaxed plan
-// extracted from h_add best supporters, with preferred operators), and LM-cut (admissible, usually
-// much closer to the optimum than h_max). Negative preconditions are ignored, which keeps every one
-// of them a relaxation (h_max and LM-cut stay admissible).
+// Delete-relaxation heuristics over a GroundTask, one class each behind the Evaluator interface the
+// searches combine them through: h_max (admissible), FF (a relaxed plan extracted from h_add's best
+// supporters, with preferred operators) and LM-cut (admissible, usually much closer to the optimum
+// than h_max). Negative preconditions are ignored, which keeps every one of them a relaxation
+// (h_max and LM-cut stay admissible).
 #pragma once
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <span>
 #include <vector>
 
 #include "core/timer.h"
+#include "planner/packed_state.h"
 #include "planner/task.h"
 
 namespace di::planner {
@@ -21,55 +24,96 @@ inline constexpr int kInfinity = std::numeric_limits<int>::max();
 // passes inside it: one LM-cut evaluation on a large task is hundreds of explorations.
 struct SearchTimeout {};
 
-// A state as the set of true facts, packed 64 to a word.
-using StateView = std::span<const std::uint64_t>;
-inline bool holds(StateView state, FactId f) {
-  return (state[static_cast<std::size_t>(f) >> 6] >> (f & 63)) & 1u;
-}
-
-class RelaxedHeuristics {
+// A state's estimate, as the searches see it.
+class Evaluator {
  public:
-  explicit RelaxedHeuristics(const GroundTask& task);
-  // Charged with the work of every exploration inside an evaluation (not owned; null: none).
+  virtual ~Evaluator() = default;
+  // The estimate of `state` (kInfinity: a dead end). When `preferred` is given, it is filled with
+  // the state's preferred operators (applicable ones the estimate suggests), or cleared by an
+  // evaluator that has none.
+  virtual int evaluate(StateView state, std::vector<OperatorId>* preferred) = 0;
+  // Bytes of the evaluator's tables, for the memory limit.
+  virtual std::size_t memory_bytes() const = 0;
+  // Charged with the work done inside an evaluation (not owned; null: none).
   void set_clock(WorkClock* clock) { clock_ = clock; }
-  // Bytes of the tables (fixed at construction), for the memory limit.
-  std::size_t memory_bytes() const { return memory_bytes_; }
 
-  int h_max(StateView state);
-  int h_add(StateView state);
-  // FF: the size of a relaxed plan; fills `preferred` with its operators applicable in `state`.
-  int h_ff(StateView state, std::vector<OperatorId>* preferred);
-  int lm_cut(StateView state);
+ protected:
+  WorkClock* clock_ = nullptr;
+};
+
+// Cheapest-first exploration of the delete relaxation from a state, the core of every heuristic
+// here: each fact's cost and best supporter, each operator's number of unsatisfied preconditions.
+class RelaxedExploration {
+ public:
+  enum class Combine { kMax, kSum };  // an operator's cost from its preconditions': h_max or h_add
+  explicit RelaxedExploration(const GroundTask& task);
+
+  // Explores from `state` with unit operator costs, or `operator_costs` when given; with
+  // `stop_at_goal`, stops once every goal fact has its final cost. Returns the goal's cost.
+  int explore(StateView state, Combine combine, bool stop_at_goal,
+              const IdVector<OperatorId, int>* operator_costs = nullptr);
+
+  int fact_cost(FactId f) const { return fact_cost_[f]; }
+  OperatorId supporter(FactId f) const { return supporter_[f]; }
+  bool reached(OperatorId o) const { return unsatisfied_[o] == 0; }
+  std::span<const OperatorId> precondition_of(FactId f) const { return precondition_of_[f]; }
+  std::span<const OperatorId> no_precondition_operators() const { return no_precondition_ops_; }
+  std::size_t memory_bytes() const;
 
  private:
-  enum class Combine { kMax, kSum };
-  // Cheapest-first exploration of the relaxed task from `state`; returns the goal's cost.
-  int explore(StateView state, Combine combine, bool stop_at_goal);
-  bool applicable(StateView state, OperatorId op) const;
-
   const GroundTask& task_;
-  std::vector<std::vector<OperatorId>> precondition_of_;
+  IdVector<FactId, std::vector<OperatorId>> precondition_of_;
   std::vector<OperatorId> no_precondition_ops_;
-  // Per exploration:
-  std::vector<int> fact_cost_;
-  std::vector<OperatorId> supporter_;
-  std::vector<int> unsatisfied_;
-  std::vector<int> op_cost_;
+  IdVector<FactId, int> fact_cost_;
+  IdVector<FactId, OperatorId> supporter_;
+  IdVector<OperatorId, int> unsatisfied_;
+  IdVector<OperatorId, int> op_cost_;
+  IdVector<FactId, char> goal_pending_;
   using Entry = std::pair<int, FactId>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue_;
-  // FF extraction:
-  std::vector<char> fact_marked_;
-  std::vector<char> op_marked_;
+};
+
+// h_max: the costliest goal fact in the relaxation.
+class MaxHeuristic final : public Evaluator {
+ public:
+  explicit MaxHeuristic(const GroundTask& task) : exploration_(task) {}
+  int evaluate(StateView state, std::vector<OperatorId>* preferred) override;
+  std::size_t memory_bytes() const override { return exploration_.memory_bytes(); }
+
+ private:
+  RelaxedExploration exploration_;
+};
+
+// FF: the size of a relaxed plan; its operators applicable in the state are the preferred ones.
+class FFHeuristic final : public Evaluator {
+ public:
+  explicit FFHeuristic(const GroundTask& task);
+  int evaluate(StateView state, std::vector<OperatorId>* preferred) override;
+  std::size_t memory_bytes() const override;
+
+ private:
+  const GroundTask& task_;
+  RelaxedExploration exploration_;
+  IdVector<FactId, char> fact_marked_;
+  IdVector<OperatorId, char> op_marked_;
   std::vector<FactId> stack_;
-  // LM-cut:
-  std::vector<int> cut_cost_;  // remaining cost of each operator
-  std::vector<int> lm_fact_cost_;
-  std::vector<OperatorId> lm_supporter_;
-  std::vector<char> goal_zone_;
-  std::vector<char> reached_before_cut_;
-  bool lm_mode_ = false;  // explore() uses cut_cost_ as operator costs
-  WorkClock* clock_ = nullptr;
-  std::size_t memory_bytes_ = 0;
+};
+
+// LM-cut (Helmert & Domshlak 2009) with unit operator costs.
+class LmCutHeuristic final : public Evaluator {
+ public:
+  explicit LmCutHeuristic(const GroundTask& task);
+  int evaluate(StateView state, std::vector<OperatorId>* preferred) override;
+  std::size_t memory_bytes() const override;
+
+ private:
+  const GroundTask& task_;
+  RelaxedExploration exploration_;
+  IdVector<OperatorId, int> cut_cost_;  // remaining cost of each operator
+  IdVector<FactId, char> goal_zone_;
+  IdVector<FactId, char> reached_before_cut_;
+  IdVector<OperatorId, char> op_visited_;
+  std::vector<FactId> frontier_;
 };
 
 }  // namespace di::planner

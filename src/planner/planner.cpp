@@ -52,7 +52,7 @@ Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Opt
   result.stats.search_s = clock.seconds();
   result.status = found.status;
   for (OperatorId op : found.plan)
-    result.plan.push_back(task.operators[static_cast<std::size_t>(op)]);
+    result.plan.push_back(task.operators[op]);
   return result;
 }
 

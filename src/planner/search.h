@@ -1,5 +1,8 @@
 // Search algorithms over a GroundTask. Each returns the status and, when solved, the operator
-// sequence; both fill the shared statistics. The facade in planner.h picks one by Options.
+// sequence; both fill the shared statistics. The facade in planner.h picks one by Options. Both are
+// one eager best-first search (search.cpp) put together from parts: a search space of interned
+// states with a node record each (search_space.h), an open list (open_list.h) and an evaluator
+// (heuristics.h).
 #pragma once
 
 #include <cstdint>
@@ -25,7 +28,8 @@ struct SearchResult {
 };
 
 // Eager greedy best-first search on FF, with a second open list of states reached by preferred
-// operators that is boosted whenever the heuristic improves (Fast Downward's configuration).
+// operators that is boosted whenever the heuristic improves (Fast Downward's configuration); a goal
+// is returned as soon as it is generated.
 SearchResult greedy_best_first_search(const GroundTask& task, const SearchLimits& limits,
                                       Statistics& stats);
 

@@ -7,32 +7,30 @@
 #include <span>
 #include <vector>
 
+#include "core/strong_id.h"
+#include "planner/packed_state.h"
+
 namespace di::planner {
 
-using StateId = int;
+using StateId = StrongId<struct StateTag>;
 
 class StateRegistry {
  public:
-  explicit StateRegistry(int fact_count)
-      : words_(static_cast<std::size_t>((fact_count + 63) / 64)) {
-    if (words_ == 0)
-      words_ = 1;
-    slots_.assign(1024, -1);
+  explicit StateRegistry(int fact_count) : words_(packed_words(fact_count)) {
+    slots_.assign(1024, StateId::none());
   }
 
   std::size_t words() const { return words_; }
   std::size_t size() const { return hashes_.size(); }
   // Bytes held: what the memory limit counts.
   std::size_t memory_bytes() const {
-    return data_.capacity() * 8 + hashes_.capacity() * 8 + slots_.capacity() * 4;
+    return capacity_bytes(data_) + capacity_bytes(hashes_) + capacity_bytes(slots_);
   }
 
-  std::span<const std::uint64_t> get(StateId id) const {
-    return {data_.data() + static_cast<std::size_t>(id) * words_, words_};
-  }
+  StateView get(StateId id) const { return {data_.data() + id.index() * words_, words_}; }
 
   // Returns (id, true) if the state is new.
-  std::pair<StateId, bool> insert(std::span<const std::uint64_t> state) {
+  std::pair<StateId, bool> insert(StateView state) {
     if ((size() + 1) * 2 > slots_.size())
       grow();
     std::uint64_t h = hash(state);
@@ -40,14 +38,13 @@ class StateRegistry {
     std::size_t slot = h & mask;
     while (true) {
       StateId id = slots_[slot];
-      if (id < 0)
+      if (!id.valid())
         break;
-      if (hashes_[static_cast<std::size_t>(id)] == h &&
-          std::memcmp(get(id).data(), state.data(), words_ * 8) == 0)
+      if (hashes_[id.index()] == h && std::memcmp(get(id).data(), state.data(), words_ * 8) == 0)
         return {id, false};
       slot = (slot + 1) & mask;
     }
-    auto id = static_cast<StateId>(size());
+    StateId id(size());
     slots_[slot] = id;
     data_.insert(data_.end(), state.begin(), state.end());
     hashes_.push_back(h);
@@ -55,7 +52,7 @@ class StateRegistry {
   }
 
  private:
-  static std::uint64_t hash(std::span<const std::uint64_t> state) {
+  static std::uint64_t hash(StateView state) {
     std::uint64_t h = 0xcbf29ce484222325ull;
     for (std::uint64_t w : state) {
       h ^= w;
@@ -69,13 +66,13 @@ class StateRegistry {
   }
 
   void grow() {
-    slots_.assign(slots_.size() * 2, -1);
+    slots_.assign(slots_.size() * 2, StateId::none());
     std::size_t mask = slots_.size() - 1;
     for (std::size_t id = 0; id < hashes_.size(); ++id) {
       std::size_t slot = hashes_[id] & mask;
-      while (slots_[slot] >= 0)
+      while (slots_[slot].valid())
         slot = (slot + 1) & mask;
-      slots_[slot] = static_cast<StateId>(id);
+      slots_[slot] = StateId(id);
     }
   }
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "planner/heuristics.h"
+#include "planner/packed_state.h"
 #include "planner/task.h"
 
 namespace di::planner {
@@ -13,12 +13,13 @@ namespace di::planner {
 class SuccessorGenerator {
  public:
   explicit SuccessorGenerator(const GroundTask& task);
+  // The applicable operators: those without preconditions first, then by trigger fact.
   void applicable(StateView state, std::vector<OperatorId>& out) const;
-  bool is_applicable(StateView state, OperatorId op) const;
+  std::size_t memory_bytes() const;
 
  private:
   const GroundTask& task_;
-  std::vector<std::vector<OperatorId>> by_trigger_;
+  IdVector<FactId, std::vector<OperatorId>> by_trigger_;
   std::vector<OperatorId> always_tested_;
 };
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
+#include <set>
 
 #include "test_support.h"
 
@@ -89,7 +91,7 @@ TEST(Grounding, DeleteAndAddOfTheSameAtomLeavesItTrue) {
                  "(define (problem x) (:domain d) (:init (p)) (:goal (and (p) (q))))");
   GroundTask task = ground(i.domain, i.problem);
   ASSERT_EQ(task.operator_count(), 1);
-  EXPECT_TRUE(task.del[0].empty());
+  EXPECT_TRUE(task.del[OperatorId(0)].empty());
   Result r = testing::solve_and_validate(i, {});
   EXPECT_TRUE(r.solved());
   EXPECT_EQ(r.plan.size(), 1u);
@@ -107,6 +109,106 @@ TEST(Grounding, OperatorsAreReachableInTheRelaxationOnly) {
     }
   }
   EXPECT_GT(task.operator_count(), 0);
+}
+
+// The reference: the naive fixpoint over every type-fitting binding of every action, by brute
+// force, with no join plan. Returns the reachable fluent atoms and the non-contradictory ground
+// actions as sets.
+std::pair<std::set<pddl::GroundAtom>, std::set<pddl::PlanStep>> reference_grounding(
+    const pddl::Domain& domain, const pddl::Problem& problem) {
+  std::vector<char> fluent(domain.predicates.size(), 0);
+  for (const auto& a : domain.actions) {
+    for (const auto& e : a.add_effects)
+      fluent[static_cast<std::size_t>(e.predicate)] = 1;
+    for (const auto& e : a.delete_effects)
+      fluent[static_cast<std::size_t>(e.predicate)] = 1;
+  }
+  std::set<pddl::GroundAtom> reached(problem.init.begin(), problem.init.end());
+  const std::set<pddl::GroundAtom> initial = reached;
+  std::set<pddl::PlanStep> actions;
+  const int objects = pddl::object_count(domain, problem);
+  auto ground_atom = [](const pddl::Atom& atom, const std::vector<pddl::ObjectId>& binding) {
+    pddl::GroundAtom g{atom.predicate, {}};
+    for (const auto& t : atom.args)
+      g.args.push_back(t.is_parameter() ? binding[static_cast<std::size_t>(t.index)] : t.index);
+    return g;
+  };
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (std::size_t a = 0; a < domain.actions.size(); ++a) {
+      const auto& action = domain.actions[a];
+      std::vector<pddl::ObjectId> binding(action.parameters.size());
+      std::function<void(std::size_t)> bind = [&](std::size_t p) {
+        if (p < binding.size()) {
+          for (pddl::ObjectId o = 0; o < objects; ++o) {
+            if (!domain.fits(pddl::object_at(domain, problem, o).type, action.parameters[p].types))
+              continue;
+            binding[p] = o;
+            bind(p + 1);
+          }
+          return;
+        }
+        std::set<pddl::GroundAtom> positive_fluents;
+        for (const auto& lit : action.precondition) {
+          if (lit.atom.predicate == pddl::kEquality) {
+            auto g = ground_atom(lit.atom, binding);
+            if ((g.args[0] == g.args[1]) != lit.positive)
+              return;
+            continue;
+          }
+          auto g = ground_atom(lit.atom, binding);
+          bool is_fluent = fluent[static_cast<std::size_t>(g.predicate)] != 0;
+          if (lit.positive && !reached.count(g))
+            return;
+          if (!lit.positive && !is_fluent && initial.count(g))
+            return;
+          if (lit.positive && is_fluent)
+            positive_fluents.insert(g);
+        }
+        for (const auto& lit : action.precondition)
+          if (!lit.positive && lit.atom.predicate != pddl::kEquality &&
+              positive_fluents.count(ground_atom(lit.atom, binding)))
+            return;  // contradictory: dropped by the grounding
+        if (!actions.insert({static_cast<pddl::ActionId>(a), binding}).second)
+          return;
+        for (const auto& e : action.add_effects)
+          changed |= reached.insert(ground_atom(e, binding)).second;
+      };
+      bind(0);
+    }
+  }
+  std::set<pddl::GroundAtom> fluents;
+  for (const auto& g : reached)
+    if (fluent[static_cast<std::size_t>(g.predicate)])
+      fluents.insert(g);
+  return {fluents, actions};
+}
+
+// The semi-naive fixpoint skips what earlier passes joined; it must still find every atom and
+// ground action the naive one does, on domains with static, fluent, typed, negative and equality
+// preconditions, and actions joined in several rounds.
+TEST(Grounding, SemiNaiveFixpointFindsExactlyWhatTheNaiveOneFinds) {
+  std::vector<testing::Instance> instances;
+  instances.push_back(parse(kTypedDomain, kTypedProblem));
+  instances.push_back(parse(shipped_domain("hanoi"), hanoi_problem(4)));
+  instances.push_back(parse(shipped_domain("gripper"), gripper_problem(3)));
+  for (std::uint64_t seed : {1, 2})
+    instances.push_back(parse(shipped_domain("blocksworld"), blocksworld_problem(4, seed)));
+  for (std::uint64_t seed : {1, 5})
+    instances.push_back(parse(shipped_domain("logistics"), logistics_problem(2, 3, seed)));
+  instances.push_back(parse(read_file(data_path("pddl/switches/domain.pddl")),
+                            read_file(data_path("pddl/switches/p4.pddl"))));
+  for (const auto& i : instances) {
+    GroundTask task = ground(i.domain, i.problem);
+    auto [facts, actions] = reference_grounding(i.domain, i.problem);
+    std::set<pddl::GroundAtom> got_facts(task.facts.begin(), task.facts.end());
+    std::set<pddl::PlanStep> got_actions(task.operators.begin(), task.operators.end());
+    EXPECT_EQ(got_facts.size(), task.facts.size()) << "no fact twice";
+    EXPECT_EQ(got_actions.size(), task.operators.size()) << "no operator twice";
+    EXPECT_EQ(got_facts, facts) << i.problem.name;
+    EXPECT_EQ(got_actions, actions) << i.problem.name;
+  }
 }
 
 }  // namespace

@@ -24,38 +24,23 @@ int shortest_plan_length(const testing::Instance& i) {
     return -1;
   StateRegistry registry(task.fact_count());
   SuccessorGenerator successors(task);
-  std::vector<std::uint64_t> s(registry.words(), 0);
-  for (FactId f : task.initial)
-    s[static_cast<std::size_t>(f) / 64] |= 1ull << (f % 64);
-  auto is_goal = [&](StateView v) {
-    for (FactId f : task.goal_true)
-      if (!holds(v, f))
-        return false;
-    for (FactId f : task.goal_false)
-      if (holds(v, f))
-        return false;
-    return true;
-  };
-  std::vector<int> depth{0};
-  std::deque<StateId> queue{registry.insert(s).first};
+  PackedState s(task);
+  IdVector<StateId, int> depth(1, 0);
+  std::deque<StateId> queue{registry.insert(s.view()).first};
   std::vector<OperatorId> ops;
   while (!queue.empty()) {
     StateId id = queue.front();
     queue.pop_front();
-    if (is_goal(registry.get(id)))
-      return depth[static_cast<std::size_t>(id)];
+    if (is_goal(task, registry.get(id)))
+      return depth[id];
     successors.applicable(registry.get(id), ops);
     for (OperatorId op : ops) {
-      auto v = registry.get(id);
-      std::vector<std::uint64_t> t(v.begin(), v.end());
-      for (FactId f : task.del[static_cast<std::size_t>(op)])
-        t[static_cast<std::size_t>(f) / 64] &= ~(1ull << (f % 64));
-      for (FactId f : task.add[static_cast<std::size_t>(op)])
-        t[static_cast<std::size_t>(f) / 64] |= 1ull << (f % 64);
-      auto [tid, fresh] = registry.insert(t);
+      s.assign(registry.get(id));
+      s.apply(task, op);
+      auto [tid, fresh] = registry.insert(s.view());
       if (!fresh)
         continue;
-      depth.push_back(depth[static_cast<std::size_t>(id)] + 1);
+      depth.push_back(depth[id] + 1);
       queue.push_back(tid);
     }
   }
