@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "core/error.h"
@@ -80,6 +81,17 @@ std::string pose_where(const std::string& source, int id, std::size_t i) {
   return fmt::format("{}: frame {}, pose {}", source, id, i);
 }
 
+// Frames in the order of their ids; a frame listed twice is refused.
+std::vector<GtFrame> sorted_frames(std::vector<GtFrame> frames, const std::string& source) {
+  std::sort(frames.begin(), frames.end(),
+            [](const GtFrame& a, const GtFrame& b) { return a.id < b.id; });
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    if (frames[k].id == frames[k - 1].id)
+      fail(source, fmt::format("frame {} is listed twice", frames[k].id));
+  }
+  return frames;
+}
+
 // scene_gt.json read as a stream of JSON events: the common case of a well-formed file without
 // building a document (several times faster on long tracks). Anything it does not expect stops
 // it, and the checked reader over the document then names the problem.
@@ -100,24 +112,13 @@ class GtReader : public nlohmann::json_sax<Json> {
   bool start_object(std::size_t) override {
     if (enter_skipped())
       return true;
-    if (state_ == kStart) {
-      state_ = kTop;
-      return true;
-    }
-    if (state_ == kList) {
-      state_ = kDetection;
+    if (state_ == kList)
       have_ = 0;
-      return true;
-    }
-    return false;
+    return step({{kStart, kTop}, {kList, kDetection}});
   }
   bool end_object() override {
-    if (leave_skipped())
+    if (leave_skipped() || step({{kTop, kDone}}))
       return true;
-    if (state_ == kTop) {
-      state_ = kDone;
-      return true;
-    }
     if (state_ != kDetection || have_ != 7)
       return false;
     GtFrame& f = frames.back();
@@ -138,24 +139,12 @@ class GtReader : public nlohmann::json_sax<Json> {
   bool start_array(std::size_t) override {
     if (enter_skipped())
       return true;
-    if (state_ == kFrame) {
-      state_ = kList;
-      return true;
-    }
-    if (state_ == kExpectR || state_ == kExpectT) {
-      state_ = state_ == kExpectR ? kInR : kInT;
-      count_ = 0;
-      return true;
-    }
-    return false;
+    count_ = 0;
+    return step({{kFrame, kList}, {kExpectR, kInR}, {kExpectT, kInT}});
   }
   bool end_array() override {
-    if (leave_skipped())
+    if (leave_skipped() || step({{kList, kTop}}))
       return true;
-    if (state_ == kList) {
-      state_ = kTop;
-      return true;
-    }
     if ((state_ == kInR && count_ == 9) || (state_ == kInT && count_ == 3)) {
       have_ |= state_ == kInR ? 2 : 4;
       state_ = kDetection;
@@ -207,6 +196,17 @@ class GtReader : public nlohmann::json_sax<Json> {
     kSkipValue,
     kDone
   };
+  // The transition from the current state among `moves` (from, to); false (stop reading) when
+  // there is none.
+  bool step(std::initializer_list<std::pair<State, State>> moves) {
+    for (const auto& [from, to] : moves) {
+      if (state_ == from) {
+        state_ = to;
+        return true;
+      }
+    }
+    return false;
+  }
   // An object or array opened inside a skipped value (or as one): count the depth.
   bool enter_skipped() {
     if (skip_ == 0 && state_ != kSkipValue)
@@ -310,27 +310,13 @@ std::vector<GtFrame> read_scene_gt(const Json& json, const std::string& source) 
     }
     frames.push_back(std::move(f));
   }
-  std::sort(frames.begin(), frames.end(),
-            [](const GtFrame& a, const GtFrame& b) { return a.id < b.id; });
-  for (std::size_t k = 1; k < frames.size(); ++k) {
-    if (frames[k].id == frames[k - 1].id)
-      fail(source, fmt::format("frame {} is listed twice", frames[k].id));
-  }
-  return frames;
+  return sorted_frames(std::move(frames), source);
 }
 
 std::vector<GtFrame> read_scene_gt_text(const std::string& text, const std::string& source) {
   GtReader reader(source);
   if (Json::sax_parse(text, &reader) && reader.done()) {
-    // In the file's order: sort them, and refuse a frame listed twice, as the checked reader.
-    std::vector<GtFrame> frames = std::move(reader.frames);
-    std::sort(frames.begin(), frames.end(),
-              [](const GtFrame& a, const GtFrame& b) { return a.id < b.id; });
-    for (std::size_t k = 1; k < frames.size(); ++k) {
-      if (frames[k].id == frames[k - 1].id)
-        fail(source, fmt::format("frame {} is listed twice", frames[k].id));
-    }
-    return frames;
+    return sorted_frames(std::move(reader.frames), source);
   }
   return read_scene_gt(parse_json(text, source), source);
 }

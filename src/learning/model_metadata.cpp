@@ -65,34 +65,45 @@ void check_hyperparameters(const Hyperparameters& h, const std::string& where) {
 
 namespace {
 
+// The members of one object, read through the checked field readers, named `where.key`.
+struct Members {
+  const Json& j;
+  const std::string& where;
+  auto integer(const char* key) const {
+    return field::integer(field::member(j, key, where), where + "." + key);
+  }
+  auto number(const char* key) const {
+    return field::number(field::member(j, key, where), where + "." + key);
+  }
+};
+
 Hyperparameters hyperparameters_from(const Json& j, const std::string& where) {
-  using field::member;
+  const Members m{j, where};
   Hyperparameters h;
-  h.layers = field::integer(member(j, "layers", where), where + ".layers");
-  h.hidden = field::integer(member(j, "hidden", where), where + ".hidden");
-  h.heads = field::integer(member(j, "heads", where), where + ".heads");
-  h.mlp_hidden = field::integer(member(j, "mlp_hidden", where), where + ".mlp_hidden");
-  h.dropout = field::number(member(j, "dropout", where), where + ".dropout");
-  h.epochs = field::integer(member(j, "epochs", where), where + ".epochs");
-  h.patience = field::integer(member(j, "patience", where), where + ".patience");
-  h.batch_size = field::integer(member(j, "batch_size", where), where + ".batch_size");
-  h.learning_rate = field::number(member(j, "learning_rate", where), where + ".learning_rate");
-  h.held_out = field::number(member(j, "held_out", where), where + ".held_out");
-  h.min_delta = field::number(member(j, "min_delta", where), where + ".min_delta");
-  h.weight_decay = field::number(member(j, "weight_decay", where), where + ".weight_decay");
+  h.layers = m.integer("layers");
+  h.hidden = m.integer("hidden");
+  h.heads = m.integer("heads");
+  h.mlp_hidden = m.integer("mlp_hidden");
+  h.dropout = m.number("dropout");
+  h.epochs = m.integer("epochs");
+  h.patience = m.integer("patience");
+  h.batch_size = m.integer("batch_size");
+  h.learning_rate = m.number("learning_rate");
+  h.held_out = m.number("held_out");
+  h.min_delta = m.number("min_delta");
+  h.weight_decay = m.number("weight_decay");
   check_hyperparameters(h, where);
   return h;
 }
 
 EpochReport report_from(const Json& j, const std::string& where) {
-  using field::member;
+  const Members m{j, where};
   EpochReport r;
-  r.epoch = field::integer(member(j, "epoch", where), where + ".epoch");
-  r.train_loss = field::number(member(j, "train_loss", where), where + ".train_loss");
-  r.held_out_loss = field::number(member(j, "held_out_loss", where), where + ".held_out_loss");
-  r.held_out_accuracy =
-      field::number(member(j, "held_out_accuracy", where), where + ".held_out_accuracy");
-  r.held_out_exact = field::number(member(j, "held_out_exact", where), where + ".held_out_exact");
+  r.epoch = m.integer("epoch");
+  r.train_loss = m.number("train_loss");
+  r.held_out_loss = m.number("held_out_loss");
+  r.held_out_accuracy = m.number("held_out_accuracy");
+  r.held_out_exact = m.number("held_out_exact");
   return r;
 }
 

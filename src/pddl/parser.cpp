@@ -221,6 +221,52 @@ class ParserBase {
     }
   }
 
+  // A conjunction of literals: "()", an atom, "(not atom)", or "(and ...)" of them, nested at
+  // most kMaxDepth deep. For each literal, on_literal(head, positive) reads the rest of its atom
+  // after the head token (`what` names what a head may be, for messages).
+  template <class OnLiteral>
+  void parse_conjunction(std::string_view what, const OnLiteral& on_literal, int depth = 0) {
+    Token open = expect_open();
+    if (depth > kMaxDepth)
+      fail(open, fmt::format("nesting deeper than {} levels", kMaxDepth));
+    if (lex_.at(TokenKind::kClose)) {
+      lex_.next();
+      return;
+    }
+    Token head = expect_symbol(what);
+    if (head.text == "and") {
+      while (!lex_.at(TokenKind::kClose))
+        parse_conjunction(what, on_literal, depth + 1);
+      expect_close();
+      return;
+    }
+    const bool positive = head.text != "not";
+    if (!positive) {
+      expect_open();
+      head = expect_symbol("an atom after 'not'");
+      if (head.text == "and" || head.text == "not")
+        fail(head, "'not' may only negate an atom");
+    }
+    on_literal(head, positive);
+    if (!positive)
+      expect_close();
+  }
+
+  // The predicate an atom's head names (kEquality for "=") and its arity; `find` looks a predicate
+  // name up in `domain`.
+  template <class Find>
+  std::pair<PredicateId, int> atom_head(const Token& head, const Domain& domain,
+                                        const Find& find) const {
+    if (head.text == "=")
+      return {kEquality, 2};
+    refuse_construct(head);
+    check_name(head, "a predicate name");
+    auto id = find(head.text);
+    if (!id)
+      fail(head, fmt::format("unknown predicate '{}'", head.text));
+    return {*id, domain.predicates[static_cast<std::size_t>(*id)].arity()};
+  }
+
   // (:requirements :a :b ...) after the keyword; refuses flags outside the subset.
   std::vector<std::string> parse_requirements() {
     std::vector<std::string> flags;
@@ -492,18 +538,9 @@ class DomainParser : ParserBase {
   // After "(pred" or "(=": the terms and ')'.
   Atom parse_atom_rest(const Token& head, const std::vector<Parameter>& params) {
     Atom atom;
-    int arity = 2;
-    if (head.text == "=") {
-      atom.predicate = kEquality;
-    } else {
-      refuse_construct(head);
-      check_name(head, "a predicate name");
-      auto id = predicate_index_.find(head.text);
-      if (!id)
-        fail(head, fmt::format("unknown predicate '{}'", head.text));
-      atom.predicate = *id;
-      arity = domain_.predicates[static_cast<std::size_t>(*id)].arity();
-    }
+    const auto [predicate, arity] = atom_head(
+        head, domain_, [&](std::string_view name) { return predicate_index_.find(name); });
+    atom.predicate = predicate;
     while (!lex_.at(TokenKind::kClose)) {
       Token t = expect_symbol("a parameter or a constant");
       if (t.text[0] == '?') {
@@ -530,64 +567,19 @@ class DomainParser : ParserBase {
     return atom;
   }
 
-  void parse_condition(const std::vector<Parameter>& params, std::vector<Literal>& out, int depth) {
-    Token open = expect_open();
-    if (depth > kMaxDepth)
-      fail(open, fmt::format("nesting deeper than {} levels", kMaxDepth));
-    if (lex_.at(TokenKind::kClose)) {
-      lex_.next();
-      return;
-    }
-    Token head = expect_symbol("a predicate name, 'and' or 'not'");
-    if (head.text == "and") {
-      while (!lex_.at(TokenKind::kClose))
-        parse_condition(params, out, depth + 1);
-      expect_close();
-    } else if (head.text == "not") {
-      expect_open();
-      Token inner = expect_symbol("an atom after 'not'");
-      if (inner.text == "and" || inner.text == "not") {
-        fail(inner, "'not' may only negate an atom");
-      }
-      out.push_back(Literal{parse_atom_rest(inner, params), false});
-      expect_close();
-    } else {
-      out.push_back(Literal{parse_atom_rest(head, params), true});
-    }
+  void parse_precondition(const std::vector<Parameter>& params, std::vector<Literal>& out) {
+    parse_conjunction("a predicate name, 'and' or 'not'", [&](const Token& head, bool positive) {
+      out.push_back(Literal{parse_atom_rest(head, params), positive});
+    });
   }
 
-  void parse_effect(const std::vector<Parameter>& params, Action& action, int depth) {
-    Token open = expect_open();
-    if (depth > kMaxDepth)
-      fail(open, fmt::format("nesting deeper than {} levels", kMaxDepth));
-    if (lex_.at(TokenKind::kClose)) {
-      lex_.next();
-      return;
-    }
-    Token head = expect_symbol("a predicate name, 'and' or 'not'");
-    if (head.text == "and") {
-      while (!lex_.at(TokenKind::kClose))
-        parse_effect(params, action, depth + 1);
-      expect_close();
-      return;
-    }
-    bool positive = true;
-    if (head.text == "not") {
-      positive = false;
-      expect_open();
-      head = expect_symbol("an atom after 'not'");
-      if (head.text == "and" || head.text == "not")
-        fail(head, "'not' may only negate an atom");
-    }
-    if (head.text == "=")
-      fail(head, "equality cannot be an effect");
-    Atom atom = parse_atom_rest(head, params);
-    if (positive) {
-      action.add_effects.push_back(std::move(atom));
-    } else {
-      action.delete_effects.push_back(std::move(atom));
-      expect_close();
-    }
+  void parse_effect(const std::vector<Parameter>& params, Action& action) {
+    parse_conjunction("a predicate name, 'and' or 'not'", [&](const Token& head, bool positive) {
+      if (head.text == "=")
+        fail(head, "equality cannot be an effect");
+      Atom atom = parse_atom_rest(head, params);
+      (positive ? action.add_effects : action.delete_effects).push_back(std::move(atom));
+    });
   }
 
   void parse_action() {
@@ -613,10 +605,10 @@ class DomainParser : ParserBase {
         action.parameters = parse_parameters(true);
       } else if (key.text == ":precondition") {
         once(seen_precondition, key);
-        parse_condition(action.parameters, action.precondition, 0);
+        parse_precondition(action.parameters, action.precondition);
       } else if (key.text == ":effect") {
         once(seen_effect, key);
-        parse_effect(action.parameters, action, 0);
+        parse_effect(action.parameters, action);
       } else if (key.text == ":duration" || key.text == ":condition") {
         fail(key, fmt::format("'{}' (durative actions) is not supported", key.text));
       } else {
@@ -672,20 +664,11 @@ class GroundParser : protected ParserBase {
   // After "(pred": ground terms and ')', type-checked against the predicate's parameters.
   GroundAtom parse_ground_atom_rest(const Token& head) {
     GroundAtom atom;
-    const Predicate* pred = nullptr;
-    int arity = 2;
-    if (head.text == "=") {
-      atom.predicate = kEquality;
-    } else {
-      refuse_construct(head);
-      check_name(head, "a predicate name");
-      auto id = domain_.find_predicate(head.text);
-      if (!id)
-        fail(head, fmt::format("unknown predicate '{}'", head.text));
-      atom.predicate = *id;
-      pred = &domain_.predicates[static_cast<std::size_t>(*id)];
-      arity = pred->arity();
-    }
+    const auto [predicate, arity] = atom_head(
+        head, domain_, [&](std::string_view name) { return domain_.find_predicate(name); });
+    atom.predicate = predicate;
+    const Predicate* pred =
+        predicate == kEquality ? nullptr : &domain_.predicates[static_cast<std::size_t>(predicate)];
     while (!lex_.at(TokenKind::kClose)) {
       Token t = expect_symbol("an object name");
       if (t.text[0] == '?')
@@ -753,7 +736,7 @@ class ProblemParser : GroundParser {
         parse_init();
       } else if (section.text == ":goal") {
         once(seen_goal, section);
-        parse_goal(0);
+        parse_goal();
         expect_close();
       } else if (const Refusal* r = find_refusal(kRefusedSections, section.text)) {
         fail(section, fmt::format("'{}' ({}) is not supported", section.text, r->feature));
@@ -836,29 +819,10 @@ class ProblemParser : GroundParser {
     expect_close();
   }
 
-  void parse_goal(int depth) {
-    Token open = expect_open();
-    if (depth > kMaxDepth)
-      fail(open, fmt::format("nesting deeper than {} levels", kMaxDepth));
-    if (lex_.at(TokenKind::kClose)) {
-      lex_.next();
-      return;
-    }
-    Token head = expect_symbol("a ground atom, 'and' or 'not'");
-    if (head.text == "and") {
-      while (!lex_.at(TokenKind::kClose))
-        parse_goal(depth + 1);
-      expect_close();
-    } else if (head.text == "not") {
-      expect_open();
-      Token inner = expect_symbol("an atom after 'not'");
-      if (inner.text == "and" || inner.text == "not")
-        fail(inner, "'not' may only negate an atom");
-      problem_.goal.push_back(GroundLiteral{parse_ground_atom_rest(inner), false});
-      expect_close();
-    } else {
-      problem_.goal.push_back(GroundLiteral{parse_ground_atom_rest(head), true});
-    }
+  void parse_goal() {
+    parse_conjunction("a ground atom, 'and' or 'not'", [&](const Token& head, bool positive) {
+      problem_.goal.push_back(GroundLiteral{parse_ground_atom_rest(head), positive});
+    });
   }
 
   Problem problem_;
