@@ -52,7 +52,7 @@ test-fuzz: deps
 	CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_FUZZ=ON \
 	  -DDI_FUZZ_SECONDS=$(FUZZ_SECONDS) -DDI_FUZZ_LOADER_SECONDS=$(FUZZ_LOADER_SECONDS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
-	ctest --test-dir $(FUZZ_BUILD) --output-on-failure
+	ctest --test-dir $(FUZZ_BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
 	./$(BUILD)/domain-infer bench planner

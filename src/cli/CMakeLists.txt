@@ -7,3 +7,6 @@ target_compile_definitions(domain-infer PRIVATE DI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(domain-infer PRIVATE di_experiments di_learning di_inference di_demo di_tasks di_tamp di_motion di_world di_planner di_pddl di_core CLI11::CLI11)
 set_target_properties(domain-infer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(domain-infer PRIVATE DI_SHARED_IPC_DIR="${DI_SHARED_DIR}/benchmarks/ipc")
+# Every subcommand includes the same heavy headers (CLI11, nlohmann/json, the layers' interfaces):
+# parsed once, not once per file.
+target_precompile_headers(domain-infer PRIVATE <cli/command.h> <core/json.h> <fmt/core.h> <fmt/format.h>)
