@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -425,21 +426,39 @@ motion::SkillFunction checked_skill(const ActionDeclaration& declared, const Sig
 
 // One skill per declared action; a declaration without a skill body, or a body without a
 // declaration, is a bug found at start-up.
-motion::SkillLibrary make_skills(const Signature& signature) {
-  motion::SkillLibrary lib;
+std::vector<ActionDefinition> standard_action_definitions(const Signature& signature) {
+  std::vector<ActionDefinition> out;
   auto definitions = skill_definitions();
   for (const ActionDeclaration& declared : standard_actions()) {
     auto it = definitions.find(declared.name);
     if (it == definitions.end())
       throw std::logic_error(
           fmt::format("action '{}' is declared but has no skill", declared.name));
-    lib.add(declared.name, checked_skill(declared, signature, std::move(it->second)));
+    out.push_back({declared, checked_skill(declared, signature, std::move(it->second))});
     definitions.erase(it);
   }
   if (!definitions.empty())
     throw std::logic_error(
         fmt::format("skill '{}' has no action declaration", definitions.begin()->first));
-  return lib;
+  return out;
+}
+
+// Throws unless every parameter type of `e` is a type of the hierarchy and its name is new.
+void check_element(const pddl::Domain& types, const ElementSignature& e, std::string_view kind,
+                   std::vector<std::string_view>& seen) {
+  if (e.name.empty())
+    throw std::invalid_argument(fmt::format("vocabulary: a {} has no name", kind));
+  if (std::find(seen.begin(), seen.end(), e.name) != seen.end())
+    throw std::invalid_argument(fmt::format("vocabulary: {} '{}' is defined twice", kind, e.name));
+  seen.push_back(e.name);
+  for (const std::string& t : e.parameter_types) {
+    if (!types.find_type(t)) {
+      throw std::invalid_argument(
+          fmt::format("vocabulary: {} '{}' takes an argument of type '{}', which is not a type "
+                      "of the vocabulary",
+                      kind, e.name, t));
+    }
+  }
 }
 
 }  // namespace
@@ -474,15 +493,20 @@ bool inside_fixture(const Scene& s, int i, int f, const Slack& slack) {
          centre_in_region(fx, b, slack.distance);
 }
 
-Vocabulary::Vocabulary() : signature_(standard_signature()), skills_(make_skills(signature_)) {
-  classifiers_.resize(signature_.predicates.size());
+VocabularyDefinition standard_definition() {
+  const Signature& signature = standard_signature();
+  VocabularyDefinition out;
+  out.types = signature.types;
+  for (const ElementSignature& p : signature.predicates)
+    out.predicates.push_back({p, nullptr});
   // Each predicate of the signature gets its classifier; the types are the signature's, repeated
-  // here so that a classifier is read next to the arguments it takes.
+  // here so that a classifier is read next to the arguments it takes. A predicate left without
+  // one is refused by the constructor.
   auto pred = [&](std::string_view name, const std::vector<std::string>& types, Classifier c) {
-    const auto i = signature_.find_predicate(name);
-    if (!i || signature_.predicates[static_cast<std::size_t>(*i)].parameter_types != types)
+    const auto i = signature.find_predicate(name);
+    if (!i || signature.predicates[static_cast<std::size_t>(*i)].parameter_types != types)
       throw std::logic_error(fmt::format("classifier '{}' does not match the signature", name));
-    classifiers_[static_cast<std::size_t>(*i)] = std::move(c);
+    out.predicates[static_cast<std::size_t>(*i)].classifier = std::move(c);
   };
   pred("on", {"item", "object"}, [](const Scene& s, Args a, const Slack& slack) {
     if (!is_body(a[0]) || s.holding(a[0].index))
@@ -544,16 +568,37 @@ Vocabulary::Vocabulary() : signature_(standard_signature()), skills_(make_skills
          return body(s, i).pose.linear().col(2).z() > std::cos(15.0 * kPi / 180.0 + slack.angle);
        }));
 
-  for (std::size_t i = 0; i < classifiers_.size(); ++i) {
-    if (!classifiers_[i]) {
-      throw std::logic_error(
-          fmt::format("predicate '{}' has no classifier", signature_.predicates[i].name));
+  out.actions = standard_action_definitions(signature);
+  return out;
+}
+
+Vocabulary::Vocabulary(VocabularyDefinition definition) {
+  signature_.types = std::move(definition.types);
+  std::vector<std::string_view> seen;
+  for (PredicateDefinition& p : definition.predicates) {
+    check_element(signature_.types, p.signature, "predicate", seen);
+    if (!p.classifier) {
+      throw std::invalid_argument(
+          fmt::format("vocabulary: predicate '{}' has no classifier", p.signature.name));
     }
+    signature_.predicates.push_back(p.signature);
+    classifiers_.push_back(std::move(p.classifier));
+  }
+  seen.clear();
+  for (ActionDefinition& a : definition.actions) {
+    const ElementSignature e{a.declaration.name, a.declaration.parameter_types};
+    check_element(signature_.types, e, "action", seen);
+    if (!a.skill) {
+      throw std::invalid_argument(
+          fmt::format("vocabulary: action '{}' has no skill", a.declaration.name));
+    }
+    signature_.actions.push_back(e);
+    skills_.add(a.declaration.name, std::move(a.skill));
   }
 }
 
 const Vocabulary& Vocabulary::standard() {
-  static const Vocabulary v;
+  static const Vocabulary v(standard_definition());
   return v;
 }
 

@@ -53,9 +53,43 @@ struct GroundAtom {
 using Classifier =
     std::function<bool(const world::Scene&, std::span<const ObjectRef>, const Slack&)>;
 
+// A predicate of P with its classifier.
+struct PredicateDefinition {
+  ElementSignature signature;  // name and parameter types (of VocabularyDefinition::types)
+  Classifier classifier;
+};
+
+// An action of A with its skill. The skill takes the action's arguments (object names) and runs
+// as given: the standard skills begin with the checks their declaration makes (arity, a body for
+// each item-typed argument, the hand requirement), another skill makes its own.
+struct ActionDefinition {
+  ActionDeclaration declaration;
+  motion::SkillFunction skill;
+};
+
+// What a vocabulary is made of: the type hierarchy (a domain holding only types, as
+// Signature::types), the predicates with their classifiers and the actions with their skills, in
+// signature order.
+struct VocabularyDefinition {
+  pddl::Domain types;
+  std::vector<PredicateDefinition> predicates;
+  std::vector<ActionDefinition> actions;
+};
+
+// The definition of the shipped vocabulary: standard_signature()'s types and P with their
+// classifiers, standard_actions() with their skills. Start here to build a variant (an action
+// left out, a classifier replaced).
+VocabularyDefinition standard_definition();
+
 class Vocabulary {
  public:
-  // The one vocabulary (built once, thread-safe to read).
+  // Checks the definition: every predicate and action has a name not used twice in its set,
+  // parameter types of the hierarchy, and a classifier (a predicate) or a skill (an action);
+  // throws std::invalid_argument naming the first element that does not.
+  explicit Vocabulary(VocabularyDefinition definition);
+
+  // The shipped vocabulary, Vocabulary(standard_definition()) built once (thread-safe to read).
+  // For composition roots (the CLI, the experiments, tests); library code takes a vocabulary.
   static const Vocabulary& standard();
 
   const Signature& signature() const { return signature_; }
@@ -87,7 +121,6 @@ class Vocabulary {
   bool holds(const world::Scene& scene, const NamedAtom& atom) const;
 
  private:
-  Vocabulary();
   // Calls `visit` with each ground atom's predicate, resolved arguments and declarations.
   void for_each_ground(const world::Scene& scene, std::span<const ObjectDecl> objects,
                        std::span<const std::string> only,
