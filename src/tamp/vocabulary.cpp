@@ -445,7 +445,7 @@ std::vector<ActionDefinition> standard_action_definitions(const Signature& signa
 
 // Throws unless every parameter type of `e` is a type of the hierarchy and its name is new.
 void check_element(const pddl::Domain& types, const ElementSignature& e, std::string_view kind,
-                   std::vector<std::string_view>& seen) {
+                   std::vector<std::string>& seen) {
   if (e.name.empty())
     throw std::invalid_argument(fmt::format("vocabulary: a {} has no name", kind));
   if (std::find(seen.begin(), seen.end(), e.name) != seen.end())
@@ -574,7 +574,7 @@ VocabularyDefinition standard_definition() {
 
 Vocabulary::Vocabulary(VocabularyDefinition definition) {
   signature_.types = std::move(definition.types);
-  std::vector<std::string_view> seen;
+  std::vector<std::string> seen;
   for (PredicateDefinition& p : definition.predicates) {
     check_element(signature_.types, p.signature, "predicate", seen);
     if (!p.classifier) {

@@ -233,5 +233,75 @@ TEST_F(VocabularyTest, EveryDeclaredActionChecksItsArityBodiesAndHand) {
   }
 }
 
+// The definition with the named predicate's classifier (or action's skill) replaced.
+VocabularyDefinition with_classifier(std::string_view predicate, Classifier classifier) {
+  VocabularyDefinition d = standard_definition();
+  for (PredicateDefinition& p : d.predicates)
+    if (p.signature.name == predicate)
+      p.classifier = classifier;
+  return d;
+}
+
+std::string construction_error(VocabularyDefinition d) {
+  try {
+    const Vocabulary v(std::move(d));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(VocabularyTest, TheStandardDefinitionBuildsTheStandardVocabulary) {
+  const Vocabulary built(standard_definition());
+  EXPECT_EQ(built.signature().predicates, v.signature().predicates);
+  EXPECT_EQ(built.signature().actions, v.signature().actions);
+  EXPECT_EQ(built.skills().names(), v.skills().names());
+  EXPECT_TRUE(built.is_a("block", "item"));
+  EXPECT_FALSE(built.is_a("sink", "item"));
+  EXPECT_EQ(built.abstract(scene, objects), v.abstract(scene, objects));
+}
+
+TEST_F(VocabularyTest, AVocabularyAnswersWithItsOwnClassifiers) {
+  const Vocabulary never_on_table(with_classifier(
+      "on-table",
+      [](const world::Scene&, std::span<const ObjectRef>, const Slack&) { return false; }));
+  EXPECT_TRUE(v.holds(scene, {"on-table", {"a"}}));
+  EXPECT_FALSE(never_on_table.holds(scene, {"on-table", {"a"}}));
+  const LogicalState state = never_on_table.abstract(scene, objects);
+  EXPECT_FALSE(state.contains({"on-table", {"a"}}));
+  EXPECT_TRUE(state.contains({"on", {"b", "a"}}));  // the other classifiers are the standard ones
+}
+
+TEST_F(VocabularyTest, ADefinitionIsCheckedElementByElement) {
+  EXPECT_EQ(construction_error(with_classifier("clean", nullptr)),
+            "vocabulary: predicate 'clean' has no classifier");
+
+  VocabularyDefinition no_skill = standard_definition();
+  no_skill.actions[2].skill = nullptr;
+  EXPECT_EQ(construction_error(std::move(no_skill)),
+            fmt::format("vocabulary: action '{}' has no skill", standard_actions()[2].name));
+
+  VocabularyDefinition twice = standard_definition();
+  twice.predicates.push_back(twice.predicates.front());
+  EXPECT_EQ(construction_error(std::move(twice)), "vocabulary: predicate 'on' is defined twice");
+
+  VocabularyDefinition same_action = standard_definition();
+  same_action.actions.push_back(same_action.actions.front());
+  EXPECT_EQ(construction_error(std::move(same_action)),
+            "vocabulary: action 'pick' is defined twice");
+
+  VocabularyDefinition untyped = standard_definition();
+  untyped.actions.front().declaration.parameter_types = {"spoon"};
+  EXPECT_EQ(construction_error(std::move(untyped)),
+            "vocabulary: action 'pick' takes an argument of type 'spoon', which is not a type "
+            "of the vocabulary");
+
+  VocabularyDefinition unnamed = standard_definition();
+  unnamed.predicates.back().signature.name.clear();
+  EXPECT_EQ(construction_error(std::move(unnamed)), "vocabulary: a predicate has no name");
+
+  EXPECT_EQ(construction_error(standard_definition()), "");
+}
+
 }  // namespace
 }  // namespace di::tamp
