@@ -118,7 +118,7 @@ void BM_PredictProblem(benchmark::State& state) {
   const di::tamp::TampProblem problem =
       di::tasks::generate("cooking", static_cast<int>(state.range(0)), 3);
   for (auto _ : state)
-    benchmark::DoNotOptimize(model.predict(problem));
+    benchmark::DoNotOptimize(model.predict(di::tamp::Vocabulary::standard(), problem));
 }
 BENCHMARK(BM_PredictProblem)->Arg(3)->Arg(9)->Unit(benchmark::kMillisecond);
 

@@ -4,6 +4,7 @@
 
 #include "cli/command.h"
 #include "core/json.h"
+#include "tamp/vocabulary.h"
 
 namespace di::cli {
 
@@ -17,8 +18,8 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
   options.time_limit = flags.time_limit;
   options.replans = flags.replans;
   int failures = 0;
-  const tasks::TasksBenchResult r =
-      tasks::run_tasks_benchmark(options, [&](const tasks::ProblemOutcome& o) {
+  const tasks::TasksBenchResult r = tasks::run_tasks_benchmark(
+      tamp::Vocabulary::standard(), options, [&](const tasks::ProblemOutcome& o) {
         if (!(o.success && o.valid_plan)) {
           ++failures;
           fmt::print(stderr, "FAILED {} n={} seed={}: {}\n", o.task, o.objects, o.seed, o.reason);

@@ -63,10 +63,11 @@ int run_dataset(const DatasetFlags& f) {
   options.time_limit = f.time_limit;
   const Stopwatch clock;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  const learning::Dataset d = learning::generate_dataset(options, [&](int done, int total) {
-    if (terminal)
-      fmt::print(stderr, "\rdataset: {}/{} problems", done, total);
-  });
+  const learning::Dataset d =
+      learning::generate_dataset(tamp::Vocabulary::standard(), options, [&](int done, int total) {
+        if (terminal)
+          fmt::print(stderr, "\rdataset: {}/{} problems", done, total);
+      });
   if (terminal)
     fmt::print(stderr, "\n");
   const tamp::Signature& signature = tamp::Vocabulary::standard().signature();

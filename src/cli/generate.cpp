@@ -43,10 +43,12 @@ int run_generate(const GenerateFlags& f, bool domain_given) {
     pddl::DomainSource source;
     const pddl::Domain domain = f.domain == "oracle" ? tasks::oracle_domain(problem.task)
                                                      : pddl::load_domain(f.domain, &source);
-    tamp::check_domain(domain, f.domain == "oracle" ? nullptr : &source);
+    tamp::check_domain(tamp::Vocabulary::standard().signature(), domain,
+                       f.domain == "oracle" ? nullptr : &source);
     pddl::Problem symbolic;
     std::string why;
-    if (!tamp::build_planning_problem(domain, problem, problem.scene, symbolic, why))
+    if (!tamp::build_planning_problem(tamp::Vocabulary::standard(), domain, problem, problem.scene,
+                                      symbolic, why))
       throw InputError(fmt::format("--domain {}: {}", f.domain, why));
     pddl_text = pddl::write_problem(domain, symbolic);
   }

@@ -21,7 +21,7 @@ struct ImportFlags {
 int run_import(const ImportFlags& f) {
   const demo::TrackInputs in =
       demo::read_track_inputs(f.poses, f.camera, f.objects, f.gripper, f.actions);
-  const demo::TrackImportResult r = demo::import_track(in, f.options);
+  const demo::TrackImportResult r = demo::import_track(tamp::Vocabulary::standard(), in, f.options);
   const demo::TrackImportReport& report = r.report;
   const bool ok = report.labelled || report.segmentation.ok();
   if (ok || f.allow_unexplained)

@@ -143,7 +143,8 @@ int run_infer(const InferFlags& flags) {
   const std::string task = validation_task(flags, problems);
   std::vector<demo::LogicalTrajectory> trajectories;
   for (const auto& path : flags.demos)
-    trajectories.push_back(demo::logical_trajectory(load_demo(path, task, flags.other_tasks)));
+    trajectories.push_back(
+        demo::logical_trajectory(vocabulary, load_demo(path, task, flags.other_tasks)));
 
   // Relevance scores: a scores@1 file when given, else the estimators' prediction from the
   // demonstrations (the blind baselines need none).
@@ -170,7 +171,7 @@ int run_infer(const InferFlags& flags) {
   tester_options.memoize = flags.memoize;
   tester_options.tie_breakings = flags.tie_breakings;
   tester_options.rebound_plans = flags.rebound_plans;
-  inference::TampTester tester(std::move(problems), tester_options);
+  inference::TampTester tester(vocabulary, std::move(problems), tester_options);
 
   options.seed = flags.seed;
   options.budget.max_tests = flags.max_tests;

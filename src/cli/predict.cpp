@@ -31,11 +31,12 @@ int run_predict(const PredictFlags& f) {
   const learning::RelevanceModel model = learning::RelevanceModel::load(model_path, signature);
   inference::Scores scores;
   if (!f.problem.empty()) {
-    scores = model.predict(tasks::load_problem(f.problem));
+    scores = model.predict(tamp::Vocabulary::standard(), tasks::load_problem(f.problem));
   } else {
     std::vector<demo::LogicalTrajectory> trajectories;
     for (const std::string& path : f.demos)
-      trajectories.push_back(demo::logical_trajectory(demo::load_demonstration(path)));
+      trajectories.push_back(
+          demo::logical_trajectory(tamp::Vocabulary::standard(), demo::load_demonstration(path)));
     scores = model.predict(trajectories);
   }
   const Json out = inference::scores_to_json(signature, scores);

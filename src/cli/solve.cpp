@@ -90,7 +90,8 @@ int run_solve(const SolveFlags& f) {
   pddl::DomainSource source;
   const pddl::Domain domain = f.domain == "oracle" ? tasks::oracle_domain(problem.task)
                                                    : pddl::load_domain(f.domain, &source);
-  tamp::check_domain(domain, f.domain == "oracle" ? nullptr : &source);
+  tamp::check_domain(tamp::Vocabulary::standard().signature(), domain,
+                     f.domain == "oracle" ? nullptr : &source);
   tamp::SolveOptions options;
   options.replans = f.replans;
   options.time_limit = f.time_limit;
@@ -100,7 +101,8 @@ int run_solve(const SolveFlags& f) {
   if (!f.plan.empty()) {
     pddl::Problem planning;
     std::string why;
-    (void)tamp::build_planning_problem(domain, problem, problem.scene, planning, why);
+    (void)tamp::build_planning_problem(tamp::Vocabulary::standard(), domain, problem, problem.scene,
+                                       planning, why);
     r = tamp::execute(domain, problem, pddl::load_plan(f.plan, domain, planning), options);
   } else {
     r = tamp::solve(domain, problem, options);

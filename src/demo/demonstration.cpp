@@ -186,9 +186,8 @@ LogicalState StateSequence::at(int frame) const {
   return out;
 }
 
-StateSequence logical_states(const Demonstration& d, const world::Robot& robot,
-                             std::span<const std::string> only) {
-  const tamp::Vocabulary& v = tamp::Vocabulary::standard();
+StateSequence logical_states(const tamp::Vocabulary& v, const Demonstration& d,
+                             const world::Robot& robot, std::span<const std::string> only) {
   const int n = static_cast<int>(d.frames.size());
   const std::vector<ObjectDecl> objects = d.declarations();
   world::Scene s = scene_at(d, 0, robot);
@@ -217,14 +216,13 @@ StateSequence logical_states(const Demonstration& d, const world::Robot& robot,
   return out;
 }
 
-LogicalTrajectory logical_trajectory(const Demonstration& d, const world::Robot& robot,
-                                     std::span<const std::string> only) {
-  const tamp::Vocabulary& v = tamp::Vocabulary::standard();
+LogicalTrajectory logical_trajectory(const tamp::Vocabulary& v, const Demonstration& d,
+                                     const world::Robot& robot, std::span<const std::string> only) {
   LogicalTrajectory t;
   t.objects = d.declarations();
   StateSequence filtered;
   if (d.hysteresis)
-    filtered = logical_states(d, robot, only);
+    filtered = logical_states(v, d, robot, only);
   auto state = [&](int frame) {
     if (d.hysteresis)
       return filtered.at(frame);
@@ -238,8 +236,8 @@ LogicalTrajectory logical_trajectory(const Demonstration& d, const world::Robot&
   return t;
 }
 
-LogicalTrajectory logical_trajectory(const Demonstration& d) {
-  return logical_trajectory(d, world::Robot::panda());
+LogicalTrajectory logical_trajectory(const tamp::Vocabulary& vocabulary, const Demonstration& d) {
+  return logical_trajectory(vocabulary, d, world::Robot::panda());
 }
 
 }  // namespace di::demo

@@ -32,6 +32,7 @@
 
 namespace di::tamp {
 struct SolveResult;  // tamp/solver.h, kept out of this header: the loader needs none of it
+class Vocabulary;    // tamp/vocabulary.h, likewise
 }  // namespace di::tamp
 
 namespace di::demo {
@@ -138,8 +139,8 @@ class StateSequence {
 // and every later frame t keeps an atom of frame t-1 while it holds under the lenient
 // classifiers (slack +m) and gains one only when it holds under the strict ones (slack -m), so a
 // pose jittering around a threshold does not make atoms flicker.
-StateSequence logical_states(const Demonstration& d, const world::Robot& robot,
-                             std::span<const std::string> only = {});
+StateSequence logical_states(const tamp::Vocabulary& vocabulary, const Demonstration& d,
+                             const world::Robot& robot, std::span<const std::string> only = {});
 
 // One step of that filter on named states: the state after `previous` given a frame's strict and
 // lenient states.
@@ -147,9 +148,10 @@ LogicalState hysteresis_step(const LogicalState& previous, const LogicalState& s
                              const LogicalState& lenient);
 
 // Pre- and post-image of every action (over all of P, or over the predicates named in `only`),
-// read from logical_states.
-LogicalTrajectory logical_trajectory(const Demonstration& d, const world::Robot& robot,
+// read from logical_states; without a robot, with the shipped Panda.
+LogicalTrajectory logical_trajectory(const tamp::Vocabulary& vocabulary, const Demonstration& d,
+                                     const world::Robot& robot,
                                      std::span<const std::string> only = {});
-LogicalTrajectory logical_trajectory(const Demonstration& d);
+LogicalTrajectory logical_trajectory(const tamp::Vocabulary& vocabulary, const Demonstration& d);
 
 }  // namespace di::demo

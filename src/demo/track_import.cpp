@@ -606,7 +606,8 @@ void add_labelled_actions(const Context& c, Demonstration& d) {
 
 }  // namespace
 
-TrackImportResult import_track(const TrackInputs& in, const TrackImportOptions& options) {
+TrackImportResult import_track(const tamp::Vocabulary& vocabulary, const TrackInputs& in,
+                               const TrackImportOptions& options) {
   const world::Robot robot = world::Robot::panda();
   Context c(in, options, robot);
   if (in.poses.empty())
@@ -690,8 +691,8 @@ TrackImportResult import_track(const TrackInputs& in, const TrackImportOptions& 
           "automatic segmentation needs the gripper log (--gripper); or give the labelled "
           "actions (--actions)");
     }
-    const StateSequence states = logical_states(d, robot, segmentation_predicates());
-    c.report.segmentation = segment_demonstration(d, states);
+    const StateSequence states = logical_states(vocabulary, d, robot, segmentation_predicates());
+    c.report.segmentation = segment_demonstration(vocabulary.signature(), d, states);
     for (std::string& p : hold_problems)
       c.report.segmentation.problems.insert(c.report.segmentation.problems.begin(), std::move(p));
     d.actions = c.report.segmentation.actions();

@@ -92,8 +92,10 @@ struct TrackInputs {
 
 // Throws InputError for bad input (naming the file and the frame). Segments the automatic
 // segmentation cannot explain are in report.segmentation.problems, not in the demonstration's
-// actions; the caller decides whether that is acceptable.
-TrackImportResult import_track(const TrackInputs& inputs, const TrackImportOptions& options = {});
+// actions; the caller decides whether that is acceptable. The logical states and the automatic
+// segmentation's labels are those of `vocabulary`.
+TrackImportResult import_track(const tamp::Vocabulary& vocabulary, const TrackInputs& inputs,
+                               const TrackImportOptions& options = {});
 
 // Reads the files (gripper and actions optional: empty paths).
 TrackInputs read_track_inputs(const std::string& poses, const std::string& camera,

@@ -226,10 +226,9 @@ std::vector<ActionSegment> Segmentation::actions() const {
 namespace {
 
 // The best-matching labels of a segment of `kind` for object x.
-std::vector<ActionSegment> label(const Demonstration& d, EventKind kind, const std::string& x,
-                                 int first, int last, const LogicalState& pre,
-                                 const LogicalState& post) {
-  const tamp::Vocabulary& v = tamp::Vocabulary::standard();
+std::vector<ActionSegment> label(const tamp::Signature& signature, const Demonstration& d,
+                                 EventKind kind, const std::string& x, int first, int last,
+                                 const LogicalState& pre, const LogicalState& post) {
   std::map<std::string, std::string> type_of;
   for (const DemoObject& o : d.objects)
     type_of[o.name] = o.type;
@@ -243,16 +242,16 @@ std::vector<ActionSegment> label(const Demonstration& d, EventKind kind, const s
     b = extend(b, t.post, post, nullptr, false);
     b = extend(b, t.gained, post, &pre, false);
     b = extend(b, t.lost, post, &pre, true);
-    const auto id = v.signature().find_action(t.action);
+    const auto id = signature.find_action(t.action);
     if (!id)
       continue;
-    const auto& types = v.signature().actions[static_cast<std::size_t>(*id)].parameter_types;
+    const auto& types = signature.actions[static_cast<std::size_t>(*id)].parameter_types;
     for (const Binding& binding : b) {
       ActionSegment a{t.action, {}, first, last};
       bool typed = true;
       for (std::size_t k = 0; k < t.params.size() && typed; ++k) {
         const auto it = binding.find(t.params[k]);
-        typed = it != binding.end() && v.is_a(type_of[it->second], types[k]);
+        typed = it != binding.end() && signature.is_a(type_of[it->second], types[k]);
         if (typed)
           a.args.push_back(it->second);
       }
@@ -275,7 +274,8 @@ std::vector<ActionSegment> label(const Demonstration& d, EventKind kind, const s
 
 }  // namespace
 
-Segmentation segment_demonstration(const Demonstration& d, const StateSequence& states) {
+Segmentation segment_demonstration(const tamp::Signature& signature, const Demonstration& d,
+                                   const StateSequence& states) {
   const int n = static_cast<int>(d.frames.size());
   if (states.frames() != n)
     throw std::logic_error("segment_demonstration: one logical state per frame expected");
@@ -307,7 +307,8 @@ Segmentation segment_demonstration(const Demonstration& d, const StateSequence& 
     if (e.kind == EventKind::kGrasp && i + 1 < events.size() &&
         events[i + 1].kind == EventKind::kRelease && events[i + 1].object == e.object) {
       const int end = b[i + 1];
-      auto moves = label(d, EventKind::kTransfer, x, start, end, states.at(start), states.at(end));
+      auto moves = label(signature, d, EventKind::kTransfer, x, start, end, states.at(start),
+                         states.at(end));
       if (!moves.empty()) {
         Segment s{EventKind::kTransfer, x, start, end, e.first, std::move(moves)};
         if (!s.explained()) {
@@ -321,8 +322,9 @@ Segmentation segment_demonstration(const Demonstration& d, const StateSequence& 
       }
     }
     const int end = b[i];
-    Segment s{e.kind, x,       start,
-              end,    e.first, label(d, e.kind, x, start, end, states.at(start), states.at(end))};
+    std::vector<ActionSegment> labels =
+        label(signature, d, e.kind, x, start, end, states.at(start), states.at(end));
+    Segment s{e.kind, x, start, end, e.first, std::move(labels)};
     if (s.candidates.empty()) {
       out.problems.push_back(
           fmt::format("frames {}-{}: the {} of {} at frame {} matches no action of the vocabulary",

@@ -41,6 +41,7 @@
 #include "core/json.h"
 #include "demo/demonstration.h"
 #include "demo/logical.h"
+#include "tamp/signature.h"
 
 namespace di::demo {
 
@@ -69,8 +70,10 @@ struct Segmentation {
 const std::vector<std::string>& segmentation_predicates();
 
 // `states`: the logical state of every frame over at least segmentation_predicates() (see
-// logical_states). Every frame must say what the hand holds (Frame::held).
-Segmentation segment_demonstration(const Demonstration& d, const StateSequence& states);
+// logical_states). Every frame must say what the hand holds (Frame::held). Labels are actions of
+// `signature`, typed by its hierarchy.
+Segmentation segment_demonstration(const tamp::Signature& signature, const Demonstration& d,
+                                   const StateSequence& states);
 
 Json to_json(const Segmentation& s);
 

@@ -39,7 +39,7 @@ EstimatorBenchResult run_estimator_benchmark(const EstimatorBenchOptions& option
       learning::RelevanceModel::load(result.model_path, signature);
   if (options.retrain) {
     const Stopwatch generate;
-    const learning::Dataset dataset = learning::generate_dataset(options.dataset);
+    const learning::Dataset dataset = learning::generate_dataset(vocabulary, options.dataset);
     result.dataset_s = generate.seconds();
     const Stopwatch train;
     const learning::RelevanceModel trained =
@@ -53,7 +53,8 @@ EstimatorBenchResult run_estimator_benchmark(const EstimatorBenchOptions& option
     for (const tasks::TaskInfo& t : tasks::task_list())
       names.push_back(t.name);
   std::vector<double> predict_ms;
-  tbb::enumerable_thread_specific<tamp::TampSolver> solvers;
+  tbb::enumerable_thread_specific<tamp::TampSolver> solvers(
+      [&vocabulary] { return tamp::TampSolver(vocabulary); });
   for (const std::string& name : names) {
     const tasks::TaskInfo& info = tasks::find_task(name);
     const pddl::Domain& oracle_domain = tasks::oracle_domain(info.name);
@@ -94,7 +95,7 @@ EstimatorBenchResult run_estimator_benchmark(const EstimatorBenchOptions& option
     double recall = 0;
     for (const Fresh& f : fresh) {
       const Stopwatch clock;
-      const inference::Scores scores = model.predict(f.problem);
+      const inference::Scores scores = model.predict(vocabulary, f.problem);
       predict_ms.push_back(clock.milliseconds());
       const inference::DomainSet top = inference::top_domain_set(signature, scores);
       equal += top == oracle;

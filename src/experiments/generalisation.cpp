@@ -61,12 +61,14 @@ std::vector<GeneralisationRow> run_generalisation_benchmark(const Generalisation
     for (const std::uint64_t seed : options.demo_seeds) {
       const std::vector<demo::Demonstration> demos{
           record_oracle_demonstration(info.name, demo_objects, seed)};
-      DomainBuilder builder(signature, {demo::logical_trajectory(demos.front())}, {},
-                            info.name + " demonstration");
+      DomainBuilder builder(signature,
+                            {demo::logical_trajectory(tamp::Vocabulary::standard(), demos.front())},
+                            {}, info.name + " demonstration");
       const Scores scores = options.scores.provide(info.name, demos);
-      TampTester tester(validation, {.memoize = options.memoize,
-                                     .tie_breakings = options.tie_breakings,
-                                     .rebound_plans = options.rebound_plans});
+      TampTester tester(tamp::Vocabulary::standard(), validation,
+                        {.memoize = options.memoize,
+                         .tie_breakings = options.tie_breakings,
+                         .rebound_plans = options.rebound_plans});
       SearchOptions search_options;
       search_options.method = Method::kOurs;
       search_options.budget = options.budget;

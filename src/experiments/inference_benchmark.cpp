@@ -21,7 +21,7 @@ namespace {
 bool minimal_for(const DomainBuilder& builder, const DomainSet& set,
                  const std::vector<tamp::TampProblem>& validation, TampTesterOptions options) {
   options.memoize = true;
-  TampTester tester(validation, options);
+  TampTester tester(tamp::Vocabulary::standard(), validation, options);
   auto solves = [&](const DomainSet& s) { return tester.test(s, builder.build(s).domain).solved; };
   if (!solves(set))
     return false;
@@ -48,7 +48,7 @@ DomainBuilder builder_of(const tasks::TaskInfo& info,
                          const std::vector<demo::Demonstration>& demos) {
   std::vector<demo::LogicalTrajectory> trajectories;
   for (const demo::Demonstration& d : demos)
-    trajectories.push_back(demo::logical_trajectory(d));
+    trajectories.push_back(demo::logical_trajectory(tamp::Vocabulary::standard(), d));
   return DomainBuilder(tamp::Vocabulary::standard().signature(), std::move(trajectories), {},
                        info.name + " demonstrations");
 }
@@ -84,7 +84,7 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
     const DomainSet oracle_set = domain_set_of(signature, oracle);
     const bool oracle_minimal = minimal_for(builder, oracle_set, validation, tester_options);
     for (Method method : options.methods) {
-      TampTester tester(validation, tester_options);
+      TampTester tester(tamp::Vocabulary::standard(), validation, tester_options);
       SearchOptions search_options;
       search_options.method = method;
       search_options.seed = options.seed;
@@ -122,7 +122,7 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
             const std::vector<demo::Demonstration> set =
                 demonstrations(info, options, options.seed + 100 * static_cast<std::uint64_t>(j));
             const Scores set_scores = options.scores.provide(info.name, set);
-            TampTester t(validation, tester_options);
+            TampTester t(tamp::Vocabulary::standard(), validation, tester_options);
             other = search(builder_of(info, set), &set_scores, t, search_options);
           }
           row.fresh_max_tried += options.fresh_at_max;

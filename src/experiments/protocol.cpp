@@ -25,7 +25,7 @@ std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656
 
 // One robot model for all the solves of a process.
 const tamp::TampSolver& solver() {
-  static const tamp::TampSolver shared;
+  static const tamp::TampSolver shared(tamp::Vocabulary::standard());
   return shared;
 }
 
@@ -65,7 +65,7 @@ NamedScoresProvider model_scores(const std::string& model_path) {
   return {"model", [model](const std::string&, const std::vector<demo::Demonstration>& demos) {
             std::vector<demo::LogicalTrajectory> trajectories;
             for (const demo::Demonstration& d : demos)
-              trajectories.push_back(demo::logical_trajectory(d));
+              trajectories.push_back(demo::logical_trajectory(tamp::Vocabulary::standard(), d));
             return model->predict(trajectories);
           }};
 }

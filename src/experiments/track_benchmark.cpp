@@ -97,7 +97,7 @@ Imported through_track(const Demonstration& d, double mm, double deg, double dro
   e.seed = seed;
   const auto texts = demo::track_file_texts(demo::export_track(d, e));
   Stopwatch timer;
-  Imported out{demo::import_track(demo::parse_track_texts(texts)), 0};
+  Imported out{demo::import_track(tamp::Vocabulary::standard(), demo::parse_track_texts(texts)), 0};
   out.ms = timer.seconds() * 1000.0;
   return out;
 }
@@ -113,7 +113,7 @@ Inferred infer(const std::string& task, std::vector<LogicalTrajectory> trajector
                const TrackBenchOptions& options, std::uint64_t seed) {
   const tamp::Signature& signature = tamp::Vocabulary::standard().signature();
   inference::DomainBuilder builder(signature, std::move(trajectories), {}, task);
-  inference::TampTester tester(validation, {.memoize = true});
+  inference::TampTester tester(tamp::Vocabulary::standard(), validation, {.memoize = true});
   inference::SearchOptions so;
   so.method = inference::Method::kOurs;
   so.seed = seed;
@@ -155,7 +155,7 @@ TrackTiming time_import(tamp::TampSolver& solver, const TrackBenchOptions& optio
   const demo::TrackInputs in = demo::parse_track_texts(texts);
   t.parse_ms = parse.seconds() * 1000.0;
   Stopwatch import;
-  const demo::TrackImportResult r = demo::import_track(in);
+  const demo::TrackImportResult r = demo::import_track(tamp::Vocabulary::standard(), in);
   t.import_ms = import.seconds() * 1000.0;
   t.cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
   t.actions = static_cast<int>(r.demonstration.actions.size());
@@ -173,7 +173,7 @@ TrackBenchResult run_track_benchmark(const TrackBenchOptions& options) {
       if (t.kind == "basic")
         names.push_back(t.name);
   }
-  tamp::TampSolver solver;
+  tamp::TampSolver solver(tamp::Vocabulary::standard());
   TrackBenchResult out;
   for (const std::string& name : names) {
     const tasks::TaskInfo& info = tasks::find_task(name);
@@ -190,7 +190,8 @@ TrackBenchResult run_track_benchmark(const TrackBenchOptions& options) {
       const int n = std::clamp(options.objects, info.min_objects, info.max_objects);
       demos.push_back(record(solver, info.name, n, seed));
       const Demonstration& d = demos.back();
-      const LogicalTrajectory clean = demo::logical_trajectory(d, solver.robot());
+      const LogicalTrajectory clean =
+          demo::logical_trajectory(solver.vocabulary(), d, solver.robot());
       const Imported imp = through_track(d, options.noise_mm, options.noise_deg, options.drop,
                                          options.pad_s, options.fps, 100 + seed);
       const Demonstration& got = imp.result.demonstration;
@@ -204,7 +205,8 @@ TrackBenchResult run_track_benchmark(const TrackBenchOptions& options) {
       c.segmentation_problem =
           problems.empty() ? sequence_difference(d.actions, got.actions) : problems.front();
       c.segmentation_exact = c.segmentation_problem.empty();
-      const LogicalTrajectory track = demo::logical_trajectory(got, solver.robot());
+      const LogicalTrajectory track =
+          demo::logical_trajectory(solver.vocabulary(), got, solver.robot());
       c.trajectory_equal = track == clean;
       c.oracle_trajectory_equal = restricted(track, oracle) == restricted(clean, oracle);
       if (options.infer) {
@@ -239,8 +241,11 @@ TrackBenchResult run_track_benchmark(const TrackBenchOptions& options) {
           const bool exact = imp.result.report.segmentation.ok() &&
                              sequence_difference(d.actions, got.actions).empty();
           const bool same =
-              exact && restricted(demo::logical_trajectory(got, solver.robot()), oracle) ==
-                           restricted(demo::logical_trajectory(d, solver.robot()), oracle);
+              exact &&
+              restricted(demo::logical_trajectory(solver.vocabulary(), got, solver.robot()),
+                         oracle) ==
+                  restricted(demo::logical_trajectory(solver.vocabulary(), d, solver.robot()),
+                             oracle);
           ++p.tried;
           p.passed += same ? 1 : 0;
         }

@@ -53,9 +53,11 @@ std::vector<pddl::Plan> rebound_plans(const pddl::Domain& domain, const pddl::Pr
   return out;
 }
 
-TampTester::TampTester(std::vector<tamp::TampProblem> problems, TampTesterOptions options)
+TampTester::TampTester(const tamp::Vocabulary& vocabulary, std::vector<tamp::TampProblem> problems,
+                       TampTesterOptions options)
     : problems_(std::move(problems)),
       options_(std::move(options)),
+      solver_(vocabulary),
       memo_(options_.memoize ? std::make_unique<tamp::SkillMemo>() : nullptr) {
   if (options_.tie_breakings < 1)
     throw InputError(
@@ -136,7 +138,8 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       if (failed[i])
         continue;
       ++outcome.planner_calls;
-      run(i, tamp::initial_task_plan(domain, problems_[i], tie_broken), tie_broken,
+      run(i, tamp::initial_task_plan(solver_.vocabulary(), domain, problems_[i], tie_broken),
+          tie_broken,
           fmt::format("under tie-breaking {} of {} (seed {})", k + 1, options_.tie_breakings,
                       *tie_broken.planner_tie_breaking_seed));
     }
@@ -147,7 +150,8 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       break;
     if (failed[i])
       continue;
-    const std::optional<pddl::Problem> task = tamp::initial_planning_problem(domain, problems_[i]);
+    const std::optional<pddl::Problem> task =
+        tamp::initial_planning_problem(solver_.vocabulary(), domain, problems_[i]);
     std::vector<pddl::Plan> variants = rebound_plans(domain, *task, executed[i].front());
     Rng rng(options_.tie_breaking_seed + i);
     rng.shuffle(std::span(variants));

@@ -68,7 +68,9 @@ struct TampTesterOptions {
 
 class TampTester : public Tester {
  public:
-  explicit TampTester(std::vector<tamp::TampProblem> problems, TampTesterOptions options = {});
+  // Solves with `vocabulary`'s classifiers and skills; the vocabulary must outlive the tester.
+  TampTester(const tamp::Vocabulary& vocabulary, std::vector<tamp::TampProblem> problems,
+             TampTesterOptions options = {});
 
   int problem_count() const override { return static_cast<int>(problems_.size()); }
   std::vector<std::string> goal_predicates() const override;

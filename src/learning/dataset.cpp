@@ -65,7 +65,7 @@ std::vector<float> labels(std::size_t count, const std::vector<int>& relevant) {
 std::optional<DatasetProblem> solve_candidate(const tamp::TampSolver& solver,
                                               const std::string& task, int objects,
                                               std::uint64_t seed, double time_limit) {
-  const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
+  const tamp::Vocabulary& vocabulary = solver.vocabulary();
   const tamp::Signature& signature = vocabulary.signature();
   tamp::TampProblem problem = tasks::generate(task, objects, seed);
   tamp::SolveOptions options;
@@ -101,7 +101,7 @@ std::optional<DatasetProblem> solve_candidate(const tamp::TampSolver& solver,
 
 }  // namespace
 
-Dataset generate_dataset(const DatasetOptions& options,
+Dataset generate_dataset(const tamp::Vocabulary& vocabulary, const DatasetOptions& options,
                          const std::function<void(int, int)>& progress) {
   if (options.per_task < 1)
     throw InputError("dataset: --per-task must be at least 1");
@@ -132,7 +132,8 @@ Dataset generate_dataset(const DatasetOptions& options,
   if (options.threads > 0)
     threads.emplace(tbb::global_control::max_allowed_parallelism,
                     static_cast<std::size_t>(options.threads));
-  tbb::enumerable_thread_specific<tamp::TampSolver> solvers;
+  tbb::enumerable_thread_specific<tamp::TampSolver> solvers(
+      [&vocabulary] { return tamp::TampSolver(vocabulary); });
   const int range = options.max_objects - options.min_objects + 1;
   const int total = static_cast<int>(task_names.size()) * options.per_task;
 

@@ -28,6 +28,10 @@
 #include "demo/logical.h"
 #include "tamp/signature.h"
 
+namespace di::tamp {
+class Vocabulary;
+}
+
 namespace di::learning {
 
 // The continuous state of one object (a body or a fixture) of a scene.
@@ -86,8 +90,9 @@ struct Dataset {
 // seed options.seed + k; the first per_task candidates the oracle solves are kept, so the same
 // options give the same dataset (byte for byte once written) on any number of threads. Composed
 // tasks are refused (the estimators must never see them). `progress(done, total)` is called from
-// the calling thread.
-Dataset generate_dataset(const DatasetOptions& options,
+// the calling thread. The oracle solves and the logical states use `vocabulary`'s classifiers and
+// skills, the labels its signature.
+Dataset generate_dataset(const tamp::Vocabulary& vocabulary, const DatasetOptions& options,
                          const std::function<void(int, int)>& progress = {});
 
 Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature);

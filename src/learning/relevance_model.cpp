@@ -161,9 +161,9 @@ inference::Scores RelevanceModel::predict(std::span<const demo::ObjectDecl> obje
   return predict_batch(std::span(&q, 1)).front();
 }
 
-inference::Scores RelevanceModel::predict(const tamp::TampProblem& problem) const {
-  const demo::LogicalState initial =
-      tamp::Vocabulary::standard().abstract(problem.scene, problem.objects);
+inference::Scores RelevanceModel::predict(const tamp::Vocabulary& vocabulary,
+                                          const tamp::TampProblem& problem) const {
+  const demo::LogicalState initial = vocabulary.abstract(problem.scene, problem.objects);
   const demo::LogicalState goal(problem.goal.begin(), problem.goal.end());
   return predict(problem.objects, initial, goal);
 }

@@ -39,6 +39,10 @@
 #include "tamp/problem.h"
 #include "tamp/signature.h"
 
+namespace di::tamp {
+class Vocabulary;
+}
+
 namespace di::learning {
 
 struct TrainOptions;
@@ -63,8 +67,10 @@ class RelevanceModel {
   inference::Scores predict(std::span<const demo::ObjectDecl> objects,
                             const demo::LogicalState& initial,
                             const demo::LogicalState& goal) const;
-  // From a TAMP problem: the scene abstracted over all of P, and the problem's goal.
-  inference::Scores predict(const tamp::TampProblem& problem) const;
+  // From a TAMP problem: the scene abstracted over all of P with `vocabulary`'s classifiers (that
+  // of the model's signature), and the problem's goal.
+  inference::Scores predict(const tamp::Vocabulary& vocabulary,
+                            const tamp::TampProblem& problem) const;
   // From demonstrations: each one's first and last frame (initial state and demonstrated_goal),
   // the scores averaged over the demonstrations. Throws InputError when there is none.
   inference::Scores predict(std::span<const demo::LogicalTrajectory> demonstrations) const;

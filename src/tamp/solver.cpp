@@ -55,8 +55,7 @@ pddl::Domain with_exclusions(const pddl::Domain& domain, const pddl::Plan& block
 }
 
 // The vocabulary type's chain of ancestors, nearest first.
-std::vector<std::string> ancestors(const std::string& type) {
-  const pddl::Domain& t = Vocabulary::standard().signature().types;
+std::vector<std::string> ancestors(const pddl::Domain& t, const std::string& type) {
   std::vector<std::string> out;
   auto id = t.find_type(type);
   while (id && *id >= 0) {
@@ -111,8 +110,8 @@ planner::Options planner_options(const SolveOptions& options, double seconds) {
 
 }  // namespace
 
-void check_domain(const pddl::Domain& domain, const pddl::DomainSource* source) {
-  const Signature& sig = standard_signature();
+void check_domain(const Signature& sig, const pddl::Domain& domain,
+                  const pddl::DomainSource* source) {
   // At the declaration when the parser recorded where it was, else naming the domain.
   const auto fail = [&](const std::vector<SourceLocation> pddl::DomainSource::*list,
                         std::size_t index, const std::string& what) {
@@ -161,16 +160,16 @@ void check_domain(const pddl::Domain& domain, const pddl::DomainSource* source) 
   }
 }
 
-bool build_planning_problem(const pddl::Domain& domain, const TampProblem& problem,
-                            const world::Scene& scene, pddl::Problem& out, std::string& why) {
-  const Vocabulary& v = Vocabulary::standard();
+bool build_planning_problem(const Vocabulary& v, const pddl::Domain& domain,
+                            const TampProblem& problem, const world::Scene& scene,
+                            pddl::Problem& out, std::string& why) {
   out = {};
   out.name = problem.name;
   out.domain_name = domain.name;
   std::map<std::string, pddl::ObjectId, std::less<>> ids;
   for (const ObjectDecl& o : problem.objects) {
     pddl::TypeId type = pddl::kObjectType;
-    for (const std::string& a : ancestors(o.type)) {
+    for (const std::string& a : ancestors(v.signature().types, o.type)) {
       if (const auto t = domain.find_type(a)) {
         type = *t;
         break;
@@ -220,8 +219,8 @@ bool build_planning_problem(const pddl::Domain& domain, const TampProblem& probl
   return true;
 }
 
-bool goal_holds(const TampProblem& problem, const world::Scene& scene, std::string* unmet) {
-  const Vocabulary& v = Vocabulary::standard();
+bool goal_holds(const Vocabulary& v, const TampProblem& problem, const world::Scene& scene,
+                std::string* unmet) {
   for (const NamedAtom& atom : problem.goal) {
     if (!v.holds(scene, atom)) {
       if (unmet)
@@ -232,7 +231,8 @@ bool goal_holds(const TampProblem& problem, const world::Scene& scene, std::stri
   return true;
 }
 
-TampSolver::TampSolver(world::Robot robot) : robot_(std::move(robot)) {}
+TampSolver::TampSolver(const Vocabulary& vocabulary, world::Robot robot)
+    : vocabulary_(&vocabulary), robot_(std::move(robot)) {}
 
 namespace {
 
@@ -240,8 +240,10 @@ namespace {
 // result being filled. Planning and executing a given plan share it.
 class Execution {
  public:
-  Execution(const world::Robot& robot, const TampProblem& problem, const SolveOptions& options)
-      : problem_(problem),
+  Execution(const Vocabulary& vocabulary, const world::Robot& robot, const TampProblem& problem,
+            const SolveOptions& options)
+      : vocabulary_(vocabulary),
+        problem_(problem),
         options_(options),
         deadline_(Deadline::after_seconds(options.time_limit)),
         rng_(options.seed),
@@ -274,7 +276,7 @@ class Execution {
     for (const pddl::ObjectId o : step.args)
       args.push_back(objects[static_cast<std::size_t>(o)].name);
     const motion::SkillResult r =
-        run_step(Vocabulary::standard().skills(), action.name, scene_, args, context_, rng_,
+        run_step(vocabulary_.skills(), action.name, scene_, args, context_, rng_,
                  options_.keep_trajectory ? nullptr : options_.memo, result_);
     if (!r.ok()) {
       return {Outcome::kSkillFailed, fmt::format("step {} {} failed: {}", result_.plan.size() + 1,
@@ -307,7 +309,7 @@ class Execution {
   // The end of a plan: success iff the goal holds.
   SolveResult finish_at_goal() {
     std::string unmet;
-    if (!goal_holds(problem_, scene_, &unmet)) {
+    if (!goal_holds(vocabulary_, problem_, scene_, &unmet)) {
       return finish(false,
                     fmt::format("the plan ran to its end but the goal atom {} is false", unmet));
     }
@@ -324,6 +326,7 @@ class Execution {
   }
 
  private:
+  const Vocabulary& vocabulary_;
   const TampProblem& problem_;
   const SolveOptions& options_;
   Stopwatch clock_;
@@ -339,8 +342,8 @@ class Execution {
 
 SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& problem,
                               const SolveOptions& options) const {
-  check_domain(domain);
-  Execution run(robot_, problem, options);
+  check_domain(vocabulary_->signature(), domain);
+  Execution run(*vocabulary_, robot_, problem, options);
   SolveResult& result = run.result();
   if (auto why = run.initial_rule_broken())
     return run.finish(false, *why);
@@ -348,7 +351,7 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
   while (true) {
     pddl::Problem task;
     std::string why;
-    if (!build_planning_problem(domain, problem, run.scene(), task, why))
+    if (!build_planning_problem(*vocabulary_, domain, problem, run.scene(), task, why))
       return run.finish(false, why);
     std::vector<int> original;
     const pddl::Domain used = blocked.empty() ? domain : with_exclusions(domain, blocked, original);
@@ -393,19 +396,21 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
   }
 }
 
-std::optional<pddl::Problem> initial_planning_problem(const pddl::Domain& domain,
+std::optional<pddl::Problem> initial_planning_problem(const Vocabulary& vocabulary,
+                                                      const pddl::Domain& domain,
                                                       const TampProblem& problem) {
-  check_domain(domain);
+  check_domain(vocabulary.signature(), domain);
   pddl::Problem task;
   std::string why;
-  if (!build_planning_problem(domain, problem, problem.scene, task, why))
+  if (!build_planning_problem(vocabulary, domain, problem, problem.scene, task, why))
     return std::nullopt;
   return task;
 }
 
-std::optional<pddl::Plan> initial_task_plan(const pddl::Domain& domain, const TampProblem& problem,
+std::optional<pddl::Plan> initial_task_plan(const Vocabulary& vocabulary,
+                                            const pddl::Domain& domain, const TampProblem& problem,
                                             const SolveOptions& options) {
-  const std::optional<pddl::Problem> task = initial_planning_problem(domain, problem);
+  const std::optional<pddl::Problem> task = initial_planning_problem(vocabulary, domain, problem);
   if (!task)
     return std::nullopt;
   planner::Result planned =
@@ -417,13 +422,14 @@ std::optional<pddl::Plan> initial_task_plan(const pddl::Domain& domain, const Ta
 
 SolveResult TampSolver::execute(const pddl::Domain& domain, const TampProblem& problem,
                                 const pddl::Plan& plan, const SolveOptions& options) const {
-  check_domain(domain);
-  Execution run(robot_, problem, options);
+  check_domain(vocabulary_->signature(), domain);
+  Execution run(*vocabulary_, robot_, problem, options);
   if (auto why = run.initial_rule_broken())
     return run.finish(false, *why);
   pddl::Problem task;
   std::string why;
-  (void)build_planning_problem(domain, problem, run.scene(), task, why);  // only its objects
+  // Only for its objects.
+  (void)build_planning_problem(*vocabulary_, domain, problem, run.scene(), task, why);
   for (const pddl::PlanStep& step : plan) {
     if (step.action < 0 || static_cast<std::size_t>(step.action) >= domain.actions.size())
       throw InputError("a plan step names no action of the domain");
@@ -441,7 +447,7 @@ SolveResult TampSolver::execute(const pddl::Domain& domain, const TampProblem& p
 namespace {
 
 const TampSolver& panda_solver() {
-  static const TampSolver solver;
+  static const TampSolver solver(Vocabulary::standard());
   return solver;
 }
 

@@ -22,6 +22,7 @@
 #include "planner/planner.h"
 #include "tamp/problem.h"
 #include "tamp/skill_memo.h"
+#include "tamp/vocabulary.h"
 #include "world/robot.h"
 
 namespace di::tamp {
@@ -75,33 +76,40 @@ struct SolveResult {
   world::Scene final_scene;
 };
 
-// Throws InputError unless every type, predicate and action of `domain` is in the vocabulary
-// (predicates and actions with the vocabulary's arity). With the parser's `source` the error
+// Throws InputError unless every type, predicate and action of `domain` is in the vocabulary of
+// `signature` (predicates and actions with its arity). With the parser's `source` the error
 // carries the declaration's file:line:column.
-void check_domain(const pddl::Domain& domain, const pddl::DomainSource* source = nullptr);
+void check_domain(const Signature& signature, const pddl::Domain& domain,
+                  const pddl::DomainSource* source = nullptr);
 
 // The planning problem of `problem` for `domain`: objects typed by the nearest type the domain
-// declares, init = the true atoms of the domain's predicates. Returns false (with `why`) when a
-// goal atom's predicate is not in the domain: the domain cannot express the goal (out.objects and
-// out.init are complete even then).
-bool build_planning_problem(const pddl::Domain& domain, const TampProblem& problem,
-                            const world::Scene& scene, pddl::Problem& out, std::string& why);
+// declares, init = the atoms of the domain's predicates true under the vocabulary's classifiers.
+// Returns false (with `why`) when a goal atom's predicate is not in the domain: the domain cannot
+// express the goal (out.objects and out.init are complete even then).
+bool build_planning_problem(const Vocabulary& vocabulary, const pddl::Domain& domain,
+                            const TampProblem& problem, const world::Scene& scene,
+                            pddl::Problem& out, std::string& why);
 
 // The planning problem of `problem`'s initial scene for `domain` (build_planning_problem); nullopt
 // when the domain cannot express the goal.
-std::optional<pddl::Problem> initial_planning_problem(const pddl::Domain& domain,
+std::optional<pddl::Problem> initial_planning_problem(const Vocabulary& vocabulary,
+                                                      const pddl::Domain& domain,
                                                       const TampProblem& problem);
 
 // The task plan a strict solve of `problem` with `domain` and `options` executes first: the problem
 // built from the initial scene, planned with the options' search and tie-breaking (a solve makes
 // the same call, so it is the same plan). nullopt when there is none: the domain cannot express the
 // goal, or the planner finds no plan within options.time_limit.
-std::optional<pddl::Plan> initial_task_plan(const pddl::Domain& domain, const TampProblem& problem,
+std::optional<pddl::Plan> initial_task_plan(const Vocabulary& vocabulary,
+                                            const pddl::Domain& domain, const TampProblem& problem,
                                             const SolveOptions& options = {});
 
+// Solves with the classifiers and skills of one vocabulary, which it refers to: the vocabulary
+// must outlive the solver (Vocabulary::standard() does). Domains are checked against that
+// vocabulary's signature.
 class TampSolver {
  public:
-  explicit TampSolver(world::Robot robot = world::Robot::panda());
+  explicit TampSolver(const Vocabulary& vocabulary, world::Robot robot = world::Robot::panda());
   SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,
                     const SolveOptions& options = {}) const;
   // Executes a given plan (any planner's, over `domain`'s actions and the objects in
@@ -111,19 +119,23 @@ class TampSolver {
   SolveResult execute(const pddl::Domain& domain, const TampProblem& problem,
                       const pddl::Plan& plan, const SolveOptions& options = {}) const;
   const world::Robot& robot() const { return robot_; }
+  const Vocabulary& vocabulary() const { return *vocabulary_; }
 
  private:
+  const Vocabulary* vocabulary_;  // not owned
   world::Robot robot_;
 };
 
-// With the shipped Panda.
+// Conveniences for composition roots: a TampSolver with Vocabulary::standard() and the shipped
+// Panda.
 SolveResult solve(const pddl::Domain& domain, const TampProblem& problem,
                   const SolveOptions& options = {});
 SolveResult execute(const pddl::Domain& domain, const TampProblem& problem, const pddl::Plan& plan,
                     const SolveOptions& options = {});
 
-// Whether the goal holds in the scene under P's classifiers, and the first atom that does not.
-bool goal_holds(const TampProblem& problem, const world::Scene& scene,
+// Whether the goal holds in the scene under the vocabulary's classifiers, and the first atom that
+// does not.
+bool goal_holds(const Vocabulary& vocabulary, const TampProblem& problem, const world::Scene& scene,
                 std::string* unmet = nullptr);
 
 }  // namespace di::tamp

@@ -21,15 +21,15 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-ProblemOutcome run_oracle_problem(const std::string& task, int objects, std::uint64_t seed,
-                                  double time_limit, int replans) {
+ProblemOutcome run_oracle_problem(const tamp::TampSolver& solver, const std::string& task,
+                                  int objects, std::uint64_t seed, double time_limit, int replans) {
   const pddl::Domain& domain = oracle_domain(task);
   const tamp::TampProblem problem = generate(task, objects, seed);
   tamp::SolveOptions options;
   options.time_limit = time_limit;
   options.replans = replans;
   options.seed = seed;
-  const tamp::SolveResult r = tamp::solve(domain, problem, options);
+  const tamp::SolveResult r = solver.solve(domain, problem, options);
   ProblemOutcome out;
   out.task = task;
   out.objects = objects;
@@ -44,7 +44,8 @@ ProblemOutcome run_oracle_problem(const std::string& task, int objects, std::uin
   if (r.success) {
     pddl::Problem initial;
     std::string why;
-    if (tamp::build_planning_problem(domain, problem, problem.scene, initial, why)) {
+    if (tamp::build_planning_problem(solver.vocabulary(), domain, problem, problem.scene, initial,
+                                     why)) {
       const pddl::ValidationResult v = pddl::validate(domain, initial, r.executed);
       out.valid_plan = v.valid;
       if (!v.valid)
@@ -56,9 +57,11 @@ ProblemOutcome run_oracle_problem(const std::string& task, int objects, std::uin
   return out;
 }
 
-TasksBenchResult run_tasks_benchmark(const TasksBenchOptions& options,
+TasksBenchResult run_tasks_benchmark(const tamp::Vocabulary& vocabulary,
+                                     const TasksBenchOptions& options,
                                      const std::function<void(const ProblemOutcome&)>& progress) {
   Stopwatch clock;
+  const tamp::TampSolver solver(vocabulary);
   TasksBenchResult result;
   std::vector<std::string> names = options.tasks;
   if (names.empty()) {
@@ -73,7 +76,7 @@ TasksBenchResult run_tasks_benchmark(const TasksBenchOptions& options,
     for (int n = std::max(options.min_objects, info.min_objects);
          n <= std::min(options.max_objects, info.max_objects); ++n) {
       for (int s = 0; s < options.problems; ++s) {
-        ProblemOutcome o = run_oracle_problem(info.name, n, static_cast<std::uint64_t>(s),
+        ProblemOutcome o = run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(s),
                                               options.time_limit, options.replans);
         ++summary.problems;
         if (o.success && o.valid_plan)

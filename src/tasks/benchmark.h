@@ -8,6 +8,11 @@
 #include <string>
 #include <vector>
 
+namespace di::tamp {
+class TampSolver;
+class Vocabulary;
+}  // namespace di::tamp
+
 namespace di::tasks {
 
 struct TasksBenchOptions {
@@ -50,12 +55,14 @@ struct TasksBenchResult {
   double total_s = 0.0;
 };
 
-// One oracle solve and plan validation.
-ProblemOutcome run_oracle_problem(const std::string& task, int objects, std::uint64_t seed,
-                                  double time_limit, int replans = 0);
+// One oracle solve with `solver` and plan validation.
+ProblemOutcome run_oracle_problem(const tamp::TampSolver& solver, const std::string& task,
+                                  int objects, std::uint64_t seed, double time_limit,
+                                  int replans = 0);
 
+// The grid, solved with `vocabulary`'s classifiers and skills and the shipped Panda.
 TasksBenchResult run_tasks_benchmark(
-    const TasksBenchOptions& options,
+    const tamp::Vocabulary& vocabulary, const TasksBenchOptions& options,
     const std::function<void(const ProblemOutcome&)>& progress = {});
 
 }  // namespace di::tasks

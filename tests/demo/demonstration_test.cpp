@@ -16,6 +16,10 @@
 namespace di::demo {
 namespace {
 
+const tamp::Vocabulary& vocabulary() {
+  return tamp::Vocabulary::standard();
+}
+
 struct Recorded {
   tamp::TampProblem problem;
   tamp::SolveResult solved;
@@ -54,14 +58,14 @@ TEST(Demonstration, ReloadsIdentically) {
   save_demonstration(back, path);
   const Demonstration again = load_demonstration(path);
   EXPECT_EQ(again.actions, back.actions);
-  EXPECT_EQ(logical_trajectory(again), logical_trajectory(back));
-  EXPECT_EQ(logical_trajectory(back), logical_trajectory(r.demo));
+  EXPECT_EQ(logical_trajectory(vocabulary(), again), logical_trajectory(vocabulary(), back));
+  EXPECT_EQ(logical_trajectory(vocabulary(), back), logical_trajectory(vocabulary(), r.demo));
   std::filesystem::remove(path);
 }
 
 TEST(Demonstration, AbstractsToTheExpectedAtoms) {
   const Recorded r = record("stacking", 3, 0);
-  const LogicalTrajectory t = logical_trajectory(r.demo);
+  const LogicalTrajectory t = logical_trajectory(vocabulary(), r.demo);
   ASSERT_EQ(t.steps.size(), 4u);
   // The frames alone give the same atoms as the simulator's scenes.
   const tamp::Vocabulary& v = tamp::Vocabulary::standard();
@@ -87,7 +91,7 @@ TEST(Demonstration, AbstractsToTheExpectedAtoms) {
 
 TEST(Demonstration, PropertiesChangeInTheImages) {
   const Recorded r = record("washing", 2, 1);
-  const LogicalTrajectory t = logical_trajectory(r.demo);
+  const LogicalTrajectory t = logical_trajectory(vocabulary(), r.demo);
   bool washed = false;
   for (const LogicalStep& s : t.steps) {
     if (s.action != "wash")
@@ -218,7 +222,7 @@ TEST(Demonstration, ShippedExamplesLoad) {
   for (const char* name : {"stacking-n3-s0.json", "hanoi-n3-s0.json"}) {
     const Demonstration d = load_demonstration(data_path("demos/" + std::string(name)));
     EXPECT_FALSE(d.actions.empty()) << name;
-    EXPECT_EQ(logical_trajectory(d).steps.size(), d.actions.size());
+    EXPECT_EQ(logical_trajectory(vocabulary(), d).steps.size(), d.actions.size());
   }
 }
 

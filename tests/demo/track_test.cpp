@@ -20,6 +20,10 @@
 namespace di::demo {
 namespace {
 
+const tamp::Vocabulary& vocabulary() {
+  return tamp::Vocabulary::standard();
+}
+
 Demonstration record(tamp::TampProblem problem, std::uint64_t seed) {
   tamp::SolveOptions o;
   o.seed = seed;
@@ -55,7 +59,8 @@ TrackImportResult through_files(const Demonstration& d, const TrackExportOptions
   auto path = [&](const char* f) { return (std::filesystem::path(dir) / f).string(); };
   const std::string actions = e.with_actions ? path("actions.json") : "";
   TrackImportResult r =
-      import_track(read_track_inputs(path("scene_gt.json"), path("scene_camera.json"),
+      import_track(tamp::Vocabulary::standard(),
+                   read_track_inputs(path("scene_gt.json"), path("scene_camera.json"),
                                      path("objects.json"), path("gripper.csv"), actions));
   std::filesystem::remove_all(dir);
   return r;
@@ -68,19 +73,19 @@ class RoundTrip : public ::testing::TestWithParam<std::string> {};
 TEST_P(RoundTrip, GivesTheSameLogicalTrajectory) {
   const std::string task = GetParam();
   const Demonstration d = record(task, 3, 0);
-  const LogicalTrajectory clean = logical_trajectory(d);
+  const LogicalTrajectory clean = logical_trajectory(vocabulary(), d);
   TrackExportOptions labelled;
   labelled.with_actions = true;
   const TrackImportResult with = through_files(d, labelled, task + "-labelled");
   EXPECT_TRUE(with.report.warnings.empty());
   EXPECT_EQ(with.demonstration.actions, d.actions);
-  EXPECT_EQ(logical_trajectory(with.demonstration), clean);
+  EXPECT_EQ(logical_trajectory(vocabulary(), with.demonstration), clean);
 
   const TrackImportResult automatic = through_files(d, {}, task + "-auto");
   EXPECT_TRUE(automatic.report.segmentation.ok())
       << fmt::format("{}", fmt::join(automatic.report.segmentation.problems, "\n"));
   EXPECT_EQ(sequence(automatic.demonstration.actions), sequence(d.actions));
-  EXPECT_EQ(logical_trajectory(automatic.demonstration), clean);
+  EXPECT_EQ(logical_trajectory(vocabulary(), automatic.demonstration), clean);
 }
 
 INSTANTIATE_TEST_SUITE_P(BasicTasks, RoundTrip,
@@ -118,17 +123,17 @@ TEST(Track, IdenticalBlocksImportToTheSameTrajectory) {
                      ? 0
                      : 1;
   EXPECT_GT(reordered, 0);
-  const TrackImportResult r = import_track(parse_track_texts(track_file_texts(t)));
+  const TrackImportResult r = import_track(vocabulary(), parse_track_texts(track_file_texts(t)));
   EXPECT_TRUE(r.report.segmentation.ok());
   EXPECT_EQ(sequence(r.demonstration.actions), sequence(d.actions));
-  EXPECT_EQ(logical_trajectory(r.demonstration), logical_trajectory(d));
+  EXPECT_EQ(logical_trajectory(vocabulary(), r.demonstration), logical_trajectory(vocabulary(), d));
 
   // Without the "at" hints, instances are named in order of x then y: the trajectory is the same
   // up to the names, so the action sequence has the same shape.
   TrackInputs unnamed = t;
   for (TrackObject& o : unnamed.objects.objects)
     o.at.reset();
-  const TrackImportResult u = import_track(unnamed);
+  const TrackImportResult u = import_track(vocabulary(), unnamed);
   EXPECT_TRUE(u.report.segmentation.ok());
   ASSERT_EQ(u.demonstration.actions.size(), d.actions.size());
   for (std::size_t i = 0; i < d.actions.size(); ++i)
@@ -160,10 +165,10 @@ TEST(Track, OtherWaysOfGivingTheCameraAndTheSizes) {
   }
   t.objects = track_objects_from_json(objects, "objects.json",
                                       bop::read_models_info(models, "models_info.json"));
-  const TrackImportResult r = import_track(t);
+  const TrackImportResult r = import_track(vocabulary(), t);
   EXPECT_TRUE(r.report.segmentation.ok());
   EXPECT_EQ(sequence(r.demonstration.actions), sequence(d.actions));
-  EXPECT_EQ(logical_trajectory(r.demonstration), logical_trajectory(d));
+  EXPECT_EQ(logical_trajectory(vocabulary(), r.demonstration), logical_trajectory(vocabulary(), d));
 }
 
 // Noise, drops and gaps: the segmentation still finds the demonstrated sequence.
@@ -178,7 +183,7 @@ TEST(Track, NoisyTracksSegmentLikeTheRecording) {
     e.seed = 3;
     e.fps = 30;
     e.pad_s = 1;
-    const TrackImportResult r = import_track(export_track(d, e));
+    const TrackImportResult r = import_track(vocabulary(), export_track(d, e));
     EXPECT_TRUE(r.report.segmentation.ok())
         << task << fmt::format(": {}", fmt::join(r.report.segmentation.problems, "\n"));
     EXPECT_EQ(sequence(r.demonstration.actions), sequence(d.actions)) << task;
@@ -239,7 +244,7 @@ TEST(Track, HandWrittenFilesGiveTheExpectedPosesAndAtoms) {
   const HandWritten h;
   TrackImportOptions o;
   o.rest_window = 0;  // each frame's own pose
-  const TrackImportResult r = import_track(h.inputs(), o);
+  const TrackImportResult r = import_track(vocabulary(), h.inputs(), o);
   const Demonstration& d = r.demonstration;
   ASSERT_EQ(d.frames.size(), 2u);
   for (const Frame& f : d.frames) {
@@ -249,7 +254,7 @@ TEST(Track, HandWrittenFilesGiveTheExpectedPosesAndAtoms) {
     EXPECT_EQ(f.held, -1);
   }
   EXPECT_DOUBLE_EQ(d.frames[1].time, 0.1);
-  const StateSequence states = logical_states(d, world::Robot::panda());
+  const StateSequence states = logical_states(vocabulary(), d, world::Robot::panda());
   const LogicalState expected = {{"clear", {"cube"}},
                                  {"hand-empty", {}},
                                  {"on-table", {"cube"}},
@@ -269,7 +274,7 @@ TEST(Track, HandWrittenFilesGiveTheExpectedPosesAndAtoms) {
   fixed.scene_gt["1"] = fixed.scene_gt["0"];
   fixed.objects["camera_in_base"] = {{"position", {0.4, 0.0, 1.0}},
                                      {"quaternion", {1.0, 0.0, 0.0, 0.0}}};
-  const TrackImportResult f = import_track(fixed.inputs(), o);
+  const TrackImportResult f = import_track(vocabulary(), fixed.inputs(), o);
   EXPECT_TRUE(f.demonstration.frames[1].poses[0].translation().isApprox(
       Eigen::Vector3d(0.4, 0.1, 0.02), 1e-9));
 }
@@ -285,7 +290,7 @@ std::string error_of(const std::function<void()>& f) {
 
 TEST(Track, BadInputGetsAClearError) {
   const HandWritten good;
-  EXPECT_EQ(error_of([&] { import_track(good.inputs()); }), "");
+  EXPECT_EQ(error_of([&] { import_track(vocabulary(), good.inputs()); }), "");
   struct Case {
     std::string expected;
     std::function<void(HandWritten&)> damage;
@@ -331,7 +336,7 @@ TEST(Track, BadInputGetsAClearError) {
   for (const Case& c : cases) {
     HandWritten h = good;
     c.damage(h);
-    const std::string e = error_of([&] { import_track(h.inputs()); });
+    const std::string e = error_of([&] { import_track(vocabulary(), h.inputs()); });
     EXPECT_NE(e.find(c.expected), std::string::npos)
         << "expected: " << c.expected << "\ngot: " << e;
   }
@@ -427,7 +432,7 @@ TEST(Track, AnAmbiguousAssociationIsReportedWithItsFrame) {
   b["name"] = "b";
   b["at"] = {0.4, 0.16, 0.02};
   h.objects["objects"] = {a, b};
-  const TrackImportResult r = import_track(h.inputs());
+  const TrackImportResult r = import_track(vocabulary(), h.inputs());
   ASSERT_EQ(r.report.warnings.size(), 1u);
   EXPECT_EQ(r.report.warnings[0].frame, 1);
   EXPECT_NE(r.report.warnings[0].message.find(
@@ -455,20 +460,20 @@ TEST(Track, GapsAreInterpolatedUpToTheLimitAndRefusedBeyond) {
   };
   TrackInputs short_gap = t;
   remove(short_gap, 3, 7);
-  const TrackImportResult ok = import_track(short_gap);
+  const TrackImportResult ok = import_track(vocabulary(), short_gap);
   EXPECT_TRUE(ok.report.segmentation.ok())
       << fmt::format("{}", fmt::join(ok.report.segmentation.problems, "\n"));
   EXPECT_EQ(ok.report.interpolated, 5);
   EXPECT_EQ(sequence(ok.demonstration.actions), sequence(d.actions));
   TrackInputs long_gap = t;
   remove(long_gap, 3, 14);
-  EXPECT_EQ(error_of([&] { import_track(long_gap); }),
+  EXPECT_EQ(error_of([&] { import_track(vocabulary(), long_gap); }),
             "scene_gt.json: b1 (obj_id 2) is missing from frame 3 to frame 14 (12 frames; at most "
             "10 are interpolated)");
   // Whole frames missing from scene_gt.json.
   TrackInputs no_frames = t;
   no_frames.poses.erase(no_frames.poses.begin() + 2, no_frames.poses.begin() + 14);
-  EXPECT_EQ(error_of([&] { import_track(no_frames); }),
+  EXPECT_EQ(error_of([&] { import_track(vocabulary(), no_frames); }),
             "scene_gt.json: frames 2 to 13 are missing (12 frames; at most 10 are interpolated)");
 }
 
@@ -478,13 +483,15 @@ TEST(Track, LabelledActionsAreChecked) {
   e.with_actions = true;
   TrackInputs t = export_track(d, e);
   (*t.actions)[0].action = "fly";
-  EXPECT_NE(
-      error_of([&] { import_track(t); }).find("actions.json: actions[0].name: unknown action"),
-      std::string::npos);
+  EXPECT_NE(error_of([&] {
+              import_track(vocabulary(), t);
+            }).find("actions.json: actions[0].name: unknown action"),
+            std::string::npos);
   t = export_track(d, e);
   (*t.actions)[1].last = 10000;
-  EXPECT_NE(error_of([&] { import_track(t); }).find("actions.json: actions[1]: segment"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { import_track(vocabulary(), t); }).find("actions.json: actions[1]: segment"),
+      std::string::npos);
 }
 
 // --- hysteresis -------------------------------------------------------------------------------
@@ -511,10 +518,12 @@ TEST(Hysteresis, AJitteringPoseDoesNotFlicker) {
       out.push_back(s.at(k).contains({"on-table", {"b"}}));
     return out;
   };
-  const std::vector<bool> plain = on_table(logical_states(d, world::Robot::panda(), only));
+  const std::vector<bool> plain =
+      on_table(logical_states(vocabulary(), d, world::Robot::panda(), only));
   EXPECT_EQ(plain, (std::vector<bool>{1, 1, 0, 1, 0, 0, 0, 0, 0}));
   d.hysteresis = tamp::Slack{0.003, 0.0, 0.0};
-  const std::vector<bool> filtered = on_table(logical_states(d, world::Robot::panda(), only));
+  const std::vector<bool> filtered =
+      on_table(logical_states(vocabulary(), d, world::Robot::panda(), only));
   // True until the bottom is 9 mm up; then false until it is back within 3 mm.
   EXPECT_EQ(filtered, (std::vector<bool>{1, 1, 1, 1, 1, 1, 0, 0, 0}));
 }
@@ -526,7 +535,7 @@ TEST(Hysteresis, StepKeepsWhatTheLenientClassifiersStillAccept) {
 
 TEST(Hysteresis, RoundTripsThroughTheFile) {
   const Demonstration d = record("stacking", 2, 0);
-  TrackImportResult r = import_track(export_track(d));
+  TrackImportResult r = import_track(vocabulary(), export_track(d));
   const std::string path = std::string(DI_BINARY_DIR) + "/track_test_hysteresis.json";
   save_demonstration(r.demonstration, path);
   const Demonstration back = load_demonstration(path);
@@ -535,7 +544,8 @@ TEST(Hysteresis, RoundTripsThroughTheFile) {
   EXPECT_EQ(*back.hysteresis, *r.demonstration.hysteresis);
   for (std::size_t k = 0; k < back.frames.size(); ++k)
     EXPECT_EQ(back.frames[k].held, r.demonstration.frames[k].held) << k;
-  EXPECT_EQ(logical_trajectory(back), logical_trajectory(r.demonstration));
+  EXPECT_EQ(logical_trajectory(vocabulary(), back),
+            logical_trajectory(vocabulary(), r.demonstration));
 }
 
 // --- segmentation -----------------------------------------------------------------------------
@@ -543,7 +553,7 @@ TEST(Hysteresis, RoundTripsThroughTheFile) {
 TEST(Segmentation, LabelsByTheImagesTheSegmentsMatch) {
   // Sorting: a block released in a zone on the table is put-in (two arguments beat one).
   const Demonstration sorting = record("sorting", 2, 0);
-  const TrackImportResult s = import_track(export_track(sorting));
+  const TrackImportResult s = import_track(vocabulary(), export_track(sorting));
   ASSERT_TRUE(s.report.segmentation.ok());
   for (const Segment& seg : s.report.segmentation.segments) {
     if (seg.kind == EventKind::kRelease) {
@@ -552,7 +562,7 @@ TEST(Segmentation, LabelsByTheImagesTheSegmentsMatch) {
   }
   // Hanoi: a disc's grasp and release are one move.
   const Demonstration hanoi = record("hanoi", 2, 0);
-  const TrackImportResult h = import_track(export_track(hanoi));
+  const TrackImportResult h = import_track(vocabulary(), export_track(hanoi));
   ASSERT_TRUE(h.report.segmentation.ok());
   for (const Segment& seg : h.report.segmentation.segments)
     EXPECT_EQ(seg.kind, EventKind::kTransfer);
@@ -568,7 +578,7 @@ TEST(Segmentation, ReportsWhatItCannotExplain) {
     o.properties.erase("paint");
   }
   t.objects.objects[0].properties["dirt"] = {{0, 0.8}, {4, 0.0}};
-  const TrackImportResult r = import_track(t);
+  const TrackImportResult r = import_track(vocabulary(), t);
   ASSERT_FALSE(r.report.segmentation.ok());
   EXPECT_NE(r.report.segmentation.problems.front().find("the effect of b0 at frame 4 matches no "
                                                         "action of the vocabulary"),

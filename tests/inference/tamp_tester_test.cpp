@@ -18,13 +18,16 @@
 namespace di::inference {
 namespace {
 
+const tamp::Vocabulary& vocabulary() {
+  return tamp::Vocabulary::standard();
+}
 const tamp::Signature& signature() {
-  return tamp::Vocabulary::standard().signature();
+  return vocabulary().signature();
 }
 
 TEST(TampTester, OracleDomainSolvesValidationProblemsAndCountsTheirCost) {
   const pddl::Domain& oracle = tasks::oracle_domain("stacking");
-  TampTester tester(tasks::generate_many("stacking", 3, 3, 100));
+  TampTester tester(vocabulary(), tasks::generate_many("stacking", 3, 3, 100));
   TestOutcome outcome = tester.test(domain_set_of(signature(), oracle), oracle);
   EXPECT_TRUE(outcome.solved) << outcome.failure;
   EXPECT_EQ(outcome.problems_solved, 3);
@@ -38,10 +41,11 @@ demo::LogicalTrajectory recorded(const std::string& task, int objects, std::uint
   tamp::TampProblem p = tasks::generate(task, objects, seed);
   tamp::SolveOptions keep;
   keep.keep_trajectory = true;
-  tamp::TampSolver solver;
+  tamp::TampSolver solver(vocabulary());
   tamp::SolveResult r = solver.solve(tasks::oracle_domain(task), p, keep);
   EXPECT_TRUE(r.success) << r.reason;
-  return demo::logical_trajectory(demo::record_demonstration(p, r, solver.robot()));
+  return demo::logical_trajectory(solver.vocabulary(),
+                                  demo::record_demonstration(p, r, solver.robot()));
 }
 
 TEST(TampTester, UnstackingWithoutClearFailsInExecution) {
@@ -49,7 +53,7 @@ TEST(TampTester, UnstackingWithoutClearFailsInExecution) {
   DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("unstacking"));
   Element clear = Element::predicate(*signature().find_predicate("clear"));
   ASSERT_TRUE(oracle.contains(clear));
-  TampTester tester(tasks::generate_many("unstacking", 4, 5, 200));
+  TampTester tester(vocabulary(), tasks::generate_many("unstacking", 4, 5, 200));
   TestOptions all;
   all.stop_at_first_failure = false;
   TestOutcome with = tester.test(oracle, builder.build(oracle).domain, all);
@@ -102,11 +106,15 @@ TEST(TampTester, UnderConstrainedUnstackingIsRejectedOnThreeObjectProblems) {
   const DomainSet set = domain_set_of(signature(), lucky);
   // One plan per problem: in a tower of three the only block worth clearing is the one under the
   // top, so the planner names the right ?y and the domain passes by luck.
-  EXPECT_TRUE(TampTester(unstacking_validation(), plain_options(1, 0)).test(set, lucky).solved);
+  EXPECT_TRUE(TampTester(vocabulary(), unstacking_validation(), plain_options(1, 0))
+                  .test(set, lucky)
+                  .solved);
   // More tie-breakings do not help here: the heuristic, not a tie, picks ?y.
-  EXPECT_TRUE(TampTester(unstacking_validation(), plain_options(3, 0)).test(set, lucky).solved);
+  EXPECT_TRUE(TampTester(vocabulary(), unstacking_validation(), plain_options(3, 0))
+                  .test(set, lucky)
+                  .solved);
   // A plan the domain admits as well, with another block as ?y, is refused by the world.
-  TampTester tester(unstacking_validation());
+  TampTester tester(vocabulary(), unstacking_validation());
   const TestOutcome o = tester.test(set, lucky);
   EXPECT_FALSE(o.solved);
   EXPECT_NE(o.failure.find("a plan the domain admits as well"), std::string::npos) << o.failure;
@@ -120,9 +128,10 @@ TEST(TampTester, UnderConstrainedUnstackingIsRejectedOnThreeObjectProblems) {
 TEST(TampTester, ReboundPlansChangeOneUnconstrainedArgumentAndStayValid) {
   const pddl::Domain lucky = unstacking_without_on();
   const tamp::TampProblem problem = unstacking_validation().front();
-  const std::optional<pddl::Problem> task = tamp::initial_planning_problem(lucky, problem);
+  const std::optional<pddl::Problem> task =
+      tamp::initial_planning_problem(vocabulary(), lucky, problem);
   ASSERT_TRUE(task);
-  const std::optional<pddl::Plan> plan = tamp::initial_task_plan(lucky, problem);
+  const std::optional<pddl::Plan> plan = tamp::initial_task_plan(vocabulary(), lucky, problem);
   ASSERT_TRUE(plan);
   const std::vector<pddl::Plan> variants = rebound_plans(lucky, *task, *plan);
   ASSERT_FALSE(variants.empty());
@@ -142,9 +151,10 @@ TEST(TampTester, ReboundPlansChangeOneUnconstrainedArgumentAndStayValid) {
   }
   // The oracle's unstack binds both arguments: nothing to rebind.
   const pddl::Domain& oracle = tasks::oracle_domain("unstacking");
-  const auto oracle_task = tamp::initial_planning_problem(oracle, problem);
+  const auto oracle_task = tamp::initial_planning_problem(vocabulary(), oracle, problem);
   EXPECT_TRUE(
-      rebound_plans(oracle, *oracle_task, *tamp::initial_task_plan(oracle, problem)).empty());
+      rebound_plans(oracle, *oracle_task, *tamp::initial_task_plan(vocabulary(), oracle, problem))
+          .empty());
 }
 
 // Sorting: the blocks can go in any order, so other tie-breakings give other plans.
@@ -152,11 +162,13 @@ TEST(TampTester, KTieBreakingsWithTheMemoPoseAtMostKTimesTheQueriesOfOneRun) {
   const pddl::Domain& oracle = tasks::oracle_domain("sorting");
   const DomainSet set = domain_set_of(signature(), oracle);
   const auto problems = tasks::generate_many("sorting", 4, 3, 1000);
-  const TestOutcome one = TampTester(problems, plain_options(1, 0, true)).test(set, oracle);
+  const TestOutcome one =
+      TampTester(vocabulary(), problems, plain_options(1, 0, true)).test(set, oracle);
   ASSERT_TRUE(one.solved) << one.failure;
   ASSERT_GT(one.motion_queries, 0);
   for (const int k : {2, 3}) {
-    const TestOutcome o = TampTester(problems, plain_options(k, 0, true)).test(set, oracle);
+    const TestOutcome o =
+        TampTester(vocabulary(), problems, plain_options(k, 0, true)).test(set, oracle);
     EXPECT_TRUE(o.solved) << o.failure;
     // Every problem was planned again under each further tie-breaking.
     EXPECT_EQ(o.planner_calls, k * one.planner_calls);
@@ -172,8 +184,9 @@ TEST(TampTester, ACandidateThatFailsTheFirstPlanCostsWhatItCostWithOnePlan) {
   const DomainSet set = oracle.without(Element::predicate(*signature().find_predicate("clear")));
   const pddl::Domain domain = builder.build(set).domain;
   const auto problems = tasks::generate_many("unstacking", 4, 5, 200);
-  const TestOutcome one = TampTester(problems, plain_options(1, 0)).test(set, domain);
-  const TestOutcome robust = TampTester(problems, plain_options(3, 2)).test(set, domain);
+  const TestOutcome one = TampTester(vocabulary(), problems, plain_options(1, 0)).test(set, domain);
+  const TestOutcome robust =
+      TampTester(vocabulary(), problems, plain_options(3, 2)).test(set, domain);
   ASSERT_FALSE(one.solved);
   EXPECT_EQ(robust, one);
 }
@@ -181,7 +194,7 @@ TEST(TampTester, ACandidateThatFailsTheFirstPlanCostsWhatItCostWithOnePlan) {
 // The shipped stacking demonstration (3 blocks) and noisy scores around the stacking oracle.
 DomainBuilder shipped_stacking_demonstration() {
   demo::Demonstration d = demo::load_demonstration(data_path("demos/stacking-n3-s0.json"));
-  return DomainBuilder(signature(), {demo::logical_trajectory(d)});
+  return DomainBuilder(signature(), {demo::logical_trajectory(vocabulary(), d)});
 }
 Scores stacking_scores() {
   DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("stacking"));
@@ -191,14 +204,14 @@ Scores stacking_scores() {
 TEST(TampSearch, AlgorithmOneInfersTheStackingDomainFromOneDemonstration) {
   const DomainBuilder builder = shipped_stacking_demonstration();
   const Scores scores = stacking_scores();
-  TampTester tester(tasks::generate_many("stacking", 3, 3, 300));
+  TampTester tester(vocabulary(), tasks::generate_many("stacking", 3, 3, 300));
   SearchOptions options;
   options.method = Method::kOurs;
   SearchResult result = search(builder, &scores, tester, options);
   ASSERT_TRUE(result.solved) << result.failure;
   EXPECT_GT(result.motion_queries, 0);
   // The inferred domain solves fresh, larger problems.
-  TampTester fresh(tasks::generate_many("stacking", 6, 5, 400));
+  TampTester fresh(vocabulary(), tasks::generate_many("stacking", 6, 5, 400));
   TestOutcome outcome = fresh.test(result.domain_set, result.domain);
   EXPECT_TRUE(outcome.solved) << outcome.failure << "\n"
                               << to_string(signature(), result.domain_set);
@@ -209,8 +222,9 @@ TEST(TampSearch, MemoizedQueriesChangeNothingButTheCount) {
   const Scores scores = stacking_scores();
   SearchOptions options;
   options.method = Method::kOurs;
-  TampTester plain_tester(tasks::generate_many("stacking", 3, 3, 300));
-  TampTester memo_tester(tasks::generate_many("stacking", 3, 3, 300), {.memoize = true});
+  TampTester plain_tester(vocabulary(), tasks::generate_many("stacking", 3, 3, 300));
+  TampTester memo_tester(vocabulary(), tasks::generate_many("stacking", 3, 3, 300),
+                         {.memoize = true});
   const SearchResult plain = search(builder, &scores, plain_tester, options);
   const SearchResult memo = search(builder, &scores, memo_tester, options);
   ASSERT_TRUE(plain.solved) << plain.failure;
@@ -230,7 +244,7 @@ TEST(TampSearch, UnstackingFromOneDemonstrationKeepsWhatBindsUnstacksSecondArgum
   const Scores scores =
       scores_around(signature(), domain_set_of(signature(), tasks::oracle_domain("unstacking")),
                     0.85, 0.15, 0.1, 0);
-  TampTester tester(unstacking_validation(),
+  TampTester tester(vocabulary(), unstacking_validation(),
                     plain_options(kDefaultTieBreakings, kDefaultReboundPlans, true));
   const SearchResult result = search(builder, &scores, tester);
   ASSERT_TRUE(result.solved) << result.failure;
@@ -240,7 +254,8 @@ TEST(TampSearch, UnstackingFromOneDemonstrationKeepsWhatBindsUnstacksSecondArgum
       result.domain.actions.at(static_cast<std::size_t>(*result.domain.find_action("unstack")));
   EXPECT_TRUE(pddl::unconstrained_parameters(unstack).empty());
   EXPECT_TRUE(result.domain_set.contains_predicate(*signature().find_predicate("on")));
-  TampTester fresh(tasks::generate_many("unstacking", 9, 4, 5000), plain_options(1, 0));
+  TampTester fresh(vocabulary(), tasks::generate_many("unstacking", 9, 4, 5000),
+                   plain_options(1, 0));
   TestOptions all;
   all.stop_at_first_failure = false;
   const TestOutcome o = fresh.test(result.domain_set, result.domain, all);

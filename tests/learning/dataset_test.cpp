@@ -29,7 +29,7 @@ DatasetOptions small_options() {
 }
 
 const Dataset& small_dataset() {
-  static const Dataset d = generate_dataset(small_options());
+  static const Dataset d = generate_dataset(tamp::Vocabulary::standard(), small_options());
   return d;
 }
 
@@ -66,8 +66,10 @@ TEST(Dataset, SameBytesOnAnyNumberOfThreads) {
   one.threads = 1;
   DatasetOptions two = small_options();
   two.threads = 2;
-  const std::string a = dataset_to_json(generate_dataset(one), standard()).dump();
-  const std::string b = dataset_to_json(generate_dataset(two), standard()).dump();
+  const std::string a =
+      dataset_to_json(generate_dataset(tamp::Vocabulary::standard(), one), standard()).dump();
+  const std::string b =
+      dataset_to_json(generate_dataset(tamp::Vocabulary::standard(), two), standard()).dump();
   EXPECT_EQ(a, b);
 }
 
@@ -82,14 +84,14 @@ TEST(Dataset, RoundTripsThroughJson) {
 TEST(Dataset, RefusesComposedTasksAndBadRanges) {
   DatasetOptions o = small_options();
   o.tasks = {"cook-and-plate"};
-  EXPECT_THROW(generate_dataset(o), InputError);
+  EXPECT_THROW(generate_dataset(tamp::Vocabulary::standard(), o), InputError);
   o.tasks = {"stacking"};
   o.min_objects = 4;
   o.max_objects = 3;
-  EXPECT_THROW(generate_dataset(o), InputError);
+  EXPECT_THROW(generate_dataset(tamp::Vocabulary::standard(), o), InputError);
   o.tasks = {"no-such-task"};
   o.min_objects = 2;
-  EXPECT_THROW(generate_dataset(o), InputError);
+  EXPECT_THROW(generate_dataset(tamp::Vocabulary::standard(), o), InputError);
 }
 
 std::string error_of(const Json& j) {

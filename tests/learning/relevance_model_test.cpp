@@ -38,7 +38,7 @@ const Dataset& dataset() {
     o.min_objects = 2;
     o.max_objects = 3;
     o.seed = 70;
-    return generate_dataset(o);
+    return generate_dataset(tamp::Vocabulary::standard(), o);
   }();
   return d;
 }

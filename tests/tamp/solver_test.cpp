@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "pddl/parser.h"
 #include "tasks/tasks.h"
@@ -32,8 +34,8 @@ TEST(Solver, OracleSolvesAndReportsItsWork) {
   EXPECT_GT(r.motion_queries, 0);
   EXPECT_EQ(r.planner_calls, 1);
   EXPECT_EQ(r.replans, 0);
-  EXPECT_TRUE(goal_holds(p, r.final_scene));
-  EXPECT_FALSE(goal_holds(p, p.scene));
+  EXPECT_TRUE(goal_holds(Vocabulary::standard(), p, r.final_scene));
+  EXPECT_FALSE(goal_holds(Vocabulary::standard(), p, p.scene));
 }
 
 TEST(Solver, ADomainWithoutClearFailsInExecution) {
@@ -60,7 +62,7 @@ TEST(Solver, ADomainWithoutClearFailsInExecution) {
     const TampProblem p = tasks::generate("stacking", 5, static_cast<std::uint64_t>(seed));
     const SolveResult r = solve(d, p);
     if (r.success) {
-      EXPECT_TRUE(goal_holds(p, r.final_scene));
+      EXPECT_TRUE(goal_holds(Vocabulary::standard(), p, r.final_scene));
     }
   }
 }
@@ -78,9 +80,9 @@ TEST(Solver, UnknownNamesAreRefused) {
 (define (domain bad) (:requirements :strips)
   (:predicates (levitating ?x))
   (:action fly :parameters (?x) :precondition (levitating ?x) :effect (not (levitating ?x)))))");
-  EXPECT_THROW(check_domain(d), InputError);
+  EXPECT_THROW(check_domain(standard_signature(), d), InputError);
   try {
-    check_domain(d);
+    check_domain(standard_signature(), d);
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("levitating"), std::string::npos) << e.what();
   }
@@ -96,7 +98,7 @@ TEST(Solver, DomainErrorsCarryTheDeclarationsLocation) {
   (:action pick :parameters (?x - item) :precondition (ontable ?x) :effect (holding ?x))))",
                                             "bad.pddl", &source);
   try {
-    check_domain(d, &source);
+    check_domain(standard_signature(), d, &source);
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "bad.pddl:4:17: predicate 'ontable' is not in the vocabulary");
@@ -108,13 +110,13 @@ TEST(Solver, DomainErrorsCarryTheDeclarationsLocation) {
   (:action juggle :parameters () :precondition (hand-empty) :effect (not (hand-empty)))))",
                                             "a.pddl", &source);
   try {
-    check_domain(a, &source);
+    check_domain(standard_signature(), a, &source);
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "a.pddl:3:12: action 'juggle' is not in the vocabulary");
   }
   // Without a source the domain is named.
-  EXPECT_THROW(check_domain(a), InputError);
+  EXPECT_THROW(check_domain(standard_signature(), a), InputError);
 }
 
 // Any planner's plan is executed step by step; the first step the world refuses ends it.

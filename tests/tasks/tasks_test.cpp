@@ -36,7 +36,9 @@ TEST(Tasks, TwelveTasksNineBasicThreeComposed) {
 
 TEST(Tasks, OracleDomainsUseTheVocabulary) {
   for (const TaskInfo& t : task_list()) {
-    EXPECT_NO_THROW(tamp::check_domain(oracle_domain(t.name))) << t.name;
+    EXPECT_NO_THROW(
+        tamp::check_domain(tamp::Vocabulary::standard().signature(), oracle_domain(t.name)))
+        << t.name;
   }
 }
 
@@ -48,7 +50,7 @@ TEST(Tasks, GeneratorsAreDeterministicAndGoalsStartFalse) {
     for (std::size_t i = 0; i < a.scene.bodies.size(); ++i) {
       EXPECT_TRUE(a.scene.bodies[i].pose.isApprox(b.scene.bodies[i].pose)) << t.name;
     }
-    EXPECT_FALSE(tamp::goal_holds(a, a.scene)) << t.name;
+    EXPECT_FALSE(tamp::goal_holds(tamp::Vocabulary::standard(), a, a.scene)) << t.name;
     for (const auto& o : a.objects) {
       EXPECT_TRUE(tamp::resolve(a.scene, o.name)) << o.name;
     }
@@ -133,10 +135,11 @@ class OracleGrid : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
   const TaskInfo& info = find_task(GetParam());
+  const tamp::TampSolver solver(tamp::Vocabulary::standard());
   for (int n = info.min_objects; n <= info.max_objects; ++n) {
     for (int seed = 0; seed < kSeedsPerCount; ++seed) {
       const ProblemOutcome o =
-          run_oracle_problem(info.name, n, static_cast<std::uint64_t>(seed), 30.0);
+          run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(seed), 30.0);
       const std::string id =
           info.name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed);
       EXPECT_TRUE(o.success && o.valid_plan) << id << ": " << o.reason;
@@ -169,7 +172,8 @@ TEST(Tasks, EveryTaskAsPlainPddlPlansValidatesAndExecutes) {
     const pddl::Domain& oracle = oracle_domain(t.name);
     pddl::Problem symbolic;
     std::string why;
-    ASSERT_TRUE(tamp::build_planning_problem(oracle, problem, problem.scene, symbolic, why))
+    ASSERT_TRUE(tamp::build_planning_problem(tamp::Vocabulary::standard(), oracle, problem,
+                                             problem.scene, symbolic, why))
         << t.name << ": " << why;
     const pddl::Domain domain = pddl::parse_domain(pddl::write_domain(oracle), t.name + ".pddl");
     const pddl::Problem parsed =
