@@ -89,6 +89,31 @@ TEST(Demonstration, AbstractsToTheExpectedAtoms) {
   EXPECT_EQ(t.initial, v.abstract(r.problem.scene, r.problem.objects));
 }
 
+// The images are read with the classifiers of the vocabulary given.
+TEST(Demonstration, AbstractsWithTheVocabularyGiven) {
+  const Recorded r = record("stacking", 3, 0);
+  tamp::VocabularyDefinition definition = tamp::standard_definition();
+  for (tamp::PredicateDefinition& p : definition.predicates) {
+    if (p.signature.name == "hand-empty")
+      p.classifier = [](const world::Scene&, std::span<const tamp::ObjectRef>, const tamp::Slack&) {
+        return false;
+      };
+  }
+  const tamp::Vocabulary handless(std::move(definition));
+  const LogicalTrajectory standard = logical_trajectory(vocabulary(), r.demo);
+  const LogicalTrajectory other = logical_trajectory(handless, r.demo);
+  ASSERT_EQ(other.steps.size(), standard.steps.size());
+  EXPECT_TRUE(standard.initial.contains({"hand-empty", {}}));
+  EXPECT_FALSE(other.initial.contains({"hand-empty", {}}));
+  for (std::size_t k = 0; k < other.steps.size(); ++k) {
+    EXPECT_FALSE(other.steps[k].pre_image.contains({"hand-empty", {}})) << k;
+    // Everything else is read as the standard vocabulary reads it.
+    tamp::LogicalState expected = standard.steps[k].pre_image;
+    expected.erase(tamp::NamedAtom{"hand-empty", {}});
+    EXPECT_EQ(other.steps[k].pre_image, expected) << k;
+  }
+}
+
 TEST(Demonstration, PropertiesChangeInTheImages) {
   const Recorded r = record("washing", 2, 1);
   const LogicalTrajectory t = logical_trajectory(vocabulary(), r.demo);

@@ -172,5 +172,65 @@ TEST(Solver, ReplansAreCountedAndBounded) {
   }
 }
 
+// A solver uses the vocabulary it is given: its signature to check domains, its classifiers to
+// abstract scenes and check the goal, its skills to execute.
+TEST(Solver, ASolverUsesItsVocabulary) {
+  const TampProblem p = tasks::generate("stacking", 3, 0);
+  const pddl::Domain& oracle = tasks::oracle_domain("stacking");
+  const SolveResult standard = TampSolver(Vocabulary::standard()).solve(oracle, p);
+  ASSERT_TRUE(standard.success) << standard.reason;
+  ASSERT_NE(std::find_if(standard.plan.begin(), standard.plan.end(),
+                         [](const std::string& s) { return s.starts_with("(stack "); }),
+            standard.plan.end());
+
+  // Without the action: the oracle domain is not over this vocabulary.
+  VocabularyDefinition without_stack = standard_definition();
+  std::erase_if(without_stack.actions,
+                [](const ActionDefinition& a) { return a.declaration.name == "stack"; });
+  const Vocabulary no_stack(std::move(without_stack));
+  try {
+    (void)TampSolver(no_stack).solve(oracle, p);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "domain 'stacking': action 'stack' is not in the vocabulary");
+  }
+
+  // With the action's skill replaced: the plan is the same, its first stack fails as that skill
+  // says.
+  VocabularyDefinition refusing = standard_definition();
+  for (ActionDefinition& a : refusing.actions) {
+    if (a.declaration.name == "stack") {
+      a.skill = [](const world::Scene& scene, std::span<const std::string>, motion::SkillContext&) {
+        motion::SkillResult r;
+        r.failure = motion::Failure::NoPath;
+        r.reason = "this stack is switched off";
+        r.scene = scene;
+        return r;
+      };
+    }
+  }
+  const Vocabulary stubborn(std::move(refusing));
+  const SolveResult refused = TampSolver(stubborn).solve(oracle, p);
+  EXPECT_FALSE(refused.success);
+  EXPECT_NE(refused.reason.find("(stack "), std::string::npos) << refused.reason;
+  EXPECT_NE(refused.reason.find("this stack is switched off"), std::string::npos) << refused.reason;
+
+  // With `on` never true: the same plan runs, but the goal is never reached.
+  VocabularyDefinition never_on = standard_definition();
+  for (PredicateDefinition& d : never_on.predicates) {
+    if (d.signature.name == "on")
+      d.classifier = [](const world::Scene&, std::span<const ObjectRef>, const Slack&) {
+        return false;
+      };
+  }
+  const Vocabulary blind(std::move(never_on));
+  const SolveResult unseen = TampSolver(blind).solve(oracle, p);
+  EXPECT_FALSE(unseen.success);
+  EXPECT_EQ(unseen.plan, standard.plan);
+  EXPECT_NE(unseen.reason.find("the goal atom (on "), std::string::npos) << unseen.reason;
+  EXPECT_TRUE(goal_holds(Vocabulary::standard(), p, unseen.final_scene));
+  EXPECT_FALSE(goal_holds(blind, p, unseen.final_scene));
+}
+
 }  // namespace
 }  // namespace di::tamp
