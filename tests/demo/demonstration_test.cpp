@@ -16,6 +16,10 @@
 namespace di::demo {
 namespace {
 
+const tamp::Vocabulary& vocabulary() {
+  return tamp::Vocabulary::standard();
+}
+
 struct Recorded {
   tamp::TampProblem problem;
   tamp::SolveResult solved;
@@ -54,14 +58,14 @@ TEST(Demonstration, ReloadsIdentically) {
   save_demonstration(back, path);
   const Demonstration again = load_demonstration(path);
   EXPECT_EQ(again.actions, back.actions);
-  EXPECT_EQ(logical_trajectory(again), logical_trajectory(back));
-  EXPECT_EQ(logical_trajectory(back), logical_trajectory(r.demo));
+  EXPECT_EQ(logical_trajectory(vocabulary(), again), logical_trajectory(vocabulary(), back));
+  EXPECT_EQ(logical_trajectory(vocabulary(), back), logical_trajectory(vocabulary(), r.demo));
   std::filesystem::remove(path);
 }
 
 TEST(Demonstration, AbstractsToTheExpectedAtoms) {
   const Recorded r = record("stacking", 3, 0);
-  const LogicalTrajectory t = logical_trajectory(r.demo);
+  const LogicalTrajectory t = logical_trajectory(vocabulary(), r.demo);
   ASSERT_EQ(t.steps.size(), 4u);
   // The frames alone give the same atoms as the simulator's scenes.
   const tamp::Vocabulary& v = tamp::Vocabulary::standard();
@@ -85,9 +89,34 @@ TEST(Demonstration, AbstractsToTheExpectedAtoms) {
   EXPECT_EQ(t.initial, v.abstract(r.problem.scene, r.problem.objects));
 }
 
+// The images are read with the classifiers of the vocabulary given.
+TEST(Demonstration, AbstractsWithTheVocabularyGiven) {
+  const Recorded r = record("stacking", 3, 0);
+  tamp::VocabularyDefinition definition = tamp::standard_definition();
+  for (tamp::PredicateDefinition& p : definition.predicates) {
+    if (p.signature.name == "hand-empty")
+      p.classifier = [](const world::Scene&, std::span<const tamp::ObjectRef>, const tamp::Slack&) {
+        return false;
+      };
+  }
+  const tamp::Vocabulary handless(std::move(definition));
+  const LogicalTrajectory standard = logical_trajectory(vocabulary(), r.demo);
+  const LogicalTrajectory other = logical_trajectory(handless, r.demo);
+  ASSERT_EQ(other.steps.size(), standard.steps.size());
+  EXPECT_TRUE(standard.initial.contains({"hand-empty", {}}));
+  EXPECT_FALSE(other.initial.contains({"hand-empty", {}}));
+  for (std::size_t k = 0; k < other.steps.size(); ++k) {
+    EXPECT_FALSE(other.steps[k].pre_image.contains({"hand-empty", {}})) << k;
+    // Everything else is read as the standard vocabulary reads it.
+    tamp::LogicalState expected = standard.steps[k].pre_image;
+    expected.erase(tamp::NamedAtom{"hand-empty", {}});
+    EXPECT_EQ(other.steps[k].pre_image, expected) << k;
+  }
+}
+
 TEST(Demonstration, PropertiesChangeInTheImages) {
   const Recorded r = record("washing", 2, 1);
-  const LogicalTrajectory t = logical_trajectory(r.demo);
+  const LogicalTrajectory t = logical_trajectory(vocabulary(), r.demo);
   bool washed = false;
   for (const LogicalStep& s : t.steps) {
     if (s.action != "wash")
@@ -218,7 +247,7 @@ TEST(Demonstration, ShippedExamplesLoad) {
   for (const char* name : {"stacking-n3-s0.json", "hanoi-n3-s0.json"}) {
     const Demonstration d = load_demonstration(data_path("demos/" + std::string(name)));
     EXPECT_FALSE(d.actions.empty()) << name;
-    EXPECT_EQ(logical_trajectory(d).steps.size(), d.actions.size());
+    EXPECT_EQ(logical_trajectory(vocabulary(), d).steps.size(), d.actions.size());
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "pddl/parser.h"
 #include "tasks/tasks.h"
@@ -32,8 +34,8 @@ TEST(Solver, OracleSolvesAndReportsItsWork) {
   EXPECT_GT(r.motion_queries, 0);
   EXPECT_EQ(r.planner_calls, 1);
   EXPECT_EQ(r.replans, 0);
-  EXPECT_TRUE(goal_holds(p, r.final_scene));
-  EXPECT_FALSE(goal_holds(p, p.scene));
+  EXPECT_TRUE(goal_holds(Vocabulary::standard(), p, r.final_scene));
+  EXPECT_FALSE(goal_holds(Vocabulary::standard(), p, p.scene));
 }
 
 TEST(Solver, ADomainWithoutClearFailsInExecution) {
@@ -60,7 +62,7 @@ TEST(Solver, ADomainWithoutClearFailsInExecution) {
     const TampProblem p = tasks::generate("stacking", 5, static_cast<std::uint64_t>(seed));
     const SolveResult r = solve(d, p);
     if (r.success) {
-      EXPECT_TRUE(goal_holds(p, r.final_scene));
+      EXPECT_TRUE(goal_holds(Vocabulary::standard(), p, r.final_scene));
     }
   }
 }
@@ -78,9 +80,9 @@ TEST(Solver, UnknownNamesAreRefused) {
 (define (domain bad) (:requirements :strips)
   (:predicates (levitating ?x))
   (:action fly :parameters (?x) :precondition (levitating ?x) :effect (not (levitating ?x)))))");
-  EXPECT_THROW(check_domain(d), InputError);
+  EXPECT_THROW(check_domain(standard_signature(), d), InputError);
   try {
-    check_domain(d);
+    check_domain(standard_signature(), d);
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("levitating"), std::string::npos) << e.what();
   }
@@ -96,7 +98,7 @@ TEST(Solver, DomainErrorsCarryTheDeclarationsLocation) {
   (:action pick :parameters (?x - item) :precondition (ontable ?x) :effect (holding ?x))))",
                                             "bad.pddl", &source);
   try {
-    check_domain(d, &source);
+    check_domain(standard_signature(), d, &source);
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "bad.pddl:4:17: predicate 'ontable' is not in the vocabulary");
@@ -108,13 +110,13 @@ TEST(Solver, DomainErrorsCarryTheDeclarationsLocation) {
   (:action juggle :parameters () :precondition (hand-empty) :effect (not (hand-empty)))))",
                                             "a.pddl", &source);
   try {
-    check_domain(a, &source);
+    check_domain(standard_signature(), a, &source);
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "a.pddl:3:12: action 'juggle' is not in the vocabulary");
   }
   // Without a source the domain is named.
-  EXPECT_THROW(check_domain(a), InputError);
+  EXPECT_THROW(check_domain(standard_signature(), a), InputError);
 }
 
 // Any planner's plan is executed step by step; the first step the world refuses ends it.
@@ -168,6 +170,66 @@ TEST(Solver, ReplansAreCountedAndBounded) {
     EXPECT_LE(r.replans, 3);
     EXPECT_EQ(r.planner_calls, r.replans + 1);
   }
+}
+
+// A solver uses the vocabulary it is given: its signature to check domains, its classifiers to
+// abstract scenes and check the goal, its skills to execute.
+TEST(Solver, ASolverUsesItsVocabulary) {
+  const TampProblem p = tasks::generate("stacking", 3, 0);
+  const pddl::Domain& oracle = tasks::oracle_domain("stacking");
+  const SolveResult standard = TampSolver(Vocabulary::standard()).solve(oracle, p);
+  ASSERT_TRUE(standard.success) << standard.reason;
+  ASSERT_NE(std::find_if(standard.plan.begin(), standard.plan.end(),
+                         [](const std::string& s) { return s.starts_with("(stack "); }),
+            standard.plan.end());
+
+  // Without the action: the oracle domain is not over this vocabulary.
+  VocabularyDefinition without_stack = standard_definition();
+  std::erase_if(without_stack.actions,
+                [](const ActionDefinition& a) { return a.declaration.name == "stack"; });
+  const Vocabulary no_stack(std::move(without_stack));
+  try {
+    (void)TampSolver(no_stack).solve(oracle, p);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "domain 'stacking': action 'stack' is not in the vocabulary");
+  }
+
+  // With the action's skill replaced: the plan is the same, its first stack fails as that skill
+  // says.
+  VocabularyDefinition refusing = standard_definition();
+  for (ActionDefinition& a : refusing.actions) {
+    if (a.declaration.name == "stack") {
+      a.skill = [](const world::Scene& scene, std::span<const std::string>, motion::SkillContext&) {
+        motion::SkillResult r;
+        r.failure = motion::Failure::NoPath;
+        r.reason = "this stack is switched off";
+        r.scene = scene;
+        return r;
+      };
+    }
+  }
+  const Vocabulary stubborn(std::move(refusing));
+  const SolveResult refused = TampSolver(stubborn).solve(oracle, p);
+  EXPECT_FALSE(refused.success);
+  EXPECT_NE(refused.reason.find("(stack "), std::string::npos) << refused.reason;
+  EXPECT_NE(refused.reason.find("this stack is switched off"), std::string::npos) << refused.reason;
+
+  // With `on` never true: the same plan runs, but the goal is never reached.
+  VocabularyDefinition never_on = standard_definition();
+  for (PredicateDefinition& d : never_on.predicates) {
+    if (d.signature.name == "on")
+      d.classifier = [](const world::Scene&, std::span<const ObjectRef>, const Slack&) {
+        return false;
+      };
+  }
+  const Vocabulary blind(std::move(never_on));
+  const SolveResult unseen = TampSolver(blind).solve(oracle, p);
+  EXPECT_FALSE(unseen.success);
+  EXPECT_EQ(unseen.plan, standard.plan);
+  EXPECT_NE(unseen.reason.find("the goal atom (on "), std::string::npos) << unseen.reason;
+  EXPECT_TRUE(goal_holds(Vocabulary::standard(), p, unseen.final_scene));
+  EXPECT_FALSE(goal_holds(blind, p, unseen.final_scene));
 }
 
 }  // namespace
