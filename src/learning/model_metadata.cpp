@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <type_traits>
+
 #include "core/error.h"
 
 namespace di::learning {
@@ -65,71 +67,69 @@ void check_hyperparameters(const Hyperparameters& h, const std::string& where) {
 
 namespace {
 
-// The members of one object, read through the checked field readers, named `where.key`.
-struct Members {
-  const Json& j;
-  const std::string& where;
-  auto integer(const char* key) const {
-    return field::integer(field::member(j, key, where), where + "." + key);
-  }
-  auto number(const char* key) const {
-    return field::number(field::member(j, key, where), where + "." + key);
-  }
+// The fields of each record with their JSON names: one list serves writing and reading.
+constexpr auto hyperparameter_fields = [](auto& h, auto&& visit) {
+  visit("layers", h.layers);
+  visit("hidden", h.hidden);
+  visit("heads", h.heads);
+  visit("mlp_hidden", h.mlp_hidden);
+  visit("dropout", h.dropout);
+  visit("epochs", h.epochs);
+  visit("patience", h.patience);
+  visit("batch_size", h.batch_size);
+  visit("learning_rate", h.learning_rate);
+  visit("held_out", h.held_out);
+  visit("min_delta", h.min_delta);
+  visit("weight_decay", h.weight_decay);
+};
+constexpr auto report_fields = [](auto& r, auto&& visit) {
+  visit("epoch", r.epoch);
+  visit("train_loss", r.train_loss);
+  visit("held_out_loss", r.held_out_loss);
+  visit("held_out_accuracy", r.held_out_accuracy);
+  visit("held_out_exact", r.held_out_exact);
 };
 
+template <class T, class Fields>
+Json fields_json(const T& record, const Fields& fields) {
+  Json out = Json::object();
+  fields(record, [&](const char* key, const auto& value) { out[key] = value; });
+  return out;
+}
+
+// Each field through the checked readers (an integer field must hold an integer), named
+// `where.key` in errors.
+template <class T, class Fields>
+T fields_from(const Json& j, const std::string& where, const Fields& fields) {
+  T record;
+  fields(record, [&](const char* key, auto& value) {
+    const Json& member = field::member(j, key, where);
+    if constexpr (std::is_integral_v<std::decay_t<decltype(value)>>)
+      value = field::integer(member, where + "." + key);
+    else
+      value = field::number(member, where + "." + key);
+  });
+  return record;
+}
+
 Hyperparameters hyperparameters_from(const Json& j, const std::string& where) {
-  const Members m{j, where};
-  Hyperparameters h;
-  h.layers = m.integer("layers");
-  h.hidden = m.integer("hidden");
-  h.heads = m.integer("heads");
-  h.mlp_hidden = m.integer("mlp_hidden");
-  h.dropout = m.number("dropout");
-  h.epochs = m.integer("epochs");
-  h.patience = m.integer("patience");
-  h.batch_size = m.integer("batch_size");
-  h.learning_rate = m.number("learning_rate");
-  h.held_out = m.number("held_out");
-  h.min_delta = m.number("min_delta");
-  h.weight_decay = m.number("weight_decay");
+  auto h = fields_from<Hyperparameters>(j, where, hyperparameter_fields);
   check_hyperparameters(h, where);
   return h;
 }
 
 EpochReport report_from(const Json& j, const std::string& where) {
-  const Members m{j, where};
-  EpochReport r;
-  r.epoch = m.integer("epoch");
-  r.train_loss = m.number("train_loss");
-  r.held_out_loss = m.number("held_out_loss");
-  r.held_out_accuracy = m.number("held_out_accuracy");
-  r.held_out_exact = m.number("held_out_exact");
-  return r;
+  return fields_from<EpochReport>(j, where, report_fields);
 }
 
 Json report_json(const EpochReport& r) {
-  return {{"epoch", r.epoch},
-          {"train_loss", r.train_loss},
-          {"held_out_loss", r.held_out_loss},
-          {"held_out_accuracy", r.held_out_accuracy},
-          {"held_out_exact", r.held_out_exact}};
+  return fields_json(r, report_fields);
 }
 
 }  // namespace
 
 Json to_json(const Hyperparameters& h) {
-  return {{"layers", h.layers},
-          {"hidden", h.hidden},
-          {"heads", h.heads},
-          {"mlp_hidden", h.mlp_hidden},
-          {"dropout", h.dropout},
-          {"epochs", h.epochs},
-          {"patience", h.patience},
-          {"batch_size", h.batch_size},
-          {"learning_rate", h.learning_rate},
-          {"held_out", h.held_out},
-          {"min_delta", h.min_delta},
-          {"weight_decay", h.weight_decay}};
+  return fields_json(h, hyperparameter_fields);
 }
 
 Json to_json(const TrainingSummary& s) {
