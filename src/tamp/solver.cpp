@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/timer.h"
+#include "tamp/execution.h"
 #include "tamp/vocabulary.h"
 
 namespace di::tamp {
@@ -68,36 +69,6 @@ std::vector<std::string> ancestors(const pddl::Domain& t, const std::string& typ
   if (out.empty())
     out.push_back("object");
   return out;
-}
-
-std::string step_text(const std::string& action, const std::vector<std::string>& args) {
-  std::string s = "(" + action;
-  for (const auto& a : args)
-    s += " " + a;
-  return s + ")";
-}
-
-// One step's skill, from the memo when it has the answer.
-motion::SkillResult run_step(const motion::SkillLibrary& skills, const std::string& action,
-                             const world::Scene& scene, const std::vector<std::string>& args,
-                             motion::SkillContext& context, Rng& rng, SkillMemo* memo,
-                             SolveResult& result) {
-  if (!memo) {
-    motion::SkillResult r = skills.run(action, scene, args, context);
-    result.motion_s += r.milliseconds / 1e3;
-    return r;
-  }
-  const std::string key = SkillMemo::key(scene, action, args);
-  if (const SkillMemo::Answer* answer = memo->find(key, rng)) {
-    result.memoized_motion_queries += answer->result.queries;
-    rng = answer->rng_after;
-    return answer->result;
-  }
-  const Rng before = rng;
-  motion::SkillResult r = skills.run(action, scene, args, context);
-  result.motion_s += r.milliseconds / 1e3;
-  memo->add(key, before, r, rng);
-  return r;
 }
 
 planner::Options planner_options(const SolveOptions& options, double seconds) {
@@ -233,112 +204,6 @@ bool goal_holds(const Vocabulary& v, const TampProblem& problem, const world::Sc
 
 TampSolver::TampSolver(const Vocabulary& vocabulary, world::Robot robot)
     : vocabulary_(&vocabulary), robot_(std::move(robot)) {}
-
-namespace {
-
-// The execution state of one solve: the scene so far, the skills and their random source, and the
-// result being filled. Planning and executing a given plan share it.
-class Execution {
- public:
-  Execution(const Vocabulary& vocabulary, const world::Robot& robot, const TampProblem& problem,
-            const SolveOptions& options)
-      : vocabulary_(vocabulary),
-        problem_(problem),
-        options_(options),
-        deadline_(Deadline::after_seconds(options.time_limit)),
-        rng_(options.seed),
-        motion_planner_(options.motion),
-        context_(robot, motion_planner_, rng_, options.skills),
-        scene_(problem.scene) {}
-
-  enum class Outcome { kDone, kSkillFailed, kRuleBroken, kTimeLimit };
-  struct StepResult {
-    Outcome outcome = Outcome::kDone;
-    std::string reason;  // of a failure
-  };
-
-  const Deadline& deadline() const { return deadline_; }
-  const world::Scene& scene() const { return scene_; }
-  double elapsed() const { return clock_.seconds(); }
-  SolveResult& result() { return result_; }
-
-  // Runs one ground action of `domain` (over `objects`, as build_planning_problem numbers them)
-  // with its skill and, when the world accepts it, makes it part of the execution.
-  StepResult step(const pddl::Domain& domain, const std::vector<pddl::Object>& objects,
-                  const pddl::PlanStep& step) {
-    if (deadline_.expired()) {
-      result_.limit_hit = true;
-      return {Outcome::kTimeLimit,
-              fmt::format("time limit hit after {} step(s)", result_.plan.size())};
-    }
-    const pddl::Action& action = domain.actions[static_cast<std::size_t>(step.action)];
-    std::vector<std::string> args;
-    for (const pddl::ObjectId o : step.args)
-      args.push_back(objects[static_cast<std::size_t>(o)].name);
-    const motion::SkillResult r =
-        run_step(vocabulary_.skills(), action.name, scene_, args, context_, rng_,
-                 options_.keep_trajectory ? nullptr : options_.memo, result_);
-    if (!r.ok()) {
-      return {Outcome::kSkillFailed, fmt::format("step {} {} failed: {}", result_.plan.size() + 1,
-                                                 step_text(action.name, args), r.reason)};
-    }
-    if (options_.keep_trajectory)
-      result_.steps.push_back({action.name, args, scene_, r.trajectory});
-    result_.plan.push_back(step_text(action.name, args));
-    result_.executed.push_back(step);
-    scene_ = r.scene;
-    for (const TaskRule& rule : problem_.rules) {
-      if (auto broken = rule.violated(scene_)) {
-        return {Outcome::kRuleBroken,
-                fmt::format("step {} {} breaks the rule: {}", result_.plan.size(),
-                            result_.plan.back(), *broken)};
-      }
-    }
-    return {};
-  }
-
-  SolveResult finish(bool success, std::string reason) {
-    result_.success = success;
-    result_.reason = std::move(reason);
-    result_.motion_queries = motion_planner_.stats().queries;
-    result_.time_s = clock_.seconds();
-    result_.final_scene = scene_;
-    return result_;
-  }
-
-  // The end of a plan: success iff the goal holds.
-  SolveResult finish_at_goal() {
-    std::string unmet;
-    if (!goal_holds(vocabulary_, problem_, scene_, &unmet)) {
-      return finish(false,
-                    fmt::format("the plan ran to its end but the goal atom {} is false", unmet));
-    }
-    return finish(true, "");
-  }
-
-  // Whether the initial scene already breaks a rule (then why).
-  std::optional<std::string> initial_rule_broken() const {
-    for (const TaskRule& rule : problem_.rules) {
-      if (auto why = rule.violated(scene_))
-        return "the initial scene breaks " + *why;
-    }
-    return std::nullopt;
-  }
-
- private:
-  const Vocabulary& vocabulary_;
-  const TampProblem& problem_;
-  const SolveOptions& options_;
-  Stopwatch clock_;
-  Deadline deadline_;
-  Rng rng_;
-  motion::MotionPlanner motion_planner_;
-  motion::SkillContext context_;
-  SolveResult result_;
-  world::Scene scene_;
-};
-
-}  // namespace
 
 SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& problem,
                               const SolveOptions& options) const {

@@ -1,0 +1,122 @@
+#include "tamp/execution.h"
+
+#include <fmt/format.h>
+
+namespace di::tamp {
+
+std::string step_text(const std::string& action, const std::vector<std::string>& args) {
+  std::string s = "(" + action;
+  for (const auto& a : args)
+    s += " " + a;
+  return s + ")";
+}
+
+namespace {
+
+// One step's skill, from the memo when it has the answer.
+motion::SkillResult run_step(const motion::SkillLibrary& skills, const std::string& action,
+                             const world::Scene& scene, const std::vector<std::string>& args,
+                             motion::SkillContext& context, Rng& rng, SkillMemo* memo,
+                             SolveResult& result) {
+  if (!memo) {
+    motion::SkillResult r = skills.run(action, scene, args, context);
+    result.motion_s += r.milliseconds / 1e3;
+    return r;
+  }
+  const std::string key = SkillMemo::key(scene, action, args);
+  if (const SkillMemo::Answer* answer = memo->find(key, rng)) {
+    result.memoized_motion_queries += answer->result.queries;
+    rng = answer->rng_after;
+    return answer->result;
+  }
+  const Rng before = rng;
+  motion::SkillResult r = skills.run(action, scene, args, context);
+  result.motion_s += r.milliseconds / 1e3;
+  memo->add(key, before, r, rng);
+  return r;
+}
+
+}  // namespace
+
+Execution::Execution(const Vocabulary& vocabulary, const world::Robot& robot,
+                     const TampProblem& problem, const SolveOptions& options)
+    : vocabulary_(vocabulary),
+      problem_(problem),
+      options_(options),
+      deadline_(Deadline::after_seconds(options.time_limit)),
+      rng_(options.seed),
+      motion_planner_(options.motion),
+      context_(robot, motion_planner_, rng_, options.skills),
+      scene_(problem.scene) {}
+
+Execution::StepResult Execution::step(const std::string& action,
+                                      const std::vector<std::string>& args) {
+  if (deadline_.expired()) {
+    result_.limit_hit = true;
+    return {Outcome::kTimeLimit,
+            fmt::format("time limit hit after {} step(s)", result_.plan.size())};
+  }
+  const motion::SkillResult r =
+      run_step(vocabulary_.skills(), action, scene_, args, context_, rng_,
+               options_.keep_trajectory ? nullptr : options_.memo, result_);
+  if (!r.ok()) {
+    return {Outcome::kSkillFailed, fmt::format("step {} {} failed: {}", result_.plan.size() + 1,
+                                               step_text(action, args), r.reason)};
+  }
+  if (options_.keep_trajectory)
+    result_.steps.push_back({action, args, scene_, r.trajectory});
+  result_.plan.push_back(step_text(action, args));
+  scene_ = r.scene;
+  for (const TaskRule& rule : problem_.rules) {
+    if (auto broken = rule.violated(scene_)) {
+      return {Outcome::kRuleBroken, fmt::format("step {} {} breaks the rule: {}",
+                                                result_.plan.size(), result_.plan.back(), *broken)};
+    }
+  }
+  return {};
+}
+
+Execution::StepResult Execution::step(const pddl::Domain& domain,
+                                      const std::vector<pddl::Object>& objects,
+                                      const pddl::PlanStep& step) {
+  std::vector<std::string> args;
+  for (const pddl::ObjectId o : step.args)
+    args.push_back(objects[static_cast<std::size_t>(o)].name);
+  const std::size_t executed_before = result_.plan.size();
+  StepResult r = this->step(domain.actions[static_cast<std::size_t>(step.action)].name, args);
+  if (result_.plan.size() > executed_before)
+    result_.executed.push_back(step);
+  return r;
+}
+
+SolveResult Execution::finish(bool success, std::string reason) {
+  result_.success = success;
+  result_.reason = std::move(reason);
+  result_.motion_queries = motion_planner_.stats().queries;
+  result_.time_s = clock_.seconds();
+  result_.final_scene = scene_;
+  return result_;
+}
+
+bool Execution::goal_holds(std::string* unmet) const {
+  return tamp::goal_holds(vocabulary_, problem_, scene_, unmet);
+}
+
+SolveResult Execution::finish_at_goal() {
+  std::string unmet;
+  if (!goal_holds(&unmet)) {
+    return finish(false,
+                  fmt::format("the plan ran to its end but the goal atom {} is false", unmet));
+  }
+  return finish(true, "");
+}
+
+std::optional<std::string> Execution::initial_rule_broken() const {
+  for (const TaskRule& rule : problem_.rules) {
+    if (auto why = rule.violated(scene_))
+      return "the initial scene breaks " + *why;
+  }
+  return std::nullopt;
+}
+
+}  // namespace di::tamp
