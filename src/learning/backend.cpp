@@ -20,11 +20,11 @@ const Backend& get() {
     void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
     if (module == nullptr)
       throw std::runtime_error("cannot load the learning backend " + path + ": " + ::dlerror());
-    void* entry = ::dlsym(module, "di_learning_backend_v1");
+    void* entry = ::dlsym(module, "di_learning_backend_v2");
     if (entry == nullptr)
       throw std::runtime_error("the learning backend " + path +
-                               " has no entry point di_learning_backend_v1");
-    return reinterpret_cast<decltype(&di_learning_backend_v1)>(entry)();
+                               " has no entry point di_learning_backend_v2");
+    return reinterpret_cast<decltype(&di_learning_backend_v2)>(entry)();
   }();
   return *loaded;
 }

@@ -15,10 +15,12 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/error.h"
 #include "learning/graph_batch.h"
 #include "learning/hyperparameters.h"
 
@@ -70,6 +72,48 @@ class RelevanceNetworks {
   virtual std::string save(const std::string& meta) const = 0;
 };
 
+// The sizes of a behaviour-cloning policy's network (learning/nn.h: PolicyNet).
+struct PolicyShape {
+  int state_node_features = 0;
+  int state_edge_features = 0;
+  int goal_node_features = 0;
+  int goal_edge_features = 0;
+  int actions = 0;  // |A|
+  int slots = 0;    // argument slots: the vocabulary's largest arity
+  Hyperparameters hyper;
+};
+
+// State–action pairs: a state graph and a goal graph of the same objects (indices into `graphs`),
+// the action taken (into A) and, per slot, the node of each argument (-1 past the action's arity).
+struct PolicyTrainingSet {
+  struct Sample {
+    std::size_t state = 0;
+    std::size_t goal = 0;
+    int action = 0;
+    std::vector<int> arguments;  // `slots` entries
+  };
+  std::vector<SceneGraph> graphs;
+  std::vector<Sample> train;
+  std::vector<Sample> held_out;
+};
+
+class PolicyNetworks {
+ public:
+  virtual ~PolicyNetworks() = default;
+  // For each (state, goal) pair g: row g of `actions` ([graphs × |A|], summing to 1), and for
+  // each node n of the state batch row n of `arguments` ([nodes × slots]): slot k's probability of
+  // n among its graph's nodes. Safe to call from several threads at once.
+  virtual void predict(const GraphBatch& state, const GraphBatch& goal, std::vector<float>& actions,
+                       std::vector<float>& arguments) const = 0;
+  // Cross-entropy on the action and on each argument the action has, Adam, mini-batches in an
+  // order drawn from `seed`, early stopping on the held-out loss; keeps the best epoch's weights.
+  // EpochReport::held_out_accuracy is the share of held-out samples whose most probable action
+  // is right, held_out_exact the share whose action and every argument are.
+  virtual TrainingOutcome train(const PolicyTrainingSet& set, std::uint64_t seed,
+                                const std::function<void(const EpochReport&)>& on_epoch) = 0;
+  virtual std::string save(const std::string& meta) const = 0;
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -82,7 +126,23 @@ class Backend {
   // naming a parameter that is missing, of another shape or not finite.
   virtual std::unique_ptr<RelevanceNetworks> load(std::string_view bytes,
                                                   const RelevanceShape& shape) const = 0;
+  // The same for behaviour-cloning policies.
+  virtual std::unique_ptr<PolicyNetworks> create_policy(const PolicyShape& shape,
+                                                        std::uint64_t seed) const = 0;
+  virtual std::unique_ptr<PolicyNetworks> load_policy(std::string_view bytes,
+                                                      const PolicyShape& shape) const = 0;
 };
+
+// Runs `body`; the backend's std::invalid_argument (bad bytes in a model file) becomes an
+// InputError naming `source`.
+template <typename F>
+auto reading(const std::string& source, F&& body) {
+  try {
+    return body();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
 
 // Loads the module on the first call (thread-safe). Throws std::runtime_error with dlopen's
 // message when it cannot.
@@ -91,4 +151,4 @@ const Backend& get();
 }  // namespace di::learning::backend
 
 // The module's one entry point.
-extern "C" const di::learning::backend::Backend* di_learning_backend_v1();
+extern "C" const di::learning::backend::Backend* di_learning_backend_v2();

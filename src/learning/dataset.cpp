@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <numeric>
 #include <optional>
 
 #include "core/error.h"
@@ -23,36 +25,6 @@ namespace {
 
 using field::fail;
 using field::member;
-
-ObjectState object_state(const world::Scene& scene, const demo::ObjectDecl& decl) {
-  ObjectState s;
-  s.name = decl.name;
-  const world::Pose* pose = nullptr;
-  const Eigen::Vector3d* extents = nullptr;
-  const world::Properties* properties = nullptr;
-  if (const int b = scene.find_body(decl.name); b >= 0) {
-    const world::Body& body = scene.bodies[static_cast<std::size_t>(b)];
-    pose = &body.pose;
-    extents = &body.extents;
-    properties = &body.properties;
-  } else if (const int f = scene.find_fixture(decl.name); f >= 0) {
-    const world::Fixture& fixture = scene.fixtures[static_cast<std::size_t>(f)];
-    s.fixture = true;
-    pose = &fixture.pose;
-    extents = &fixture.extents;
-    properties = &fixture.properties;
-  } else {
-    throw InputError(fmt::format("dataset: object '{}' is not in the scene", decl.name));
-  }
-  const Eigen::Vector3d p = pose->translation();
-  const Eigen::Quaterniond q(pose->linear());
-  s.position = {p.x(), p.y(), p.z()};
-  s.orientation = {q.w(), q.x(), q.y(), q.z()};
-  s.size = {extents->x(), extents->y(), extents->z()};
-  for (const auto& [name, value] : *properties)
-    s.properties.emplace(name, value);
-  return s;
-}
 
 std::vector<float> labels(std::size_t count, const std::vector<int>& relevant) {
   std::vector<float> out(count, 0.0f);
@@ -100,6 +72,46 @@ std::optional<DatasetProblem> solve_candidate(const tamp::TampSolver& solver,
 }
 
 }  // namespace
+
+ProblemSplit split_problems(std::size_t n, double held_out, Rng& rng) {
+  ProblemSplit split;
+  split.order.resize(n);
+  std::iota(split.order.begin(), split.order.end(), 0);
+  std::shuffle(split.order.begin(), split.order.end(), rng.engine());
+  split.held = std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::ceil(held_out * static_cast<double>(n))), 1, n - 1);
+  return split;
+}
+
+ObjectState object_state(const world::Scene& scene, const demo::ObjectDecl& decl) {
+  ObjectState s;
+  s.name = decl.name;
+  const world::Pose* pose = nullptr;
+  const Eigen::Vector3d* extents = nullptr;
+  const world::Properties* properties = nullptr;
+  if (const int b = scene.find_body(decl.name); b >= 0) {
+    const world::Body& body = scene.bodies[static_cast<std::size_t>(b)];
+    pose = &body.pose;
+    extents = &body.extents;
+    properties = &body.properties;
+  } else if (const int f = scene.find_fixture(decl.name); f >= 0) {
+    const world::Fixture& fixture = scene.fixtures[static_cast<std::size_t>(f)];
+    s.fixture = true;
+    pose = &fixture.pose;
+    extents = &fixture.extents;
+    properties = &fixture.properties;
+  } else {
+    throw InputError(fmt::format("dataset: object '{}' is not in the scene", decl.name));
+  }
+  const Eigen::Vector3d p = pose->translation();
+  const Eigen::Quaterniond q(pose->linear());
+  s.position = {p.x(), p.y(), p.z()};
+  s.orientation = {q.w(), q.x(), q.y(), q.z()};
+  s.size = {extents->x(), extents->y(), extents->z()};
+  for (const auto& [name, value] : *properties)
+    s.properties.emplace(name, value);
+  return s;
+}
 
 Dataset generate_dataset(const tamp::Vocabulary& vocabulary, const DatasetOptions& options,
                          const std::function<void(int, int)>& progress) {

@@ -25,11 +25,15 @@
 #include <vector>
 
 #include "core/json.h"
+#include "core/rng.h"
 #include "demo/logical.h"
 #include "tamp/signature.h"
 
 namespace di::tamp {
 class Vocabulary;
+}
+namespace di::world {
+struct Scene;
 }
 
 namespace di::learning {
@@ -44,6 +48,18 @@ struct ObjectState {
   std::map<std::string, double> properties;
   bool operator==(const ObjectState&) const = default;
 };
+
+// The continuous state of a body or fixture of `scene`, by name. Throws InputError when the scene
+// has no object of that name.
+ObjectState object_state(const world::Scene& scene, const tamp::ObjectDecl& decl);
+
+// The problems of a training run in a seeded order, the first `held` of them held out for early
+// stopping: ⌈held_out · n⌉, at least one, and at least one left to train on (n ≥ 2).
+struct ProblemSplit {
+  std::vector<std::size_t> order;
+  std::size_t held = 0;
+};
+ProblemSplit split_problems(std::size_t n, double held_out, Rng& rng);
 
 // One state–action pair of an oracle solve: the state when the step was triggered.
 struct DatasetStep {

@@ -15,6 +15,13 @@ namespace {
 constexpr const char* kModelKind = "relevance-model";
 constexpr int kModelVersion = 1;
 
+Json layout_json(const FeatureLayout& layout) {
+  return {{"node_features", layout.node_feature_names()},
+          {"edge_features", layout.edge_feature_names()}};
+}
+
+}  // namespace
+
 Json signature_json(const tamp::Signature& signature) {
   auto elements = [](const std::vector<tamp::ElementSignature>& v) {
     Json out = Json::array();
@@ -33,13 +40,6 @@ Json signature_json(const tamp::Signature& signature) {
           {"predicates", elements(signature.predicates)},
           {"actions", elements(signature.actions)}};
 }
-
-Json layout_json(const FeatureLayout& layout) {
-  return {{"node_features", layout.node_feature_names()},
-          {"edge_features", layout.edge_feature_names()}};
-}
-
-}  // namespace
 
 void check_hyperparameters(const Hyperparameters& h, const std::string& where) {
   auto positive = [&](int v, const char* name, int max) {
@@ -161,6 +161,10 @@ ModelMetadata read_model_metadata(const Json& meta, const tamp::Signature& signa
   if (field::member(meta, "layout", source + ": meta") != layout_json(FeatureLayout(signature)))
     throw InputError(
         fmt::format("{}: the model's feature layout differs from this program's", source));
+  return read_training_fields(meta, source);
+}
+
+ModelMetadata read_training_fields(const Json& meta, const std::string& source) {
   ModelMetadata m;
   m.hyperparameters = hyperparameters_from(
       field::member(meta, "hyperparameters", source + ": meta"), source + ": hyperparameters");

@@ -36,10 +36,15 @@ struct ModelMetadata {
   bool operator==(const ModelMetadata&) const = default;
 };
 
+// The vocabulary signature as model files record it (its types, predicates and actions).
+Json signature_json(const tamp::Signature& signature);
+
 Json model_metadata_json(const FeatureLayout& layout, const ModelMetadata& m);
 // Checks the tag, that the signature and the layout are this program's, and every other field
 // (InputError naming `source` and the field).
 ModelMetadata read_model_metadata(const Json& meta, const tamp::Signature& signature,
                                   const std::string& source);
+// The fields every model file's meta has: "hyperparameters", "seed" and "training".
+ModelMetadata read_training_fields(const Json& meta, const std::string& source);
 
 }  // namespace di::learning

@@ -197,12 +197,20 @@ GraphEncoderImpl::GraphEncoderImpl(const EncoderOptions& options) : options_(opt
 }
 
 torch::Tensor GraphEncoderImpl::forward(const BatchTensors& batch) {
+  return readout(batch, node_embeddings(batch));
+}
+
+torch::Tensor GraphEncoderImpl::node_embeddings(const BatchTensors& batch) {
   torch::Tensor h = batch.x;
   for (std::size_t k = 0; k < layers_.size(); ++k) {
     h = layers_[k]->propagate(h, batch.edge_index, batch.edge_attr);
     if (k + 1 < layers_.size())
       h = torch::elu(h);
   }
+  return h;
+}
+
+torch::Tensor GraphEncoderImpl::readout(const BatchTensors& batch, const torch::Tensor& h) {
   const int64_t g = batch.graphs;
   const int64_t d = h.size(1);
   const torch::Tensor count =
@@ -233,6 +241,64 @@ torch::Tensor RelevanceNetImpl::forward(const BatchTensors& init, const BatchTen
   const torch::Tensor z =
       torch::cat({init_encoder_->forward(init), goal_encoder_->forward(goal)}, 1);
   return output_->forward(torch::relu(hidden_->forward(z)));
+}
+
+namespace {
+
+// The encoder options for inputs with each node's incoming and outgoing edge sums appended.
+EncoderOptions with_edge_sums(EncoderOptions o) {
+  o.node_features += 2 * o.edge_features;
+  return o;
+}
+
+// The batch with each node's features followed by the sums of the features of the edges entering
+// it and of those leaving it (self-loops excluded).
+BatchTensors with_edge_sums(const BatchTensors& b) {
+  if (!b.edge_attr.defined() || b.edge_attr.size(1) == 0)
+    return b;
+  const int64_t n = b.x.size(0);
+  const torch::Tensor not_loop = b.edge_index[0] != b.edge_index[1];
+  const torch::Tensor sources = b.edge_index[0].masked_select(not_loop);
+  const torch::Tensor targets = b.edge_index[1].masked_select(not_loop);
+  const torch::Tensor features = b.edge_attr.index_select(0, not_loop.nonzero().squeeze(1));
+  const torch::Tensor zero = torch::zeros({n, b.edge_attr.size(1)}, b.x.options());
+  BatchTensors out = b;
+  out.x = torch::cat(
+      {b.x, zero.index_add(0, targets, features), zero.index_add(0, sources, features)}, 1);
+  return out;
+}
+
+}  // namespace
+
+PolicyNetImpl::PolicyNetImpl(const EncoderOptions& state, const EncoderOptions& goal,
+                             int mlp_hidden, int actions, int slots) {
+  state_encoder_ = register_module("state_encoder", GraphEncoder(with_edge_sums(state)));
+  goal_encoder_ = register_module("goal_encoder", GraphEncoder(with_edge_sums(goal)));
+  const int z = state_encoder_->output_size() + goal_encoder_->output_size();
+  action_hidden_ = register_module("action_hidden", torch::nn::Linear(z, mlp_hidden));
+  action_output_ = register_module("action_output", torch::nn::Linear(mlp_hidden, actions));
+  // Each node's own inputs too: the encoders' attention averages a node with its neighbours, and
+  // two blocks that differ only in which is on which would get nearly equal embeddings.
+  const int own = with_edge_sums(state).node_features + with_edge_sums(goal).node_features;
+  argument_hidden_ = register_module(
+      "argument_hidden", torch::nn::Linear(own + state.hidden + goal.hidden + z, mlp_hidden));
+  argument_output_ = register_module("argument_output", torch::nn::Linear(mlp_hidden, slots));
+}
+
+PolicyNetImpl::Output PolicyNetImpl::forward(const BatchTensors& state_batch,
+                                             const BatchTensors& goal_batch) {
+  const BatchTensors state = with_edge_sums(state_batch);
+  const BatchTensors goal = with_edge_sums(goal_batch);
+  const torch::Tensor hs = state_encoder_->node_embeddings(state);
+  const torch::Tensor hg = goal_encoder_->node_embeddings(goal);
+  const torch::Tensor z =
+      torch::cat({state_encoder_->readout(state, hs), goal_encoder_->readout(goal, hg)}, 1);
+  Output out;
+  out.action_logits = action_output_->forward(torch::relu(action_hidden_->forward(z)));
+  const torch::Tensor per_node =
+      torch::cat({state.x, goal.x, hs, hg, z.index_select(0, state.graph_of_node)}, 1);
+  out.argument_logits = argument_output_->forward(torch::relu(argument_hidden_->forward(per_node)));
+  return out;
 }
 
 namespace {

@@ -110,6 +110,9 @@ class GraphEncoderImpl : public torch::nn::Module {
  public:
   explicit GraphEncoderImpl(const EncoderOptions& options);
   torch::Tensor forward(const BatchTensors& batch);  // [graphs, 2 · hidden]
+  // The last layer's node embeddings [N, hidden], and their readout [graphs, 2 · hidden].
+  torch::Tensor node_embeddings(const BatchTensors& batch);
+  torch::Tensor readout(const BatchTensors& batch, const torch::Tensor& node_embeddings);
   int output_size() const { return 2 * options_.hidden; }
 
  private:
@@ -132,6 +135,35 @@ class RelevanceNetImpl : public torch::nn::Module {
   torch::nn::Linear output_{nullptr};
 };
 TORCH_MODULE(RelevanceNet);
+
+// A behaviour-cloning policy (issue 13): encoders of the current state's graph and of the goal's
+// graph (the same objects, in the same order), each node's input features followed by the sums of
+// the features of its incoming and of its outgoing edges (GATConv's edge features only weight the
+// attention, so without them two blocks of the same type could not tell which is on which in the
+// goal: their messages would be equal), then
+//   - the action head: an MLP on the two readouts, one logit per action of A;
+//   - the argument heads: an MLP on each node's two inputs, its two embeddings and its graph's two
+//     readouts, one logit per argument slot; slot k's distribution is the softmax over one
+//     graph's nodes.
+class PolicyNetImpl : public torch::nn::Module {
+ public:
+  PolicyNetImpl(const EncoderOptions& state, const EncoderOptions& goal, int mlp_hidden,
+                int actions, int slots);
+  struct Output {
+    torch::Tensor action_logits;    // [graphs, actions]
+    torch::Tensor argument_logits;  // [nodes of the batch, slots]
+  };
+  Output forward(const BatchTensors& state, const BatchTensors& goal);
+
+ private:
+  GraphEncoder state_encoder_{nullptr};
+  GraphEncoder goal_encoder_{nullptr};
+  torch::nn::Linear action_hidden_{nullptr};
+  torch::nn::Linear action_output_{nullptr};
+  torch::nn::Linear argument_hidden_{nullptr};
+  torch::nn::Linear argument_output_{nullptr};
+};
+TORCH_MODULE(PolicyNet);
 
 // Intra-op threads of libtorch: one, set once per process. The graphs are small, and the callers
 // parallelise over problems (oneTBB, MPI ranks) themselves; training is deterministic only so.

@@ -28,17 +28,6 @@ backend::RelevanceShape shape_of(const FeatureLayout& layout, const Hyperparamet
   return shape;
 }
 
-// Runs `body`; the backend's std::invalid_argument (bad bytes) becomes an InputError naming
-// `source`.
-template <typename F>
-auto reading(const std::string& source, F&& body) {
-  try {
-    return body();
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{}: {}", source, e.what()));
-  }
-}
-
 }  // namespace
 
 struct RelevanceModel::Impl {
@@ -97,13 +86,13 @@ RelevanceModel RelevanceModel::load(const std::string& path, const tamp::Signatu
 RelevanceModel RelevanceModel::from_bytes(std::string_view bytes, const tamp::Signature& signature,
                                           const std::string& source) {
   const backend::Backend& torch = backend::get();
-  const std::string meta_text = reading(source, [&] { return torch.read_meta(bytes); });
+  const std::string meta_text = backend::reading(source, [&] { return torch.read_meta(bytes); });
   const ModelMetadata m =
       read_model_metadata(parse_json(meta_text, source + ": meta"), signature, source);
   auto impl = std::make_unique<Impl>(signature, m.hyperparameters, m.seed);
   impl->summary = m.summary;
-  impl->networks =
-      reading(source, [&] { return torch.load(bytes, shape_of(impl->layout, impl->hyper)); });
+  impl->networks = backend::reading(
+      source, [&] { return torch.load(bytes, shape_of(impl->layout, impl->hyper)); });
   return RelevanceModel(std::move(impl));
 }
 
@@ -205,15 +194,11 @@ RelevanceModel train_relevance_model(const Dataset& dataset, const tamp::Signatu
   auto impl = std::make_unique<RelevanceModel::Impl>(signature, h, options.seed);
   const FeatureLayout& layout = impl->layout;
 
-  // The held-out problems: a seeded shuffle of the problem indices, the first ⌈held_out · n⌉ (at
-  // least one, and at least one left to train on).
-  std::vector<std::size_t> order(dataset.problems.size());
-  std::iota(order.begin(), order.end(), 0);
   Rng rng(options.seed);
-  std::shuffle(order.begin(), order.end(), rng.engine());
+  const ProblemSplit split = split_problems(dataset.problems.size(), h.held_out, rng);
+  const std::vector<std::size_t>& order = split.order;
   const std::size_t n = order.size();
-  const std::size_t held = std::clamp<std::size_t>(
-      static_cast<std::size_t>(std::ceil(h.held_out * static_cast<double>(n))), 1, n - 1);
+  const std::size_t held = split.held;
 
   // Each problem gives two samples with its labels: its initial state with its goal atoms, and
   // with the goal its oracle solve demonstrated.

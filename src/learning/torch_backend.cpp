@@ -49,6 +49,90 @@ void copy_rows(const torch::Tensor& t, std::vector<float>& out) {
   out.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
 }
 
+void load_archive(torch::serialize::InputArchive& archive, std::string_view bytes) {
+  try {
+    archive.load_from(bytes.data(), bytes.size());
+  } catch (const std::exception& e) {  // c10::Error, and std::out_of_range from its readers
+    throw std::invalid_argument("not a readable model file (truncated or corrupt?): " +
+                                first_line(e));
+  }
+}
+
+// Copies each named parameter from the archive, checking that it is there, float, of the
+// parameter's shape and finite.
+void load_parameters(torch::serialize::InputArchive& archive,
+                     const std::vector<std::pair<std::string, torch::Tensor>>& parameters) {
+  torch::NoGradGuard no_grad;
+  for (const auto& [name, parameter] : parameters) {
+    torch::Tensor stored;
+    try {
+      if (!archive.try_read(name, stored))
+        throw std::invalid_argument("parameter '" + name + "' is missing");
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("parameter '" + name + "' cannot be read: " + first_line(e));
+    }
+    if (stored.scalar_type() != torch::kFloat32 || stored.sizes() != parameter.sizes())
+      throw std::invalid_argument(fmt::format(
+          "parameter '{}' has shape {} ({}), expected {} (float)", name,
+          fmt::join(stored.sizes(), "×"), std::string(c10::toString(stored.scalar_type())),
+          fmt::join(parameter.sizes(), "×")));
+    if (!torch::isfinite(stored).all().item<bool>())
+      throw std::invalid_argument("parameter '" + name + "' holds a value that is not finite");
+    torch::Tensor target = parameter;
+    target.copy_(stored);
+  }
+}
+
+std::string save_archive(const std::string& meta,
+                         const std::vector<std::pair<std::string, torch::Tensor>>& parameters) {
+  torch::serialize::OutputArchive archive;
+  archive.write("meta", c10::IValue(meta));
+  for (const auto& [name, tensor] : parameters)
+    archive.write(name, tensor.detach().to(torch::kFloat32).contiguous());
+  std::ostringstream out;
+  archive.save_to(out);
+  return std::move(out).str();
+}
+
+// Early stopping on the held-out loss, keeping the best epoch's weights.
+class BestEpoch {
+ public:
+  BestEpoch(const Hyperparameters& h) : h_(h) {
+    outcome.best.held_out_loss = std::numeric_limits<double>::infinity();
+  }
+  // After each epoch: false once `patience` epochs passed without an improvement.
+  bool keep_going(const EpochReport& report,
+                  const std::vector<std::pair<std::string, torch::Tensor>>& parameters) {
+    outcome.epochs = report.epoch;
+    if (report.held_out_loss < outcome.best.held_out_loss - h_.min_delta) {
+      outcome.best = report;
+      best_.clear();
+      for (const auto& [name, t] : parameters)
+        best_.push_back(t.detach().clone());
+      since_best_ = 0;
+      return true;
+    }
+    return ++since_best_ < h_.patience;
+  }
+  // The best epoch's weights back into the parameters.
+  void restore(const std::vector<std::pair<std::string, torch::Tensor>>& parameters) const {
+    torch::NoGradGuard no_grad;
+    std::size_t i = 0;
+    for (const auto& [name, t] : parameters) {
+      torch::Tensor target = t;
+      target.copy_(best_[i++]);
+    }
+  }
+  TrainingOutcome outcome;
+
+ private:
+  const Hyperparameters& h_;
+  std::vector<torch::Tensor> best_;
+  int since_best_ = 0;
+};
+
 class TorchRelevanceNetworks final : public RelevanceNetworks {
  public:
   TorchRelevanceNetworks(const RelevanceShape& shape, std::uint64_t seed) : shape_(shape) {
@@ -86,13 +170,7 @@ class TorchRelevanceNetworks final : public RelevanceNetworks {
                         const std::function<void(const EpochReport&)>& on_epoch) override;
 
   std::string save(const std::string& meta) const override {
-    torch::serialize::OutputArchive archive;
-    archive.write("meta", c10::IValue(meta));
-    for (const auto& [name, tensor] : named_parameters())
-      archive.write(name, tensor.detach().to(torch::kFloat32).contiguous());
-    std::ostringstream out;
-    archive.save_to(out);
-    return std::move(out).str();
+    return save_archive(meta, named_parameters());
   }
 
  private:
@@ -158,12 +236,8 @@ TrainingOutcome TorchRelevanceNetworks::train(
   for (std::size_t i = 0; i < positions.size(); ++i)
     positions[i] = i;
 
-  std::vector<torch::Tensor> best_state;
-  TrainingOutcome outcome;
-  outcome.best.held_out_loss = std::numeric_limits<double>::infinity();
-  int since_best = 0;
+  BestEpoch best(h);
   for (int epoch = 1; epoch <= h.epochs; ++epoch) {
-    outcome.epochs = epoch;
     predicates_->train();
     actions_->train();
     std::shuffle(positions.begin(), positions.end(), rng.engine());
@@ -208,34 +282,172 @@ TrainingOutcome TorchRelevanceNetworks::train(
     }
     if (on_epoch)
       on_epoch(report);
-    if (report.held_out_loss < outcome.best.held_out_loss - h.min_delta) {
-      outcome.best = report;
-      best_state.clear();
-      for (const auto& [name, t] : named_parameters())
-        best_state.push_back(t.detach().clone());
-      since_best = 0;
-    } else if (++since_best >= h.patience) {
+    if (!best.keep_going(report, named_parameters()))
       break;
-    }
   }
-  {
-    torch::NoGradGuard no_grad;
-    std::size_t i = 0;
-    for (auto& [name, t] : named_parameters())
-      t.copy_(best_state[i++]);
-  }
+  best.restore(named_parameters());
   predicates_->eval();
   actions_->eval();
-  return outcome;
+  return best.outcome;
 }
 
-void load_archive(torch::serialize::InputArchive& archive, std::string_view bytes) {
-  try {
-    archive.load_from(bytes.data(), bytes.size());
-  } catch (const std::exception& e) {  // c10::Error, and std::out_of_range from its readers
-    throw std::invalid_argument("not a readable model file (truncated or corrupt?): " +
-                                first_line(e));
+nn::EncoderOptions policy_encoder(int node_features, int edge_features, const Hyperparameters& h) {
+  nn::EncoderOptions o;
+  o.node_features = node_features;
+  o.edge_features = edge_features;
+  o.hidden = h.hidden;
+  o.heads = h.heads;
+  o.layers = h.layers;
+  o.dropout = h.dropout;
+  return o;
+}
+
+class TorchPolicyNetworks final : public PolicyNetworks {
+ public:
+  TorchPolicyNetworks(const PolicyShape& shape, std::uint64_t seed) : shape_(shape) {
+    nn::use_one_thread();
+    torch::manual_seed(seed);
+    net_ = nn::PolicyNet(
+        policy_encoder(shape.state_node_features, shape.state_edge_features, shape.hyper),
+        policy_encoder(shape.goal_node_features, shape.goal_edge_features, shape.hyper),
+        shape.hyper.mlp_hidden, shape.actions, shape.slots);
+    net_->eval();
   }
+
+  std::vector<std::pair<std::string, torch::Tensor>> named_parameters() const {
+    std::vector<std::pair<std::string, torch::Tensor>> out;
+    for (const auto& p : net_->named_parameters())
+      out.emplace_back("policy." + p.key(), p.value());
+    return out;
+  }
+
+  void predict(const GraphBatch& state, const GraphBatch& goal, std::vector<float>& actions,
+               std::vector<float>& arguments) const override {
+    const c10::InferenceMode inference;
+    const nn::BatchTensors s = nn::to_tensors(state);
+    const nn::BatchTensors g = nn::to_tensors(goal);
+    const nn::PolicyNetImpl::Output out = net_.ptr()->forward(s, g);
+    copy_rows(torch::softmax(out.action_logits, 1), actions);
+    const torch::Tensor probabilities = torch::softmax(padded(s, out.argument_logits), 1);
+    copy_rows(probabilities.view({-1, shape_.slots}).index_select(0, s.readout_slot), arguments);
+  }
+
+  TrainingOutcome train(const PolicyTrainingSet& set, std::uint64_t seed,
+                        const std::function<void(const EpochReport&)>& on_epoch) override;
+
+  std::string save(const std::string& meta) const override {
+    return save_archive(meta, named_parameters());
+  }
+
+ private:
+  // Node logits [N, slots] into [graphs, max_nodes, slots], the padding far below any logit.
+  torch::Tensor padded(const nn::BatchTensors& b, const torch::Tensor& node_logits) const {
+    return torch::full({static_cast<int64_t>(b.graphs) * b.max_nodes, shape_.slots}, -1e9,
+                       node_logits.options())
+        .index_copy(0, b.readout_slot, node_logits)
+        .view({b.graphs, b.max_nodes, shape_.slots});
+  }
+
+  struct Batch {
+    nn::BatchTensors state, goal;
+    torch::Tensor actions;    // [G] int64
+    torch::Tensor arguments;  // [G, slots] int64, -1 where unused
+  };
+  Batch batch_of(const PolicyTrainingSet& set,
+                 const std::vector<PolicyTrainingSet::Sample>& samples, std::size_t begin,
+                 std::size_t end) const {
+    std::vector<const SceneGraph*> state, goal;
+    std::vector<int64_t> actions, arguments;
+    for (std::size_t i = begin; i < end; ++i) {
+      state.push_back(&set.graphs[samples[i].state]);
+      goal.push_back(&set.graphs[samples[i].goal]);
+      actions.push_back(samples[i].action);
+      for (int a : samples[i].arguments)
+        arguments.push_back(a);
+    }
+    Batch b;
+    b.state = nn::to_tensors(batch(state, shape_.state_node_features, shape_.state_edge_features));
+    b.goal = nn::to_tensors(batch(goal, shape_.goal_node_features, shape_.goal_edge_features));
+    b.actions = torch::tensor(actions, torch::kInt64);
+    b.arguments = torch::tensor(arguments, torch::kInt64)
+                      .view({static_cast<int64_t>(end - begin), shape_.slots});
+    return b;
+  }
+
+  struct Evaluation {
+    torch::Tensor loss;
+    torch::Tensor action_right;  // [G] bool
+    torch::Tensor all_right;     // [G] bool
+  };
+  Evaluation evaluate(const Batch& b) {
+    namespace F = torch::nn::functional;
+    const nn::PolicyNetImpl::Output out = net_->forward(b.state, b.goal);
+    const torch::Tensor action_loss = F::cross_entropy(out.action_logits, b.actions);
+    const torch::Tensor log_p = torch::log_softmax(padded(b.state, out.argument_logits), 1);
+    const torch::Tensor used = b.arguments >= 0;
+    const torch::Tensor target = b.arguments.clamp_min(0);
+    // log p of each slot's target node: [G, slots].
+    const torch::Tensor chosen = log_p.gather(1, target.unsqueeze(1)).squeeze(1);
+    const torch::Tensor argument_loss =
+        -(chosen * used.to(chosen.scalar_type())).sum() / static_cast<double>(b.state.graphs);
+    Evaluation e;
+    e.loss = action_loss + argument_loss;
+    e.action_right = out.action_logits.argmax(1) == b.actions;
+    const torch::Tensor argument_right = (log_p.argmax(1) == target) | ~used;
+    e.all_right = e.action_right & argument_right.all(1);
+    return e;
+  }
+
+  PolicyShape shape_;
+  nn::PolicyNet net_{nullptr};
+};
+
+TrainingOutcome TorchPolicyNetworks::train(
+    const PolicyTrainingSet& set, std::uint64_t seed,
+    const std::function<void(const EpochReport&)>& on_epoch) {
+  const Hyperparameters& h = shape_.hyper;
+  std::vector<torch::Tensor> parameters;
+  for (const auto& [name, t] : named_parameters())
+    parameters.push_back(t);
+  torch::optim::Adam adam(parameters,
+                          torch::optim::AdamOptions(h.learning_rate).weight_decay(h.weight_decay));
+  const Batch held = batch_of(set, set.held_out, 0, set.held_out.size());
+  Rng rng(seed);
+  std::vector<PolicyTrainingSet::Sample> order = set.train;
+  BestEpoch best(h);
+  for (int epoch = 1; epoch <= h.epochs; ++epoch) {
+    net_->train();
+    std::shuffle(order.begin(), order.end(), rng.engine());
+    double total = 0;
+    for (std::size_t begin = 0; begin < order.size();
+         begin += static_cast<std::size_t>(h.batch_size)) {
+      const std::size_t end =
+          std::min(order.size(), begin + static_cast<std::size_t>(h.batch_size));
+      adam.zero_grad();
+      const torch::Tensor loss = evaluate(batch_of(set, order, begin, end)).loss;
+      loss.backward();
+      adam.step();
+      total += loss.item<double>() * static_cast<double>(end - begin);
+    }
+    EpochReport report;
+    report.epoch = epoch;
+    report.train_loss = total / static_cast<double>(std::max<std::size_t>(1, order.size()));
+    {
+      torch::NoGradGuard no_grad;
+      net_->eval();
+      const Evaluation e = evaluate(held);
+      report.held_out_loss = e.loss.item<double>();
+      report.held_out_accuracy = e.action_right.to(torch::kFloat64).mean().item<double>();
+      report.held_out_exact = e.all_right.to(torch::kFloat64).mean().item<double>();
+    }
+    if (on_epoch)
+      on_epoch(report);
+    if (!best.keep_going(report, named_parameters()))
+      break;
+  }
+  best.restore(named_parameters());
+  net_->eval();
+  return best.outcome;
 }
 
 class TorchBackend final : public Backend {
@@ -266,26 +478,21 @@ class TorchBackend final : public Backend {
     torch::serialize::InputArchive archive;
     load_archive(archive, bytes);
     auto networks = std::make_unique<TorchRelevanceNetworks>(shape, 0);
-    torch::NoGradGuard no_grad;
-    for (auto& [name, parameter] : networks->named_parameters()) {
-      torch::Tensor stored;
-      try {
-        if (!archive.try_read(name, stored))
-          throw std::invalid_argument("parameter '" + name + "' is missing");
-      } catch (const std::invalid_argument&) {
-        throw;
-      } catch (const std::exception& e) {
-        throw std::invalid_argument("parameter '" + name + "' cannot be read: " + first_line(e));
-      }
-      if (stored.scalar_type() != torch::kFloat32 || stored.sizes() != parameter.sizes())
-        throw std::invalid_argument(fmt::format(
-            "parameter '{}' has shape {} ({}), expected {} (float)", name,
-            fmt::join(stored.sizes(), "×"), std::string(c10::toString(stored.scalar_type())),
-            fmt::join(parameter.sizes(), "×")));
-      if (!torch::isfinite(stored).all().item<bool>())
-        throw std::invalid_argument("parameter '" + name + "' holds a value that is not finite");
-      parameter.copy_(stored);
-    }
+    load_parameters(archive, networks->named_parameters());
+    return networks;
+  }
+
+  std::unique_ptr<PolicyNetworks> create_policy(const PolicyShape& shape,
+                                                std::uint64_t seed) const override {
+    return std::make_unique<TorchPolicyNetworks>(shape, seed);
+  }
+
+  std::unique_ptr<PolicyNetworks> load_policy(std::string_view bytes,
+                                              const PolicyShape& shape) const override {
+    torch::serialize::InputArchive archive;
+    load_archive(archive, bytes);
+    auto networks = std::make_unique<TorchPolicyNetworks>(shape, 0);
+    load_parameters(archive, networks->named_parameters());
     return networks;
   }
 };
@@ -295,7 +502,7 @@ class TorchBackend final : public Backend {
 }  // namespace di::learning::backend
 
 extern "C" __attribute__((visibility("default"))) const di::learning::backend::Backend*
-di_learning_backend_v1() {
+di_learning_backend_v2() {
   static const di::learning::backend::TorchBackend backend;
   return &backend;
 }

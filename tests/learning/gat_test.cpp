@@ -236,3 +236,38 @@ TEST(GatConv, DropoutActsOnlyInTraining) {
 
 }  // namespace
 }  // namespace di::learning::nn
+namespace di::learning::nn {
+namespace {
+
+// Two nodes alike in the state, told apart only by the goal's edge between them (which is on
+// which): the argument heads must see the difference.
+TEST(PolicyNet, ArgumentHeadsTellNodesApartByTheirOwnGoalEdges) {
+  torch::manual_seed(3);
+  EncoderOptions e;
+  e.node_features = 3;
+  e.edge_features = 2;
+  e.hidden = 4;
+  e.heads = 2;
+  e.layers = 2;
+  PolicyNet net(e, e, 8, 3, 2);
+  GraphBatch state;
+  state.graphs = 1;
+  state.nodes = 2;
+  state.node_feature_count = 3;
+  state.edge_feature_count = 2;
+  state.node_features = {1, 0, 0, 1, 0, 0};
+  state.graph_of_node = {0, 0};
+  state.offsets = {0, 2};
+  GraphBatch goal = state;
+  goal.sources = {0, 1};
+  goal.targets = {1, 0};
+  goal.edge_features = {0, 1, 1, 0};
+  const auto out = net->forward(to_tensors(state), to_tensors(goal));
+  ASSERT_EQ(out.action_logits.sizes(), (std::vector<int64_t>{1, 3}));
+  ASSERT_EQ(out.argument_logits.sizes(), (std::vector<int64_t>{2, 2}));
+  const double gap = (out.argument_logits[0] - out.argument_logits[1]).abs().max().item<double>();
+  EXPECT_GT(gap, 1e-3);
+}
+
+}  // namespace
+}  // namespace di::learning::nn

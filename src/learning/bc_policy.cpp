@@ -1,0 +1,230 @@
+#include "learning/bc_policy.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/rng.h"
+#include "learning/backend.h"
+
+namespace di::learning {
+
+namespace {
+
+constexpr const char* kPolicyKind = "bc-policy";
+constexpr int kPolicyVersion = 1;
+
+int argument_slots(const tamp::Signature& signature) {
+  std::size_t slots = 0;
+  for (const auto& a : signature.actions)
+    slots = std::max(slots, a.parameter_types.size());
+  return static_cast<int>(slots);
+}
+
+Json layout_json(const PolicyLayout& layout) {
+  return {{"node_features", layout.node_feature_names()},
+          {"edge_features", layout.edge_feature_names()}};
+}
+
+}  // namespace
+
+struct BcPolicy::Impl {
+  Impl(const tamp::Signature& signature, PolicyFeatures kind, std::string task_name,
+       const Hyperparameters& h, std::uint64_t s)
+      : logical(signature),
+        layout(logical, kind),
+        slots(argument_slots(signature)),
+        task(std::move(task_name)),
+        hyper(h),
+        seed(s) {}
+
+  backend::PolicyShape shape() const {
+    backend::PolicyShape shape;
+    shape.state_node_features = layout.node_features();
+    shape.state_edge_features = layout.edge_features();
+    shape.goal_node_features = logical.node_features();
+    shape.goal_edge_features = logical.edge_features();
+    shape.actions = static_cast<int>(logical.signature().actions.size());
+    shape.slots = slots;
+    shape.hyper = hyper;
+    return shape;
+  }
+
+  FeatureLayout logical;
+  PolicyLayout layout;
+  int slots = 0;
+  std::string task;
+  Hyperparameters hyper;
+  std::uint64_t seed = 0;
+  TrainingSummary summary;
+  std::unique_ptr<backend::PolicyNetworks> networks;
+};
+
+BcPolicy::BcPolicy(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+BcPolicy::BcPolicy(BcPolicy&&) noexcept = default;
+BcPolicy& BcPolicy::operator=(BcPolicy&&) noexcept = default;
+BcPolicy::~BcPolicy() = default;
+
+const std::string& BcPolicy::task() const {
+  return impl_->task;
+}
+PolicyFeatures BcPolicy::features() const {
+  return impl_->layout.kind();
+}
+const Hyperparameters& BcPolicy::hyperparameters() const {
+  return impl_->hyper;
+}
+const TrainingSummary& BcPolicy::summary() const {
+  return impl_->summary;
+}
+
+Json BcPolicy::metadata() const {
+  return {{"format", format_tag(kPolicyKind, kPolicyVersion)},
+          {"task", impl_->task},
+          {"features", to_string(impl_->layout.kind())},
+          {"signature", signature_json(impl_->logical.signature())},
+          {"layout", layout_json(impl_->layout)},
+          {"hyperparameters", to_json(impl_->hyper)},
+          {"seed", impl_->seed},
+          {"training", to_json(impl_->summary)}};
+}
+
+std::string BcPolicy::to_bytes() const {
+  return impl_->networks->save(metadata().dump());
+}
+
+void BcPolicy::save(const std::string& path) const {
+  write_file_atomically(path, to_bytes());
+}
+
+BcPolicy BcPolicy::load(const std::string& path, const tamp::Signature& signature,
+                        std::string_view task) {
+  return from_bytes(read_file(path), signature, path, task);
+}
+
+BcPolicy BcPolicy::from_bytes(std::string_view bytes, const tamp::Signature& signature,
+                              const std::string& source, std::string_view task) {
+  const backend::Backend& torch = backend::get();
+  const Json meta = parse_json(backend::reading(source, [&] { return torch.read_meta(bytes); }),
+                               source + ": meta");
+  const std::string where = source + ": meta";
+  check_format(meta, kPolicyKind, kPolicyVersion, where);
+  if (field::member(meta, "signature", where) != signature_json(signature))
+    throw InputError(fmt::format(
+        "{}: the policy was trained for another vocabulary (its predicates, actions or types "
+        "differ from this program's); train it again with `domain-infer bc train`",
+        source));
+  const PolicyFeatures kind = parse_policy_features(
+      field::text(field::member(meta, "features", where), where + ".features"));
+  const std::string policy_task = field::text(field::member(meta, "task", where), where + ".task");
+  if (!task.empty() && policy_task != task)
+    throw InputError(
+        fmt::format("{}: a policy of task '{}', not of '{}'", source, policy_task, task));
+  const ModelMetadata m = read_training_fields(meta, source);
+  auto impl = std::make_unique<Impl>(signature, kind, policy_task, m.hyperparameters, m.seed);
+  if (field::member(meta, "layout", where) != layout_json(impl->layout))
+    throw InputError(
+        fmt::format("{}: the policy's feature layout differs from this program's", source));
+  impl->summary = m.summary;
+  impl->networks =
+      backend::reading(source, [&] { return torch.load_policy(bytes, impl->shape()); });
+  return BcPolicy(std::move(impl));
+}
+
+namespace {
+
+// The node of each argument, per slot (-1 past the action's arity).
+std::vector<int> argument_nodes(const DatasetProblem& p, const DatasetStep& step, int slots) {
+  std::vector<int> nodes(static_cast<std::size_t>(slots), -1);
+  if (step.args.size() > nodes.size())
+    throw InputError(
+        fmt::format("bc train: problem {}: step ({} …) has more arguments than any "
+                    "action of the vocabulary",
+                    p.name, step.action));
+  for (std::size_t k = 0; k < step.args.size(); ++k) {
+    const auto it = std::find_if(p.objects.begin(), p.objects.end(),
+                                 [&](const tamp::ObjectDecl& o) { return o.name == step.args[k]; });
+    if (it == p.objects.end())
+      throw InputError(fmt::format("bc train: problem {}: step ({} …) names an unknown object '{}'",
+                                   p.name, step.action, step.args[k]));
+    nodes[k] = static_cast<int>(it - p.objects.begin());
+  }
+  return nodes;
+}
+
+}  // namespace
+
+BcPolicy BcPolicy::train(const Dataset& dataset, const tamp::Signature& signature,
+                         const BcTrainOptions& options) {
+  const Hyperparameters& h = options.hyperparameters;
+  check_hyperparameters(h, "bc train");
+  std::vector<const DatasetProblem*> problems;
+  for (const DatasetProblem& p : dataset.problems)
+    if (p.task == options.task && !p.steps.empty())
+      problems.push_back(&p);
+  if (problems.size() < 2)
+    throw InputError(fmt::format(
+        "bc train: the dataset has {} solved problem(s) of task '{}'; at least 2 are needed (some "
+        "are held out)",
+        problems.size(), options.task));
+  auto impl = std::make_unique<Impl>(signature, options.features, options.task, h, options.seed);
+  Rng rng(options.seed);
+  const ProblemSplit split = split_problems(problems.size(), h.held_out, rng);
+
+  backend::PolicyTrainingSet set;
+  for (std::size_t rank = 0; rank < split.order.size(); ++rank) {
+    const DatasetProblem& p = *problems[split.order[rank]];
+    const std::size_t goal = set.graphs.size();
+    set.graphs.push_back(
+        scene_graph(impl->logical, p.objects, std::span<const tamp::NamedAtom>(p.goal)));
+    auto& samples = rank < split.held ? set.held_out : set.train;
+    for (const DatasetStep& step : p.steps) {
+      const auto action = signature.find_action(step.action);
+      if (!action)
+        throw InputError(fmt::format("bc train: problem {}: action '{}' is not in the vocabulary",
+                                     p.name, step.action));
+      const std::size_t state = set.graphs.size();
+      set.graphs.push_back(policy_state_graph(impl->layout, p.objects, step.state, step.objects));
+      samples.push_back({state, goal, *action, argument_nodes(p, step, impl->slots)});
+    }
+  }
+  impl->networks = backend::get().create_policy(impl->shape(), options.seed);
+  const backend::TrainingOutcome outcome =
+      impl->networks->train(set, rng.engine()(), options.on_epoch);
+  impl->summary.train_problems = static_cast<int>(split.order.size() - split.held);
+  impl->summary.held_out_problems = static_cast<int>(split.held);
+  impl->summary.epochs = outcome.epochs;
+  impl->summary.best_epoch = outcome.best.epoch;
+  impl->summary.best = outcome.best;
+  return BcPolicy(std::move(impl));
+}
+
+StepDistribution BcPolicy::distribution(const PolicyInput& input) const {
+  std::vector<ObjectState> continuous;
+  if (impl_->layout.kind() != PolicyFeatures::kLogical) {
+    for (const tamp::ObjectDecl& o : input.objects)
+      continuous.push_back(object_state(input.scene, o));
+  }
+  const SceneGraph state =
+      policy_state_graph(impl_->layout, input.objects, input.state, continuous);
+  const SceneGraph goal = scene_graph(impl_->logical, input.objects, input.goal);
+  const SceneGraph* s = &state;
+  const SceneGraph* g = &goal;
+  std::vector<float> actions, arguments;
+  impl_->networks->predict(
+      batch(std::span(&s, 1), impl_->layout.node_features(), impl_->layout.edge_features()),
+      batch(std::span(&g, 1), impl_->logical), actions, arguments);
+  StepDistribution d;
+  d.action.assign(actions.begin(), actions.end());
+  const auto slots = static_cast<std::size_t>(impl_->slots);
+  d.argument.assign(slots, std::vector<double>(input.objects.size(), 0.0));
+  for (std::size_t o = 0; o < input.objects.size(); ++o)
+    for (std::size_t k = 0; k < slots; ++k)
+      d.argument[k][o] = arguments[o * slots + k];
+  return d;
+}
+
+}  // namespace di::learning

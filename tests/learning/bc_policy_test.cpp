@@ -1,0 +1,150 @@
+#include "learning/bc_policy.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/data_dir.h"
+#include "core/files.h"
+#include "tamp/vocabulary.h"
+#include "tasks/tasks.h"
+
+namespace di::learning {
+namespace {
+
+const tamp::Vocabulary& vocabulary() {
+  return tamp::Vocabulary::standard();
+}
+
+// Eight stacking problems with 2 and 3 blocks, solved by the oracle.
+const Dataset& stacking_dataset() {
+  static const Dataset d = [] {
+    DatasetOptions o;
+    o.tasks = {"stacking"};
+    o.per_task = 8;
+    o.min_objects = 2;
+    o.max_objects = 3;
+    o.threads = 1;
+    return generate_dataset(vocabulary(), o);
+  }();
+  return d;
+}
+
+BcTrainOptions options(PolicyFeatures kind, std::uint64_t seed = 0) {
+  BcTrainOptions o;
+  o.task = "stacking";
+  o.features = kind;
+  o.seed = seed;
+  o.hyperparameters.held_out = 0.25;
+  return o;
+}
+
+const BcPolicy& logical_policy() {
+  static const BcPolicy p = BcPolicy::train(stacking_dataset(), vocabulary().signature(),
+                                            options(PolicyFeatures::kLogical));
+  return p;
+}
+
+StepDistribution distribution_at_start(const BcPolicy& policy, const tamp::TampProblem& p) {
+  const tamp::LogicalState state = vocabulary().abstract(p.scene, p.objects);
+  return policy.distribution({p.scene, p.objects, state, p.goal});
+}
+
+TEST(BcPolicy, HeadsGiveDistributionsOverActionsAndEachSlotsObjects) {
+  const tamp::TampProblem p = tasks::generate("stacking", 3, 100);
+  const StepDistribution d = distribution_at_start(logical_policy(), p);
+  ASSERT_EQ(d.action.size(), vocabulary().signature().actions.size());
+  double sum = 0;
+  for (double v : d.action)
+    sum += v;
+  EXPECT_NEAR(sum, 1.0, 1e-5);
+  ASSERT_FALSE(d.argument.empty());
+  for (const auto& slot : d.argument) {
+    ASSERT_EQ(slot.size(), p.objects.size());
+    double s = 0;
+    for (double v : slot)
+      s += v;
+    EXPECT_NEAR(s, 1.0, 1e-5);
+  }
+}
+
+TEST(BcPolicy, ReproducesItsTrainingDemonstrationsClosedLoop) {
+  const BcPolicy& policy = logical_policy();
+  EXPECT_GT(policy.summary().train_problems, 0);
+  int solved = 0, tried = 0;
+  for (const DatasetProblem& dp : stacking_dataset().problems) {
+    const tamp::TampProblem p =
+        tasks::generate(dp.task, static_cast<int>(dp.objects.size()), dp.seed);
+    RolloutOptions ro;
+    ro.step_budget = static_cast<int>(3 * dp.steps.size());
+    ro.seed = dp.seed;
+    const RolloutResult r = rollout(vocabulary(), world::Robot::panda(), p, policy, ro);
+    ++tried;
+    solved += r.solve.success;
+  }
+  EXPECT_GE(solved, tried - 1) << solved << " of " << tried << " training problems";
+}
+
+TEST(BcPolicy, SaveAndLoadGiveIdenticalDistributions) {
+  const auto path = std::filesystem::temp_directory_path() / "di_bc_policy_test.pt";
+  logical_policy().save(path.string());
+  const BcPolicy loaded = BcPolicy::load(path.string(), vocabulary().signature(), "stacking");
+  const tamp::TampProblem p = tasks::generate("stacking", 4, 7);
+  const StepDistribution a = distribution_at_start(logical_policy(), p);
+  const StepDistribution b = distribution_at_start(loaded, p);
+  EXPECT_EQ(a.action, b.action);
+  EXPECT_EQ(a.argument, b.argument);
+  EXPECT_EQ(loaded.summary(), logical_policy().summary());
+  EXPECT_EQ(loaded.to_bytes(), logical_policy().to_bytes());
+  std::filesystem::remove(path);
+}
+
+TEST(BcPolicy, TrainingIsDeterministicPerSeed) {
+  const BcPolicy again = BcPolicy::train(stacking_dataset(), vocabulary().signature(),
+                                         options(PolicyFeatures::kLogical));
+  EXPECT_EQ(again.to_bytes(), logical_policy().to_bytes());
+  const BcPolicy other = BcPolicy::train(stacking_dataset(), vocabulary().signature(),
+                                         options(PolicyFeatures::kLogical, 1));
+  EXPECT_NE(other.to_bytes(), logical_policy().to_bytes());
+}
+
+TEST(BcPolicy, ContinuousAndHybridPoliciesTrainAndRun) {
+  for (auto kind : {PolicyFeatures::kContinuous, PolicyFeatures::kHybrid}) {
+    BcTrainOptions o = options(kind);
+    o.hyperparameters.epochs = 5;
+    const BcPolicy policy = BcPolicy::train(stacking_dataset(), vocabulary().signature(), o);
+    EXPECT_EQ(policy.features(), kind);
+    const tamp::TampProblem p = tasks::generate("stacking", 3, 100);
+    const StepDistribution d = distribution_at_start(policy, p);
+    EXPECT_EQ(d.action.size(), vocabulary().signature().actions.size());
+    const BcPolicy loaded =
+        BcPolicy::from_bytes(policy.to_bytes(), vocabulary().signature(), "mem");
+    EXPECT_EQ(loaded.features(), kind);
+    EXPECT_EQ(distribution_at_start(loaded, p).argument, d.argument);
+  }
+}
+
+TEST(BcPolicy, CorruptTruncatedAndMismatchedFilesAreRefused) {
+  const std::string bytes = logical_policy().to_bytes();
+  const auto& sig = vocabulary().signature();
+  EXPECT_THROW(BcPolicy::from_bytes(bytes.substr(0, bytes.size() / 2), sig, "half"), InputError);
+  EXPECT_THROW(BcPolicy::from_bytes("not a policy", sig, "text"), InputError);
+  EXPECT_THROW(BcPolicy::from_bytes(bytes, sig, "other task", "sorting"), InputError);
+  // The estimators' model file is no policy.
+  try {
+    BcPolicy::load(data_path("models/relevance.pt"), sig);
+    FAIL() << "a relevance model was read as a policy";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bc-policy"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BcPolicy, TooFewProblemsOfTheTaskAreAnInputError) {
+  BcTrainOptions o = options(PolicyFeatures::kLogical);
+  o.task = "hanoi";
+  EXPECT_THROW(BcPolicy::train(stacking_dataset(), vocabulary().signature(), o), InputError);
+}
+
+}  // namespace
+}  // namespace di::learning
