@@ -8,6 +8,7 @@
 
 #include "core/files.h"
 #include "core/json.h"
+#include "tasks/tasks.h"
 
 namespace di::cli {
 
@@ -152,6 +153,37 @@ experiments::NamedScoresProvider scores_provider(const ScoresFlags& scores) {
     return experiments::oracle_scores(scores.noise, scores.seed);
   }
   return experiments::model_scores(scores.model);
+}
+
+void ProblemFlags::check() const {
+  if (!problem.empty()) {
+    if (!generated.task.empty() || objects_given)
+      throw InputError("give either --problem F or --task T [--objects N], not both");
+  } else if (generated.task.empty()) {
+    throw InputError("give the problem: --task T [--objects N] [--seed S], or --problem F");
+  }
+}
+
+tamp::TampProblem ProblemFlags::load() const {
+  if (!problem.empty())
+    return tasks::load_problem(problem);
+  return tasks::generate(generated.task, generated.objects, generated.seed);
+}
+
+Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
+                       const std::string& render) {
+  return {{"solved", r.success},
+          {"problem", problem},
+          {"plan", r.plan},
+          {"motion_queries", r.motion_queries},
+          {"planner_calls", r.planner_calls},
+          {"replans", r.replans},
+          {"time_s", r.time_s},
+          {"planning_s", r.planning_s},
+          {"motion_s", r.motion_s},
+          {"limit_hit", r.limit_hit},
+          {"reason", r.success ? Json(nullptr) : Json(r.reason)},
+          {"render", render.empty() ? Json(nullptr) : Json(render)}};
 }
 
 }  // namespace di::cli

@@ -18,7 +18,10 @@
 #include "cli/exit_status.h"
 #include "cli/flags.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "experiments/protocol.h"
+#include "tamp/problem.h"
+#include "tamp/solver.h"
 
 namespace di::cli {
 
@@ -67,6 +70,20 @@ struct GeneratorFlags {
 CLI::Option* add_generator_options(CLI::App& cmd, FlagSet& flags, GeneratorFlags& generator,
                                    const std::string& seed_help = "Problem seed");
 
+// A problem named by --task/--objects/--seed or by --problem F (exactly one of the two; InputError
+// otherwise, before any file is read), and the problem itself.
+struct ProblemFlags {
+  GeneratorFlags generated;
+  std::string problem;  // a tamp-problem@1 file instead
+  bool objects_given = false;
+  void check() const;
+  tamp::TampProblem load() const;  // after check()
+};
+
+// The JSON of `solve --json` (and of `bc solve --json`, which adds its own fields).
+Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
+                       const std::string& render = "");
+
 // Adds the TAMP tester's --tie-breakings K and --rebound-plans R (inference/tamp_tester.h).
 void add_tester_options(FlagSet& flags, int& tie_breakings, int& rebound_plans);
 
@@ -98,5 +115,6 @@ void add_train_command(CLI::App& app, int& exit_code);
 void add_predict_command(CLI::App& app, int& exit_code);
 void add_import_track_command(CLI::App& app, int& exit_code);
 void add_export_track_command(CLI::App& app, int& exit_code);
+void add_bc_command(CLI::App& app, int& exit_code);
 
 }  // namespace di::cli

@@ -17,9 +17,7 @@ namespace di::cli {
 namespace {
 
 struct SolveFlags {
-  GeneratorFlags generated;
-  std::string problem;  // a tamp-problem@1 file instead of --task/--objects
-  bool objects_given = false;
+  ProblemFlags named;
   std::string domain = "oracle";
   std::string plan;  // a plan to execute instead of planning
   int replans = 0;
@@ -31,23 +29,9 @@ struct SolveFlags {
 // Every check of the flags alone, before any file is read: a bad combination is reported as such,
 // also when a file it names is missing or malformed.
 void check_flags(const SolveFlags& f) {
-  // Exactly one of the two ways to name the problem.
-  if (!f.problem.empty()) {
-    if (!f.generated.task.empty() || f.objects_given)
-      throw InputError("give either --problem F or --task T [--objects N], not both");
-  } else if (f.generated.task.empty()) {
-    throw InputError("give the problem: --task T [--objects N] [--seed S], or --problem F");
-  }
+  f.named.check();
   if (!f.plan.empty() && f.replans > 0)
     throw InputError("--replans applies to planning, not to executing a given --plan");
-}
-
-// After check_flags.
-tamp::TampProblem problem_of(const SolveFlags& f) {
-  if (!f.problem.empty())
-    return tasks::load_problem(f.problem);
-  const GeneratorFlags& g = f.generated;
-  return tasks::generate(g.task, g.objects, g.seed);
 }
 
 void render_execution(const tamp::TampProblem& problem, const tamp::SolveResult& r,
@@ -76,15 +60,15 @@ int run_solve(const SolveFlags& f) {
   check_flags(f);
   std::vector<NamedPath> inputs;
   for (const auto& [flag, path] :
-       {std::pair{"--problem", f.problem},
+       {std::pair{"--problem", f.named.problem},
         std::pair{"--domain", f.domain == "oracle" ? "" : f.domain}, std::pair{"--plan", f.plan}}) {
     if (!path.empty())
       inputs.push_back({flag, path});
   }
   check_outputs({{"--render", f.render}}, inputs, f.json);
-  const tamp::TampProblem problem = problem_of(f);
+  const tamp::TampProblem problem = f.named.load();
   if (f.domain == "oracle" && problem.task.empty()) {
-    throw InputError(SourceLocation{f.problem, 0, 0},
+    throw InputError(SourceLocation{f.named.problem, 0, 0},
                      "the problem names no task, so it has no oracle domain: give --domain FILE");
   }
   pddl::DomainSource source;
@@ -95,7 +79,7 @@ int run_solve(const SolveFlags& f) {
   tamp::SolveOptions options;
   options.replans = f.replans;
   options.time_limit = f.time_limit;
-  options.seed = f.generated.seed;
+  options.seed = f.named.generated.seed;
   options.keep_trajectory = !f.render.empty();
   tamp::SolveResult r;
   if (!f.plan.empty()) {
@@ -110,19 +94,7 @@ int run_solve(const SolveFlags& f) {
   if (!f.render.empty())
     render_execution(problem, r, f.render);
   if (f.json) {
-    Json out = {{"solved", r.success},
-                {"problem", problem.name},
-                {"plan", r.plan},
-                {"motion_queries", r.motion_queries},
-                {"planner_calls", r.planner_calls},
-                {"replans", r.replans},
-                {"time_s", r.time_s},
-                {"planning_s", r.planning_s},
-                {"motion_s", r.motion_s},
-                {"limit_hit", r.limit_hit},
-                {"reason", r.success ? Json(nullptr) : Json(r.reason)},
-                {"render", f.render.empty() ? Json(nullptr) : Json(f.render)}};
-    fmt::print("{}\n", out.dump());
+    fmt::print("{}\n", solve_result_json(problem.name, r, f.render).dump());
   } else {
     fmt::print("{}: {}\n", problem.name, r.success ? "solved" : "failed");
     for (std::size_t i = 0; i < r.plan.size(); ++i)
@@ -148,9 +120,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("solve", "TAMP-solve a generated problem or a problem file with a domain");
   auto flags = std::make_shared<FlagSet>(*cmd);
-  add_generator_options(*cmd, *flags, f->generated,
+  add_generator_options(*cmd, *flags, f->named.generated,
                         "Problem seed (also seeds the skills' sampling; with --problem only that)");
-  cmd->add_option("--problem", f->problem,
+  cmd->add_option("--problem", f->named.problem,
                   "tamp-problem@1 file to solve, instead of --task/--objects");
   cmd->add_option("--domain", f->domain, "`oracle` (data/domains/<task>.pddl) or a PDDL file")
       ->capture_default_str();
@@ -164,7 +136,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--render", f->render,
                   "Write a PNG strip of the execution (also of a failed one)");
   cmd->callback([f, flags, cmd, &exit_code] {
-    f->objects_given = cmd->count("--objects") > 0;
+    f->named.objects_given = cmd->count("--objects") > 0;
     exit_code = guarded(*flags, [&] { return run_solve(*f); });
   });
 }
