@@ -1,11 +1,13 @@
 // Micro-benchmarks of the learning layer: one GATConv layer over a training-sized batch of scene
 // graphs in its two batched forms (concatenated graphs with an edge index, as PyTorch Geometric
 // batches them, against padded dense graphs with an adjacency mask), forward alone and forward
-// plus backward; and one relevance prediction from a problem.
+// plus backward; one relevance prediction from a problem; and one behaviour-cloning decision.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include "core/data_dir.h"
 #include "core/rng.h"
+#include "learning/bc_policy.h"
 #include "learning/nn.h"
 #include "learning/relevance_model.h"
 #include "tamp/vocabulary.h"
@@ -121,6 +123,26 @@ void BM_PredictProblem(benchmark::State& state) {
     benchmark::DoNotOptimize(model.predict(di::tamp::Vocabulary::standard(), problem));
 }
 BENCHMARK(BM_PredictProblem)->Arg(3)->Arg(9)->Unit(benchmark::kMillisecond);
+
+// One decision of a shipped behaviour-cloning policy in a rollout (issue 13): abstract the scene,
+// the policy's distribution, the ranking of the type-fitting ground actions. Args: objects, and
+// the feature kind (0 logical, 1 continuous, 2 hybrid).
+void BM_BcPolicyStep(benchmark::State& state) {
+  const auto& vocabulary = di::tamp::Vocabulary::standard();
+  const auto kind = static_cast<PolicyFeatures>(state.range(1));
+  const BcPolicy policy = BcPolicy::load(
+      di::data_path("models/bc/stacking-" + to_string(kind) + ".pt"), vocabulary.signature());
+  const di::tamp::TampProblem problem =
+      di::tasks::generate("stacking", static_cast<int>(state.range(0)), 3);
+  for (auto _ : state) {
+    const di::tamp::LogicalState s = vocabulary.abstract(problem.scene, problem.objects);
+    const StepDistribution d =
+        policy.distribution({problem.scene, problem.objects, s, problem.goal});
+    benchmark::DoNotOptimize(rank_ground_actions(vocabulary.signature(), problem.objects, d));
+  }
+  state.SetLabel(to_string(kind));
+}
+BENCHMARK(BM_BcPolicyStep)->ArgsProduct({{3, 9}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

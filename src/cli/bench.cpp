@@ -8,6 +8,8 @@
 #include "cli/bench_tracks.h"
 #include "cli/command.h"
 #include "core/json.h"
+#include "core/timer.h"
+#include "experiments/bc_benchmark.h"
 #include "experiments/estimator_benchmark.h"
 #include "experiments/generalisation.h"
 #include "experiments/inference_benchmark.h"
@@ -234,6 +236,38 @@ int run_generalisation_bench(GeneralisationBenchFlags& flags) {
   return kExitSuccess;
 }
 
+struct BcBenchFlags {
+  bool json = false;
+  experiments::BcBenchmarkOptions options;
+};
+
+int run_bc_bench(const BcBenchFlags& flags) {
+  const Stopwatch clock;
+  const auto rows = experiments::run_bc_benchmark(flags.options);
+  if (flags.json) {
+    Json out = experiments::to_json(rows);
+    out["seed"] = flags.options.seed;
+    out["time_s"] = clock.seconds();
+    fmt::print("{}\n", out.dump());
+    return kExitSuccess;
+  }
+  fmt::print("behaviour cloning: {} problems per object count, generator seeds from {}\n",
+             flags.options.problems, flags.options.seed);
+  std::string task, features;
+  for (const auto& r : rows) {
+    if (r.task != task || r.features != features) {
+      if (!task.empty())
+        fmt::print("\n");
+      task = r.task;
+      features = r.features;
+      fmt::print("{:<16} {:<11}", task, features);
+    }
+    fmt::print(" {}:{}/{}", r.objects, r.solved, r.problems);
+  }
+  fmt::print("\n{:.1f} s in all\n", clock.seconds());
+  return kExitSuccess;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
@@ -360,6 +394,28 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     exit_code = guarded(*gen_checked, [&] { return run_generalisation_bench(*gen); });
   });
   add_tracks_bench(*bench, exit_code);
+
+  auto bc = std::make_shared<BcBenchFlags>();
+  CLI::App* bc_cmd = bench->add_subcommand(
+      "bc", "The shipped behaviour-cloning policies closed-loop on fresh problems of 2-9 objects");
+  auto bc_checked = std::make_shared<FlagSet>(*bc_cmd);
+  bc_cmd->add_flag("--json", bc->json, "Print one JSON object");
+  bc_cmd->add_option("--task", bc->options.tasks, "Tasks (default: the nine basic ones)");
+  bc_cmd->add_option("--features", bc->options.features,
+                     "Feature kinds (default: logical continuous hybrid)");
+  bc_checked->count("--problems", bc->options.problems, 1, 1000, "Problems per object count");
+  bc_checked->count("--min-objects", bc->options.min_objects, 1, 1000, "Fewest objects");
+  bc_checked->count("--max-objects", bc->options.max_objects, 1, 1000, "Most objects");
+  bc_checked->seed("--seed", bc->options.seed, "Generator seed of the first problem per count");
+  bc_checked->count("--tries", bc->options.tries_per_step, 1, 1000,
+                    "Ground actions tried per step");
+  bc_checked->seconds("--time-limit", bc->options.time_limit, "Seconds per problem");
+  bc_cmd->add_option("--policies", bc->options.policy_dir,
+                     "Folder of <task>-<features>.pt policies (default: data/models/bc)");
+  bc_checked->count("--threads", bc->options.threads, 0, 1024, "Threads (0: all cores)");
+  bc_cmd->callback([bc, bc_checked, &exit_code] {
+    exit_code = guarded(*bc_checked, [&] { return run_bc_bench(*bc); });
+  });
 }
 
 }  // namespace di::cli

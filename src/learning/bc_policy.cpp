@@ -14,19 +14,11 @@ namespace di::learning {
 
 namespace {
 
-constexpr const char* kPolicyKind = "bc-policy";
-constexpr int kPolicyVersion = 1;
-
 int argument_slots(const tamp::Signature& signature) {
   std::size_t slots = 0;
   for (const auto& a : signature.actions)
     slots = std::max(slots, a.parameter_types.size());
   return static_cast<int>(slots);
-}
-
-Json layout_json(const PolicyLayout& layout) {
-  return {{"node_features", layout.node_feature_names()},
-          {"edge_features", layout.edge_feature_names()}};
 }
 
 }  // namespace
@@ -82,14 +74,9 @@ const TrainingSummary& BcPolicy::summary() const {
 }
 
 Json BcPolicy::metadata() const {
-  return {{"format", format_tag(kPolicyKind, kPolicyVersion)},
-          {"task", impl_->task},
-          {"features", to_string(impl_->layout.kind())},
-          {"signature", signature_json(impl_->logical.signature())},
-          {"layout", layout_json(impl_->layout)},
-          {"hyperparameters", to_json(impl_->hyper)},
-          {"seed", impl_->seed},
-          {"training", to_json(impl_->summary)}};
+  return policy_metadata_json(
+      impl_->logical.signature(),
+      {impl_->task, impl_->layout.kind(), {impl_->hyper, impl_->seed, impl_->summary}});
 }
 
 std::string BcPolicy::to_bytes() const {
@@ -108,27 +95,15 @@ BcPolicy BcPolicy::load(const std::string& path, const tamp::Signature& signatur
 BcPolicy BcPolicy::from_bytes(std::string_view bytes, const tamp::Signature& signature,
                               const std::string& source, std::string_view task) {
   const backend::Backend& torch = backend::get();
-  const Json meta = parse_json(backend::reading(source, [&] { return torch.read_meta(bytes); }),
-                               source + ": meta");
-  const std::string where = source + ": meta";
-  check_format(meta, kPolicyKind, kPolicyVersion, where);
-  if (field::member(meta, "signature", where) != signature_json(signature))
-    throw InputError(fmt::format(
-        "{}: the policy was trained for another vocabulary (its predicates, actions or types "
-        "differ from this program's); train it again with `domain-infer bc train`",
-        source));
-  const PolicyFeatures kind = parse_policy_features(
-      field::text(field::member(meta, "features", where), where + ".features"));
-  const std::string policy_task = field::text(field::member(meta, "task", where), where + ".task");
-  if (!task.empty() && policy_task != task)
-    throw InputError(
-        fmt::format("{}: a policy of task '{}', not of '{}'", source, policy_task, task));
-  const ModelMetadata m = read_training_fields(meta, source);
-  auto impl = std::make_unique<Impl>(signature, kind, policy_task, m.hyperparameters, m.seed);
-  if (field::member(meta, "layout", where) != layout_json(impl->layout))
-    throw InputError(
-        fmt::format("{}: the policy's feature layout differs from this program's", source));
-  impl->summary = m.summary;
+  const PolicyMetadata m = read_policy_metadata(
+      parse_json(backend::reading(source, [&] { return torch.read_meta(bytes); }),
+                 source + ": meta"),
+      signature, source);
+  if (!task.empty() && m.task != task)
+    throw InputError(fmt::format("{}: a policy of task '{}', not of '{}'", source, m.task, task));
+  auto impl = std::make_unique<Impl>(signature, m.features, m.task, m.training.hyperparameters,
+                                     m.training.seed);
+  impl->summary = m.training.summary;
   impl->networks =
       backend::reading(source, [&] { return torch.load_policy(bytes, impl->shape()); });
   return BcPolicy(std::move(impl));

@@ -34,6 +34,8 @@ struct BcTrainOptions {
   PolicyFeatures features = PolicyFeatures::kLogical;
   Hyperparameters hyperparameters = [] {
     Hyperparameters h;
+    h.hidden = 16;
+    h.heads = 2;
     h.epochs = 300;
     h.patience = 30;
     h.batch_size = 16;

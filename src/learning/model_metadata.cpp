@@ -140,24 +140,74 @@ Json to_json(const TrainingSummary& s) {
           {"best", report_json(s.best)}};
 }
 
+namespace {
+
+constexpr const char* kPolicyKind = "bc-policy";
+constexpr int kPolicyVersion = 1;
+
+// "hyperparameters", "seed" and "training", after the fields of `head`.
+Json with_training_fields(Json head, const ModelMetadata& m) {
+  head["hyperparameters"] = to_json(m.hyperparameters);
+  head["seed"] = m.seed;
+  head["training"] = to_json(m.summary);
+  return head;
+}
+
+Json layout_json(const PolicyLayout& layout) {
+  return {{"node_features", layout.node_feature_names()},
+          {"edge_features", layout.edge_feature_names()}};
+}
+
+// Throws unless the meta's signature is this program's.
+void check_signature(const Json& meta, const tamp::Signature& signature, const std::string& source,
+                     const std::string& what, const std::string& retrain) {
+  if (field::member(meta, "signature", source + ": meta") != signature_json(signature))
+    throw InputError(fmt::format(
+        "{}: the {} was trained for another vocabulary (its predicates, actions or types differ "
+        "from this program's); {}",
+        source, what, retrain));
+}
+
+}  // namespace
+
 Json model_metadata_json(const FeatureLayout& layout, const ModelMetadata& m) {
-  return {{"format", format_tag(kModelKind, kModelVersion)},
-          {"signature", signature_json(layout.signature())},
-          {"layout", layout_json(layout)},
-          {"hyperparameters", to_json(m.hyperparameters)},
-          {"seed", m.seed},
-          {"training", to_json(m.summary)}};
+  return with_training_fields({{"format", format_tag(kModelKind, kModelVersion)},
+                               {"signature", signature_json(layout.signature())},
+                               {"layout", layout_json(layout)}},
+                              m);
+}
+
+Json policy_metadata_json(const tamp::Signature& signature, const PolicyMetadata& m) {
+  const FeatureLayout logical(signature);
+  return with_training_fields({{"format", format_tag(kPolicyKind, kPolicyVersion)},
+                               {"task", m.task},
+                               {"features", to_string(m.features)},
+                               {"signature", signature_json(signature)},
+                               {"layout", layout_json(PolicyLayout(logical, m.features))}},
+                              m.training);
+}
+
+PolicyMetadata read_policy_metadata(const Json& meta, const tamp::Signature& signature,
+                                    const std::string& source) {
+  const std::string where = source + ": meta";
+  check_format(meta, kPolicyKind, kPolicyVersion, where);
+  check_signature(meta, signature, source, "policy", "train it again with `domain-infer bc train`");
+  PolicyMetadata m;
+  m.task = field::text(field::member(meta, "task", where), where + ".task");
+  m.features = parse_policy_features(
+      field::text(field::member(meta, "features", where), where + ".features"));
+  if (field::member(meta, "layout", where) !=
+      layout_json(PolicyLayout(FeatureLayout(signature), m.features)))
+    throw InputError(
+        fmt::format("{}: the policy's feature layout differs from this program's", source));
+  m.training = read_training_fields(meta, source);
+  return m;
 }
 
 ModelMetadata read_model_metadata(const Json& meta, const tamp::Signature& signature,
                                   const std::string& source) {
   check_format(meta, kModelKind, kModelVersion, source + ": meta");
-  const Json& sig = field::member(meta, "signature", source + ": meta");
-  if (sig != signature_json(signature))
-    throw InputError(fmt::format(
-        "{}: the model was trained for another vocabulary (its predicates, actions or types "
-        "differ from this program's); retrain it with `domain-infer train`",
-        source));
+  check_signature(meta, signature, source, "model", "retrain it with `domain-infer train`");
   if (field::member(meta, "layout", source + ": meta") != layout_json(FeatureLayout(signature)))
     throw InputError(
         fmt::format("{}: the model's feature layout differs from this program's", source));

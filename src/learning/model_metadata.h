@@ -1,4 +1,5 @@
-// The metadata of a model file (relevance-model@1, docs/formats.md): the vocabulary signature and
+// The metadata of a model file (relevance-model@1, docs/formats.md) and of a policy file
+// (bc-policy@1): the vocabulary signature and
 // feature layout the networks were trained for, the hyperparameters, the training seed and the
 // training's figures. Written by RelevanceModel::metadata and checked by RelevanceModel::load
 // through read_model_metadata; libtorch-free, so the fuzz build reads it too.
@@ -9,6 +10,7 @@
 
 #include "core/json.h"
 #include "learning/hyperparameters.h"
+#include "learning/policy_features.h"
 #include "learning/scene_graph.h"
 #include "tamp/signature.h"
 
@@ -40,6 +42,19 @@ struct ModelMetadata {
 Json signature_json(const tamp::Signature& signature);
 
 Json model_metadata_json(const FeatureLayout& layout, const ModelMetadata& m);
+// The metadata of a behaviour-cloning policy file (bc-policy@1, learning/bc_policy.h).
+struct PolicyMetadata {
+  std::string task;
+  PolicyFeatures features = PolicyFeatures::kLogical;
+  ModelMetadata training;
+  bool operator==(const PolicyMetadata&) const = default;
+};
+Json policy_metadata_json(const tamp::Signature& signature, const PolicyMetadata& m);
+// Checks the tag, that the signature and the layout of its feature kind are this program's, and
+// every other field (InputError naming `source` and the field).
+PolicyMetadata read_policy_metadata(const Json& meta, const tamp::Signature& signature,
+                                    const std::string& source);
+
 // Checks the tag, that the signature and the layout are this program's, and every other field
 // (InputError naming `source` and the field).
 ModelMetadata read_model_metadata(const Json& meta, const tamp::Signature& signature,

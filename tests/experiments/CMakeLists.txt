@@ -4,3 +4,5 @@ di_add_test(experiments_test SOURCES inference_benchmark_test.cpp generalisation
             LIBS di_experiments LABEL slow)
 # The pose-track benchmark's target (bench tracks): 27 noisy tracks, segmented and inferred from.
 di_add_test(track_benchmark_test SOURCES track_benchmark_test.cpp LIBS di_experiments LABEL slow)
+# The behaviour-cloning benchmark on a small grid with the shipped policies (bench bc).
+di_add_test(bc_benchmark_test SOURCES bc_benchmark_test.cpp LIBS di_experiments)

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "core/error.h"
 #include "core/data_dir.h"
+#include "core/error.h"
 #include "core/files.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
@@ -138,6 +138,42 @@ TEST(BcPolicy, CorruptTruncatedAndMismatchedFilesAreRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bc-policy"), std::string::npos) << e.what();
   }
+}
+
+// The shipped policies (scripts/train-bc-policies.sh) are this vocabulary's: one per basic task
+// and feature kind.
+TEST(BcPolicy, EveryShippedPolicyLoads) {
+  int loaded = 0;
+  for (const auto& task : tasks::task_list()) {
+    if (task.kind != "basic")
+      continue;
+    for (auto kind :
+         {PolicyFeatures::kLogical, PolicyFeatures::kContinuous, PolicyFeatures::kHybrid}) {
+      const std::string path = data_path("models/bc/" + task.name + "-" + to_string(kind) + ".pt");
+      const BcPolicy p = BcPolicy::load(path, vocabulary().signature(), task.name);
+      EXPECT_EQ(p.features(), kind) << path;
+      EXPECT_EQ(p.task(), task.name);
+      ++loaded;
+    }
+  }
+  EXPECT_EQ(loaded, 27);
+}
+
+TEST(PolicyMetadata, RoundTripsAndRefusesOtherFormatsAndLayouts) {
+  const auto& sig = vocabulary().signature();
+  PolicyMetadata m{"washing", PolicyFeatures::kHybrid, {}};
+  m.training.seed = 5;
+  const Json j = policy_metadata_json(sig, m);
+  EXPECT_EQ(read_policy_metadata(j, sig, "meta"), m);
+  Json other_format = j;
+  other_format["format"] = "domain-infer/relevance-model@1";
+  EXPECT_THROW(read_policy_metadata(other_format, sig, "meta"), InputError);
+  Json other_layout = j;
+  other_layout["features"] = "logical";  // the hybrid layout no longer matches
+  EXPECT_THROW(read_policy_metadata(other_layout, sig, "meta"), InputError);
+  Json no_task = j;
+  no_task.erase("task");
+  EXPECT_THROW(read_policy_metadata(no_task, sig, "meta"), InputError);
 }
 
 TEST(BcPolicy, TooFewProblemsOfTheTaskAreAnInputError) {
