@@ -25,6 +25,7 @@ struct BcTrainFlags {
   std::string output;
   std::uint64_t seed = 0;
   int epochs = 0;  // 0: the default
+  bool search = false;
   bool quiet = false;
   bool json = false;
 };
@@ -38,6 +39,15 @@ int run_bc_train(const BcTrainFlags& f) {
   options.seed = f.seed;
   if (f.epochs > 0)
     options.hyperparameters.epochs = f.epochs;
+  if (f.search)
+    options.candidates = learning::bc_search_grid(options.hyperparameters);
+  Json searched = Json::array();
+  options.on_candidate = [&](const learning::Hyperparameters& h, const learning::EpochReport& b) {
+    searched.push_back({{"hyperparameters", learning::to_json(h)}, {"best", b.held_out_loss}});
+    if (!f.quiet)
+      fmt::print(stderr, "candidate: {} layer(s), {} channels x {} heads: held-out loss {:.4f}\n",
+                 h.layers, h.hidden, h.heads, b.held_out_loss);
+  };
   check_outputs({{"-o", f.output}}, f.dataset.empty()
                                         ? std::vector<NamedPath>{}
                                         : std::vector<NamedPath>{{"--dataset", f.dataset}});
@@ -70,6 +80,7 @@ int run_bc_train(const BcTrainFlags& f) {
     out["output"] = f.output;
     out["time_s"] = seconds;
     out["hyperparameters"] = learning::to_json(policy.hyperparameters());
+    out["search"] = searched;
     fmt::print("{}\n", out.dump());
   } else {
     fmt::print(
@@ -161,6 +172,9 @@ void add_bc_command(CLI::App& app, int& exit_code) {
   train->add_option("-o,--output", t->output, "Policy file to write")->required();
   train_flags->seed("--seed", t->seed, "Seed of the weights, the split and the batch order");
   train_flags->count("--epochs", t->epochs, 1, 100000, "Epochs at most (default 300)");
+  train->add_flag("--search", t->search,
+                  "Choose layers, width and heads on the held-out split among the four candidates "
+                  "of the shipped policies' search");
   train->add_flag("-q,--quiet", t->quiet, "No progress on stderr");
   train->add_flag("--json", t->json, "Print one JSON object");
   train->callback([t, train_flags, &exit_code] {

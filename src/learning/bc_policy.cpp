@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -146,6 +148,7 @@ BcPolicy BcPolicy::train(const Dataset& dataset, const tamp::Signature& signatur
         "are held out)",
         problems.size(), options.task));
   auto impl = std::make_unique<Impl>(signature, options.features, options.task, h, options.seed);
+  Hyperparameters best_hyper = h;
   Rng rng(options.seed);
   const ProblemSplit split = split_problems(problems.size(), h.held_out, rng);
 
@@ -166,9 +169,29 @@ BcPolicy BcPolicy::train(const Dataset& dataset, const tamp::Signature& signatur
       samples.push_back({state, goal, *action, argument_nodes(p, step, impl->slots)});
     }
   }
-  impl->networks = backend::get().create_policy(impl->shape(), options.seed);
-  const backend::TrainingOutcome outcome =
-      impl->networks->train(set, rng.engine()(), options.on_epoch);
+  // One candidate, or the search: each trained on the same split and batch order, the one with the
+  // lowest held-out loss kept.
+  std::vector<Hyperparameters> candidates = options.candidates;
+  if (candidates.empty())
+    candidates.push_back(h);
+  const std::uint64_t order_seed = rng.engine()();
+  backend::TrainingOutcome outcome;
+  outcome.best.held_out_loss = std::numeric_limits<double>::infinity();
+  for (Hyperparameters candidate : candidates) {
+    candidate.held_out = h.held_out;
+    check_hyperparameters(candidate, "bc train");
+    impl->hyper = candidate;
+    auto networks = backend::get().create_policy(impl->shape(), options.seed);
+    const backend::TrainingOutcome trained = networks->train(set, order_seed, options.on_epoch);
+    if (options.on_candidate)
+      options.on_candidate(candidate, trained.best);
+    if (!impl->networks || trained.best.held_out_loss < outcome.best.held_out_loss) {
+      outcome = trained;
+      impl->networks = std::move(networks);
+      best_hyper = candidate;
+    }
+  }
+  impl->hyper = best_hyper;
   impl->summary.train_problems = static_cast<int>(split.order.size() - split.held);
   impl->summary.held_out_problems = static_cast<int>(split.held);
   impl->summary.epochs = outcome.epochs;
@@ -200,6 +223,19 @@ StepDistribution BcPolicy::distribution(const PolicyInput& input) const {
     for (std::size_t k = 0; k < slots; ++k)
       d.argument[k][o] = arguments[o * slots + k];
   return d;
+}
+
+std::vector<Hyperparameters> bc_search_grid(const Hyperparameters& base) {
+  std::vector<Hyperparameters> grid;
+  for (auto [layers, hidden, heads] :
+       {std::array{1, 16, 2}, std::array{2, 16, 2}, std::array{2, 32, 4}, std::array{3, 16, 2}}) {
+    Hyperparameters h = base;
+    h.layers = layers;
+    h.hidden = hidden;
+    h.heads = heads;
+    grid.push_back(h);
+  }
+  return grid;
 }
 
 }  // namespace di::learning

@@ -42,9 +42,19 @@ struct BcTrainOptions {
     h.dropout = 0.0;
     return h;
   }();
+  // Empty: train with `hyperparameters`. Else the hyperparameter search: each candidate is trained
+  // on the same split (hyperparameters.held_out) and batch order, and the one whose best epoch has
+  // the lowest held-out loss is kept (its hyperparameters go into the policy file).
+  std::vector<Hyperparameters> candidates;
   std::uint64_t seed = 0;
   std::function<void(const EpochReport&)> on_epoch;
+  std::function<void(const Hyperparameters&, const EpochReport& best)> on_candidate;
 };
+
+// The search of the shipped policies, the same for every task and feature kind: GATConv layers,
+// channels per head and heads over {1, 16, 2}, {2, 16, 2}, {2, 32, 4}, {3, 16, 2}; the epochs by
+// early stopping on the held-out loss.
+std::vector<Hyperparameters> bc_search_grid(const Hyperparameters& base);
 
 class BcPolicy final : public ActionPolicy {
  public:

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/data_dir.h"
@@ -174,6 +175,29 @@ TEST(PolicyMetadata, RoundTripsAndRefusesOtherFormatsAndLayouts) {
   Json no_task = j;
   no_task.erase("task");
   EXPECT_THROW(read_policy_metadata(no_task, sig, "meta"), InputError);
+}
+
+TEST(BcPolicy, TheSearchKeepsTheCandidateWithTheLowestHeldOutLoss) {
+  BcTrainOptions o = options(PolicyFeatures::kLogical);
+  o.hyperparameters.epochs = 20;
+  o.candidates = bc_search_grid(o.hyperparameters);
+  std::vector<std::pair<int, double>> seen;  // layers, held-out loss
+  o.on_candidate = [&](const Hyperparameters& h, const EpochReport& best) {
+    seen.emplace_back(h.layers * 1000 + h.hidden * 10 + h.heads, best.held_out_loss);
+  };
+  const BcPolicy p = BcPolicy::train(stacking_dataset(), vocabulary().signature(), o);
+  ASSERT_EQ(seen.size(), o.candidates.size());
+  const auto best = std::min_element(
+      seen.begin(), seen.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  const Hyperparameters& kept = p.hyperparameters();
+  EXPECT_EQ(kept.layers * 1000 + kept.hidden * 10 + kept.heads, best->first);
+  EXPECT_DOUBLE_EQ(p.summary().best.held_out_loss, best->second);
+  // The one candidate alone gives the same policy as without a search.
+  BcTrainOptions alone = options(PolicyFeatures::kLogical);
+  alone.hyperparameters = kept;
+  alone.hyperparameters.held_out = o.hyperparameters.held_out;
+  EXPECT_EQ(BcPolicy::train(stacking_dataset(), vocabulary().signature(), alone).to_bytes(),
+            p.to_bytes());
 }
 
 TEST(BcPolicy, TooFewProblemsOfTheTaskAreAnInputError) {
