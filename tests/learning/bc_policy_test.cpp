@@ -132,6 +132,15 @@ TEST(BcPolicy, CorruptTruncatedAndMismatchedFilesAreRefused) {
   EXPECT_THROW(BcPolicy::from_bytes(bytes.substr(0, bytes.size() / 2), sig, "half"), InputError);
   EXPECT_THROW(BcPolicy::from_bytes("not a policy", sig, "text"), InputError);
   EXPECT_THROW(BcPolicy::from_bytes(bytes, sig, "other task", "sorting"), InputError);
+  // A program whose vocabulary differs (one predicate fewer) refuses the archive.
+  tamp::Signature fewer = sig;
+  fewer.predicates.pop_back();
+  try {
+    BcPolicy::from_bytes(bytes, fewer, "other vocabulary");
+    FAIL() << "a policy of another vocabulary was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("another vocabulary"), std::string::npos) << e.what();
+  }
   // The estimators' model file is no policy.
   try {
     BcPolicy::load(data_path("models/relevance.pt"), sig);
