@@ -101,19 +101,6 @@ struct BcSolveFlags {
   bool json = false;
 };
 
-// 3 × the length of the oracle domain's task plan for the problem (no motion planning).
-int default_step_budget(const tamp::TampProblem& problem) {
-  if (problem.task.empty())
-    throw InputError("the problem names no task, so it has no oracle plan: give --step-budget N");
-  const auto plan = tamp::initial_task_plan(tamp::Vocabulary::standard(),
-                                            tasks::oracle_domain(problem.task), problem, {});
-  if (!plan)
-    throw InputError(
-        fmt::format("the oracle domain of {} finds no plan for {}: give --step-budget N",
-                    problem.task, problem.name));
-  return std::max<int>(1, 3 * static_cast<int>(plan->size()));
-}
-
 int run_bc_solve(const BcSolveFlags& f) {
   f.named.check();
   const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
@@ -122,7 +109,16 @@ int run_bc_solve(const BcSolveFlags& f) {
       learning::BcPolicy::load(f.policy, vocabulary.signature(), problem.task);
   learning::RolloutOptions options;
   options.tries_per_step = f.tries;
-  options.step_budget = f.step_budget ? *f.step_budget : default_step_budget(problem);
+  if (f.step_budget) {
+    options.step_budget = *f.step_budget;
+  } else if (const auto budget = learning::oracle_step_budget(vocabulary, problem)) {
+    options.step_budget = *budget;
+  } else {
+    throw InputError(
+        fmt::format("{} has no oracle task plan (it names no task, or its oracle "
+                    "domain finds none): give --step-budget N",
+                    problem.name));
+  }
   options.time_limit = f.time_limit;
   options.seed = f.named.generated.seed;
   const learning::RolloutResult r =

@@ -84,11 +84,9 @@ std::vector<BcBenchmarkRow> run_bc_benchmark(const BcBenchmarkOptions& options) 
     const Loaded& l = policies[cell.policy];
     const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(cell.index);
     const tamp::TampProblem problem = tasks::generate(l.task, cell.objects, seed);
-    const auto oracle = tamp::initial_task_plan(vocabulary, tasks::oracle_domain(l.task), problem,
-                                                tamp::SolveOptions{});
     learning::RolloutOptions ro;
     ro.tries_per_step = options.tries_per_step;
-    ro.step_budget = 3 * static_cast<int>(oracle ? oracle->size() : 10 * cell.objects);
+    ro.step_budget = learning::oracle_step_budget(vocabulary, problem).value_or(30 * cell.objects);
     ro.time_limit = options.time_limit;
     ro.seed = seed;
     const learning::RolloutResult r = learning::rollout(vocabulary, robot, problem, *l.policy, ro);

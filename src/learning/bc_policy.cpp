@@ -14,17 +14,6 @@
 
 namespace di::learning {
 
-namespace {
-
-int argument_slots(const tamp::Signature& signature) {
-  std::size_t slots = 0;
-  for (const auto& a : signature.actions)
-    slots = std::max(slots, a.parameter_types.size());
-  return static_cast<int>(slots);
-}
-
-}  // namespace
-
 struct BcPolicy::Impl {
   Impl(const tamp::Signature& signature, PolicyFeatures kind, std::string task_name,
        const Hyperparameters& h, std::uint64_t s)

@@ -6,15 +6,21 @@
 #include <stdexcept>
 
 #include "tamp/execution.h"
+#include "tasks/tasks.h"
 
 namespace di::learning {
+
+int argument_slots(const tamp::Signature& signature) {
+  std::size_t slots = 0;
+  for (const auto& a : signature.actions)
+    slots = std::max(slots, a.parameter_types.size());
+  return static_cast<int>(slots);
+}
 
 std::vector<RankedAction> rank_ground_actions(const tamp::Signature& signature,
                                               std::span<const tamp::ObjectDecl> objects,
                                               const StepDistribution& distribution) {
-  std::size_t slots = 0;
-  for (const auto& a : signature.actions)
-    slots = std::max(slots, a.parameter_types.size());
+  const auto slots = static_cast<std::size_t>(argument_slots(signature));
   if (distribution.action.size() != signature.actions.size())
     throw std::invalid_argument(fmt::format("a step distribution over {} actions, not {}",
                                             distribution.action.size(), signature.actions.size()));
@@ -50,6 +56,17 @@ std::vector<RankedAction> rank_ground_actions(const tamp::Signature& signature,
     return x.probability > y.probability;
   });
   return ranked;
+}
+
+std::optional<int> oracle_step_budget(const tamp::Vocabulary& vocabulary,
+                                      const tamp::TampProblem& problem) {
+  if (problem.task.empty())
+    return std::nullopt;
+  const auto plan =
+      tamp::initial_task_plan(vocabulary, tasks::oracle_domain(problem.task), problem, {});
+  if (!plan)
+    return std::nullopt;
+  return std::max(1, 3 * static_cast<int>(plan->size()));
 }
 
 std::string to_string(RolloutResult::Stop stop) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ class ActionPolicy {
   virtual StepDistribution distribution(const PolicyInput& input) const = 0;
 };
 
+// Argument slots of a step distribution: the largest arity among the signature's actions.
+int argument_slots(const tamp::Signature& signature);
+
 struct RankedAction {
   std::string action;
   std::vector<std::string> args;
@@ -73,6 +77,12 @@ struct RolloutResult {
 };
 
 std::string to_string(RolloutResult::Stop stop);
+
+// The default step budget of a problem: 3 × the length of its task's oracle task plan (planned,
+// not executed: no motion queries); nullopt when the problem names no task or the oracle domain
+// finds no plan.
+std::optional<int> oracle_step_budget(const tamp::Vocabulary& vocabulary,
+                                      const tamp::TampProblem& problem);
 
 // Runs `policy` closed-loop on `problem`. A decision whose K candidates are all refused changes
 // nothing but the skills' random source and still counts toward the budget.

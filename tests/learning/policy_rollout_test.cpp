@@ -14,10 +14,7 @@ const tamp::Vocabulary& vocabulary() {
 }
 
 std::size_t slots() {
-  std::size_t n = 0;
-  for (const auto& a : vocabulary().signature().actions)
-    n = std::max(n, a.parameter_types.size());
-  return n;
+  return static_cast<std::size_t>(argument_slots(vocabulary().signature()));
 }
 
 // Uniform over every action and every object.
