@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev liburdfdom-dev liborocos-kdl-dev libfcl-dev libompl-dev libtorch-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libtbb-dev libcairo2-dev libfontconfig-dev
-  librapidcheck-dev libopenmpi-dev openmpi-bin
+  librapidcheck-dev libopenmpi-dev openmpi-bin chromium fonts-dejavu-core
 )
 
 missing=()

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -16,6 +17,7 @@ namespace {
 
 bool g_json_errors = false;
 int g_verbosity = 0;
+std::string g_command_line;
 
 }  // namespace
 
@@ -25,6 +27,14 @@ void set_json_errors(bool on) {
 
 bool json_errors() {
   return g_json_errors;
+}
+
+void set_command_line(std::string line) {
+  g_command_line = std::move(line);
+}
+
+const std::string& command_line() {
+  return g_command_line;
 }
 
 void set_verbosity(int level) {
@@ -184,6 +194,23 @@ Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
           {"limit_hit", r.limit_hit},
           {"reason", r.success ? Json(nullptr) : Json(r.reason)},
           {"render", render.empty() ? Json(nullptr) : Json(render)}};
+}
+
+std::pair<int, int> parse_range(const std::string& text, const std::string& flag) {
+  auto number = [&](std::string_view s) {
+    int v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || s.empty())
+      throw InputError(fmt::format("{} takes N or MIN-MAX (e.g. 2-4), not '{}'", flag, text));
+    return v;
+  };
+  const auto dash = text.find('-');
+  if (dash == std::string::npos) {
+    const int v = number(text);
+    return {v, v};
+  }
+  return {number(std::string_view(text).substr(0, dash)),
+          number(std::string_view(text).substr(dash + 1))};
 }
 
 }  // namespace di::cli

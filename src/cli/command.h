@@ -30,6 +30,8 @@ void set_json_errors(bool on);  // --json was given: errors are JSON objects too
 bool json_errors();
 void set_verbosity(int level);  // -v: progress of long runs on stderr
 int verbosity();
+void set_command_line(std::string line);  // the whole command line, for reports
+const std::string& command_line();
 
 // "error: <message>" on stderr; with json_errors() also, on stdout,
 //   {"error": "<what>", "file": "<file>"|null, "line": n|null, "column": n|null, "exit": n}
@@ -99,6 +101,9 @@ struct ScoresFlags {
 void add_scores_options(CLI::App& cmd, FlagSet& flags, ScoresFlags& scores);
 experiments::NamedScoresProvider scores_provider(const ScoresFlags& scores);
 
+// "2-4" or "3" (a count range of a flag such as --objects); InputError naming `flag` otherwise.
+std::pair<int, int> parse_range(const std::string& text, const std::string& flag);
+
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
@@ -116,5 +121,6 @@ void add_predict_command(CLI::App& app, int& exit_code);
 void add_import_track_command(CLI::App& app, int& exit_code);
 void add_export_track_command(CLI::App& app, int& exit_code);
 void add_bc_command(CLI::App& app, int& exit_code);
+void add_evaluate_command(CLI::App& app, int& exit_code);
 
 }  // namespace di::cli

@@ -3,8 +3,6 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
-#include <charconv>
-
 #include "cli/command.h"
 #include "core/error.h"
 #include "core/timer.h"
@@ -26,24 +24,6 @@ struct DatasetFlags {
   std::string output;
   bool json = false;
 };
-
-// "2-4" or "3".
-std::pair<int, int> parse_range(const std::string& text, const std::string& flag) {
-  auto number = [&](std::string_view s) {
-    int v = 0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size() || s.empty())
-      throw InputError(fmt::format("{} takes N or MIN-MAX (e.g. 2-4), not '{}'", flag, text));
-    return v;
-  };
-  const auto dash = text.find('-');
-  if (dash == std::string::npos) {
-    const int v = number(text);
-    return {v, v};
-  }
-  return {number(std::string_view(text).substr(0, dash)),
-          number(std::string_view(text).substr(dash + 1))};
-}
 
 int run_dataset(const DatasetFlags& f) {
   learning::DatasetOptions options;

@@ -56,6 +56,12 @@ int main(int argc, char** argv) {
                "Progress of long runs on stderr (infer: one line per domain test; bench tasks: one "
                "line per problem)");
   di::cli::set_json_errors(wants_json(argc, argv));
+  {
+    std::string line = "domain-infer";
+    for (int i = 1; i < argc; ++i)
+      line += std::string(" ") + argv[i];
+    di::cli::set_command_line(std::move(line));
+  }
 
   int exit_code = di::cli::kExitSuccess;
   di::cli::add_plan_command(app, exit_code);
@@ -75,6 +81,7 @@ int main(int argc, char** argv) {
   di::cli::add_predict_command(app, exit_code);
   di::cli::add_import_track_command(app, exit_code);
   di::cli::add_export_track_command(app, exit_code);
+  di::cli::add_evaluate_command(app, exit_code);
 
   app.parse_complete_callback([&] {
     di::cli::set_verbosity(verbosity);

@@ -7,3 +7,7 @@ add_dependencies(track_cli_test domain-infer)
 # library to link).
 di_add_test(exit_status_test SOURCES exit_status_test.cpp ${DI_SOURCE_DIR}/src/cli/exit_status.cpp
             LIBS di_core)
+# evaluate end to end: files that agree, the report in headless Chromium, the same rows with 1 and 2
+# threads and under mpirun -np 2, --resume after a kill, a corrupt results.json refused.
+di_add_test(evaluate_cli_test SOURCES evaluate_cli_test.cpp LIBS di_experiments di_core PkgConfig::CAIRO)
+add_dependencies(evaluate_cli_test domain-infer)

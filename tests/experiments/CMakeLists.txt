@@ -6,3 +6,6 @@ di_add_test(experiments_test SOURCES inference_benchmark_test.cpp generalisation
 di_add_test(track_benchmark_test SOURCES track_benchmark_test.cpp LIBS di_experiments LABEL slow)
 # The behaviour-cloning benchmark on a small grid with the shipped policies (bench bc).
 di_add_test(bc_benchmark_test SOURCES bc_benchmark_test.cpp LIBS di_experiments)
+# The evaluation's cells, the cell runner (threads, and ranks over an in-process channel), results@1
+# files, CSV, figures and the report.
+di_add_test(evaluation_test SOURCES evaluation_test.cpp LIBS di_experiments rapidcheck rapidcheck_gtest)

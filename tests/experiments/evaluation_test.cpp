@@ -1,0 +1,495 @@
+// The evaluation's pieces in process: its cells, the cell runner (local and over an in-process
+// channel that stands in for MPI), results@1 files, CSV, figures and the report.
+#include "experiments/evaluation.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "experiments/cell_runner.h"
+#include "experiments/evaluation_report.h"
+#include "experiments/plot.h"
+#include "tasks/tasks.h"
+#include "tests/support/csv.h"
+#include "tests/support/json_mutations.h"
+
+namespace di::experiments {
+namespace {
+
+EvaluationOptions small_options() {
+  EvaluationOptions o;
+  o.tasks = {"stacking", "cook-and-plate"};
+  o.min_objects = 3;
+  o.max_objects = 4;
+  o.problems_per_count = 2;
+  o.validation_sizes = {1, 2};
+  o.rib_seeds = 2;
+  return o;
+}
+
+TEST(EvaluationCells, KeysAreUniqueAndEveryOursSolveWaitsForAnEarlierSearchOfItsTask) {
+  const Evaluation e(small_options());
+  std::set<std::string> keys;
+  std::set<std::string> experiments;
+  for (std::size_t c = 0; c < e.cells().size(); ++c) {
+    const EvaluationCell& cell = e.cells()[c];
+    EXPECT_TRUE(keys.insert(cell.key).second) << cell.key;
+    experiments.insert(cell.experiment);
+    if (cell.method == "ours" && !cell.is_search()) {
+      ASSERT_GE(cell.depends_on, 0) << cell.key;
+      ASSERT_LT(static_cast<std::size_t>(cell.depends_on), c) << cell.key;
+      const EvaluationCell& search = e.cells()[static_cast<std::size_t>(cell.depends_on)];
+      EXPECT_TRUE(search.is_search());
+      EXPECT_EQ(search.task, cell.task);
+      EXPECT_EQ(search.validation, cell.validation);
+      EXPECT_EQ(search.demonstrations, 1);
+    } else {
+      EXPECT_EQ(cell.depends_on, -1) << cell.key;
+    }
+  }
+  EXPECT_TRUE(experiments.count("search"));
+  EXPECT_TRUE(experiments.count("fig4"));
+  EXPECT_TRUE(experiments.count("fig6"));
+  EXPECT_TRUE(experiments.count("table1"));
+  // Every cell of a run is one of all_cells(), the order rows are written in.
+  std::set<std::string> all;
+  for (const EvaluationCell& c : e.all_cells())
+    all.insert(c.key);
+  for (const std::string& k : keys)
+    EXPECT_TRUE(all.count(k)) << k;
+}
+
+TEST(EvaluationCells, CoverTheProtocolOfEachExperiment) {
+  const Evaluation e(small_options());
+  int fig4 = 0, fig6 = 0, table1 = 0, fig5 = 0;
+  for (const EvaluationCell& c : e.cells()) {
+    if (c.experiment == "fig4") {
+      EXPECT_EQ(c.task, "stacking");  // basic tasks only
+      ++fig4;
+    }
+    fig6 += c.experiment == "fig6";
+    if (c.experiment == "table1") {
+      EXPECT_EQ(c.task, "cook-and-plate");  // composed tasks only
+      ++table1;
+    }
+    if (c.is_search() && c.demonstrations == 3)
+      ++fig5;
+  }
+  EXPECT_EQ(fig4, 4 * 2 * 2);            // 4 methods x 2 counts x 2 problems
+  EXPECT_EQ(fig6, 2 * 2 * 2);            // 2 sizes of Q_v x 2 counts x 2 problems
+  EXPECT_EQ(table1, 2 * 2);              // 2 counts x 2 problems
+  EXPECT_EQ(fig5, 2 * (1 + 1 + 1 + 2));  // ours, contraction, hill-climbing, 2 RIB seeds
+}
+
+TEST(EvaluationCells, TestSeedsAreDisjointFromTheDemonstrationsAndValidationProblems) {
+  EvaluationOptions o = small_options();
+  o.problems_per_count = 500;  // the largest allowed
+  const Evaluation e(o);
+  const Json seeds = o.protocol_json()["seeds"];
+  const std::uint64_t last_test = seeds["test_problems"][1];
+  EXPECT_LT(last_test, seeds["demonstrations"][0].get<std::uint64_t>());
+  EXPECT_LT(seeds["demonstrations"][1].get<std::uint64_t>(),
+            seeds["validation"][0].get<std::uint64_t>());
+  for (const EvaluationCell& c : e.cells())
+    if (!c.is_search()) {
+      EXPECT_GE(c.seed, o.seed);
+      EXPECT_LE(c.seed, last_test);
+    }
+  o.problems_per_count = 501;
+  EXPECT_THROW(Evaluation{o}, InputError);
+}
+
+TEST(EvaluationCells, ScaleStaysWithinEachTasksGenerator) {
+  EvaluationOptions o;
+  o.experiments = {"scale"};
+  o.scale_objects = {5, 9, 10, 12, 15, 20, 40};
+  const Evaluation e(o);
+  ASSERT_FALSE(e.cells().empty());
+  for (const EvaluationCell& c : e.cells()) {
+    if (c.is_search())
+      continue;
+    const tasks::TaskInfo& info = tasks::find_task(c.task);
+    EXPECT_LE(c.objects, info.max_objects) << c.key;
+    EXPECT_TRUE(c.method == "ours" || c.method == "bc-logical") << c.key;
+  }
+}
+
+TEST(EvaluationCells, BadOptionsAreRefusedByName) {
+  EvaluationOptions o;
+  o.experiments = {"fig7"};
+  try {
+    Evaluation e(o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fig7"), std::string::npos);
+  }
+  o = EvaluationOptions{};
+  o.tasks = {"juggling"};
+  EXPECT_THROW(Evaluation{o}, InputError);
+  o = EvaluationOptions{};
+  o.scale_bc = "telepathic";
+  EXPECT_THROW(Evaluation{o}, InputError);
+  o = EvaluationOptions{};
+  o.min_objects = 5;
+  o.max_objects = 4;
+  EXPECT_THROW(Evaluation{o}, InputError);
+}
+
+TEST(EvaluationRun, ABcSolveIsTheSameRowTwiceAndHasEveryColumn) {
+  EvaluationOptions o = small_options();
+  o.experiments = {"fig4"};
+  const Evaluation e(o);
+  std::size_t bc = e.cells().size();
+  for (std::size_t c = 0; c < e.cells().size(); ++c)
+    if (e.cells()[c].method == "bc-logical") {
+      bc = c;
+      break;
+    }
+  ASSERT_LT(bc, e.cells().size());
+  const Json a = e.run(bc, nullptr), b = e.run(bc, nullptr);
+  for (const std::string& column : result_columns())
+    EXPECT_TRUE(a.contains(column)) << column;
+  EXPECT_EQ(comparable_row(a), comparable_row(b));
+  EXPECT_EQ(a["cell"], e.cells()[bc].key);
+  EXPECT_EQ(a["kind"], "solve");
+}
+
+TEST(EvaluationRun, AnOursSolveWithoutADomainFailsWithTheSearchsReason) {
+  EvaluationOptions o = small_options();
+  o.experiments = {"fig4"};
+  const Evaluation e(o);
+  for (std::size_t c = 0; c < e.cells().size(); ++c) {
+    const EvaluationCell& cell = e.cells()[c];
+    if (cell.method != "ours" || cell.is_search())
+      continue;
+    Json failed = e.run(static_cast<std::size_t>(cell.depends_on), nullptr);
+    failed["success"] = false;
+    failed["reason"] = "max tests";
+    const Json row = e.run(c, &failed);
+    EXPECT_FALSE(row["success"].get<bool>());
+    EXPECT_NE(row["reason"].get<std::string>().find("max tests"), std::string::npos);
+    EXPECT_EQ(row["motion_queries"], 0);
+    return;
+  }
+  FAIL() << "no ours solve";
+}
+
+// The MPI job's stand-in: ranks as threads of this process, exchanging messages through queues.
+class LoopbackHub {
+ public:
+  explicit LoopbackHub(int size) : inboxes_(static_cast<std::size_t>(size)) {}
+  void push(int to, Channel::Message m) {
+    const std::lock_guard lock(mutex_);
+    inboxes_[static_cast<std::size_t>(to)].push_back(std::move(m));
+  }
+  std::optional<Channel::Message> pop(int rank) {
+    const std::lock_guard lock(mutex_);
+    auto& inbox = inboxes_[static_cast<std::size_t>(rank)];
+    if (inbox.empty())
+      return std::nullopt;
+    Channel::Message m = std::move(inbox.front());
+    inbox.pop_front();
+    return m;
+  }
+  int size() const { return static_cast<int>(inboxes_.size()); }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::deque<Channel::Message>> inboxes_;
+};
+
+class LoopbackChannel : public Channel {
+ public:
+  LoopbackChannel(LoopbackHub& hub, int rank) : hub_(hub), rank_(rank) {}
+  int rank() const override { return rank_; }
+  int size() const override { return hub_.size(); }
+  void send(int to, int tag, const std::string& payload) override {
+    hub_.push(to, {rank_, tag, payload});
+  }
+  std::optional<Message> poll() override { return hub_.pop(rank_); }
+
+ private:
+  LoopbackHub& hub_;
+  int rank_;
+};
+
+// 40 cells; cell c ≥ 5 depends on cell c % 5. A row records its cell, a value of the cell alone
+// and its dependency's value; a cell that gets the wrong dependency records that.
+constexpr std::size_t kCells = 40;
+std::vector<int> dependencies() {
+  std::vector<int> d(kCells, -1);
+  for (std::size_t c = 5; c < kCells; ++c)
+    d[c] = static_cast<int>(c % 5);
+  return d;
+}
+
+Json fake_row(std::size_t c, const Json* dependency) {
+  std::this_thread::sleep_for(std::chrono::microseconds(200 * ((c * 7) % 5)));
+  Json row = {{"cell", c}, {"value", c * c + 1}, {"dependency", nullptr}};
+  if (dependency)
+    row["dependency"] = (*dependency)["value"];
+  return row;
+}
+
+std::map<std::size_t, Json> run_local(int threads, const std::map<std::size_t, Json>& done = {},
+                                      std::atomic<int>* calls = nullptr) {
+  std::map<std::size_t, Json> rows = done;
+  CellRunnerOptions o;
+  o.threads = threads;
+  o.on_row = [&](std::size_t c, const Json& row) {
+    EXPECT_FALSE(rows.count(c)) << "cell " << c << " given twice";
+    rows[c] = row;
+  };
+  EXPECT_TRUE(run_cells(
+      dependencies(), done,
+      [&](std::size_t c, const Json* d) {
+        if (calls)
+          ++*calls;
+        return fake_row(c, d);
+      },
+      nullptr, o));
+  return rows;
+}
+
+std::map<std::size_t, Json> run_distributed(int ranks, int threads) {
+  LoopbackHub hub(ranks);
+  std::vector<std::thread> others;
+  for (int r = 1; r < ranks; ++r)
+    others.emplace_back([&hub, r, threads] {
+      LoopbackChannel channel(hub, r);
+      CellRunnerOptions o;
+      o.threads = threads;
+      run_cells(dependencies(), {}, fake_row, &channel, o);
+    });
+  LoopbackChannel channel(hub, 0);
+  std::map<std::size_t, Json> rows;
+  CellRunnerOptions o;
+  o.threads = threads;
+  o.on_row = [&](std::size_t c, const Json& row) { rows[c] = row; };
+  EXPECT_TRUE(run_cells(dependencies(), {}, fake_row, &channel, o));
+  for (std::thread& t : others)
+    t.join();
+  return rows;
+}
+
+TEST(CellRunner, RowsAreTheSameForAnyNumberOfThreadsAndRanks) {
+  const std::map<std::size_t, Json> one = run_local(1);
+  ASSERT_EQ(one.size(), kCells);
+  for (std::size_t c = 5; c < kCells; ++c)
+    EXPECT_EQ(one.at(c)["dependency"], (c % 5) * (c % 5) + 1) << c;
+  EXPECT_EQ(run_local(2), one);
+  EXPECT_EQ(run_local(4), one);
+  EXPECT_EQ(run_distributed(2, 1), one);
+  EXPECT_EQ(run_distributed(3, 2), one);
+}
+
+TEST(CellRunner, CellsAlreadyDoneAreNotRunAgainAndStillFeedTheirDependents) {
+  std::map<std::size_t, Json> done;
+  for (std::size_t c = 0; c < 10; ++c)
+    done[c] = fake_row(c, c >= 5 ? &done.at(c % 5) : nullptr);
+  std::atomic<int> calls = 0;
+  const auto rows = run_local(2, done, &calls);
+  EXPECT_EQ(calls.load(), static_cast<int>(kCells) - 10);
+  EXPECT_EQ(rows, run_local(1));
+}
+
+TEST(CellRunner, AStopReturnsFalseWithTheRowsSoFar) {
+  std::size_t seen = 0;
+  CellRunnerOptions o;
+  o.threads = 2;
+  o.on_row = [&](std::size_t, const Json&) { ++seen; };
+  o.stop_requested = [&] { return seen >= 5; };
+  EXPECT_FALSE(run_cells(dependencies(), {}, fake_row, nullptr, o));
+  EXPECT_GE(seen, 5u);
+  EXPECT_LT(seen, kCells);
+}
+
+TEST(CellRunner, ACellsExceptionReachesTheCaller) {
+  CellRunnerOptions o;
+  o.threads = 2;
+  const auto failing = [](std::size_t c, const Json* d) {
+    if (c == 7)
+      throw InputError("cell seven is broken");
+    return fake_row(c, d);
+  };
+  EXPECT_THROW(run_cells(dependencies(), {}, failing, nullptr, o), InputError);
+  // From another rank: rank 0 throws with the message, the rank that failed rethrows its own.
+  LoopbackHub hub(2);
+  std::atomic<bool> remote_threw = false;
+  std::thread other([&] {
+    LoopbackChannel channel(hub, 1);
+    CellRunnerOptions r;
+    r.threads = 1;
+    try {
+      run_cells(dependencies(), {}, failing, &channel, r);
+    } catch (const InputError&) {
+      remote_threw = true;
+    }
+  });
+  LoopbackChannel channel(hub, 0);
+  CellRunnerOptions r0;
+  r0.threads = 1;
+  try {
+    run_cells(dependencies(), {}, failing, &channel, r0);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("cell seven is broken"), std::string::npos);
+  }
+  other.join();
+  (void)remote_threw.load();  // either rank may have drawn cell 7: both report it
+}
+
+Json sample_row(const std::string& cell, const std::string& experiment, const std::string& task,
+                const std::string& method, int objects, bool success) {
+  return {
+      {"cell", cell},
+      {"experiment", experiment},
+      {"kind", experiment == "search" ? "search" : "solve"},
+      {"task", task},
+      {"method", method},
+      {"objects", objects},
+      {"seed", 30000},
+      {"validation", 3},
+      {"demonstrations", experiment == "search" ? 3 : 0},
+      {"success", success},
+      {"reason", success ? "" : "step 2 (stack b1, b0) failed: \"no IK\"\nthen stopped"},
+      {"motion_queries", 12},
+      {"posed_motion_queries", 7},
+      {"planner_calls", 2},
+      {"tests", 0},
+      {"domain_set", "{on, holding | pick, stack}"},
+      {"domain", experiment == "search" ? "(define (domain d)\n  (:requirements :strips))" : ""},
+      {"time_s", 0.25}};
+}
+
+TEST(ResultsFiles, CsvHasTheRowsOfTheJsonFieldForField) {
+  std::vector<Json> rows = {sample_row("a", "fig4", "stacking", "ours", 3, true),
+                            sample_row("b, with comma", "fig4", "stacking", "bc-logical", 4, false),
+                            sample_row("s", "search", "stacking", "rib", 3, true)};
+  const auto csv = test_support::parse_csv(rows_to_csv(rows));
+  ASSERT_EQ(csv.size(), rows.size() + 1);
+  EXPECT_EQ(csv[0], result_columns());
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t k = 0; k < result_columns().size(); ++k) {
+      const Json& v = rows[r][result_columns()[k]];
+      const std::string expected = v.is_string()    ? v.get<std::string>()
+                                   : v.is_boolean() ? (v.get<bool>() ? "true" : "false")
+                                                    : v.dump();
+      EXPECT_EQ(csv[r + 1][k], expected) << result_columns()[k];
+    }
+}
+
+TEST(ResultsFiles, RoundTripAndCorruptFilesAreRefusedByName) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("di-results-" + std::to_string(::getpid()) + ".json"))
+                               .string();
+  ResultsFile file;
+  file.protocol = {{"seed", 1}};
+  file.rows = {sample_row("a", "fig4", "stacking", "ours", 3, true)};
+  file.runs = {{{"wall_s", 2.0}}};
+  write_json_file(path, results_json(file));
+  const ResultsFile back = read_results(path);
+  EXPECT_EQ(back.rows, file.rows);
+  EXPECT_EQ(back.protocol, file.protocol);
+  EXPECT_EQ(back.runs, file.runs);
+
+  const auto refused = [&](const std::string& text, const std::string& fragment) {
+    write_file_atomically(path, text);
+    try {
+      (void)read_results(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    }
+  };
+  refused("{\"format\": \"domain-infer/results@1\", \"rows\": [", "");
+  refused("{\"format\": \"domain-infer/scene@1\", \"protocol\": {}, \"rows\": []}", "format");
+  Json bad = results_json(file);
+  bad["rows"][0].erase("success");
+  refused(bad.dump(), "success");
+  bad = results_json(file);
+  bad["rows"][0]["method"] = "guessing";
+  refused(bad.dump(), "guessing");
+  bad = results_json(file);
+  bad["rows"].push_back(bad["rows"][0]);
+  refused(bad.dump(), "twice");
+  std::filesystem::remove(path);
+}
+
+TEST(ResultsFiles, EveryMutationOfAFileLoadsOrIsAnInputError) {
+  ResultsFile file;
+  file.protocol = {{"seed", 1}};
+  file.rows = {sample_row("a", "fig4", "stacking", "ours", 3, true),
+               sample_row("s", "search", "stacking", "rib", 3, false)};
+  file.runs = {{{"wall_s", 2.0}}};
+  const int refused = di::testing::expect_only_input_errors(
+      results_json(file),
+      [](const Json& v, const std::string& s) { return results_from_json(v, s); });
+  EXPECT_GT(refused, 200);
+}
+
+TEST(EvaluationFigures, EachExperimentWithRowsHasAFigureAndTheReportShowsThemAll) {
+  std::vector<Json> rows;
+  for (int n = 3; n <= 4; ++n) {
+    for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid"})
+      rows.push_back(sample_row(fmt::format("fig4/{}/{}", m, n), "fig4", "stacking", m, n, true));
+    rows.push_back(
+        sample_row(fmt::format("t/{}", n), "table1", "cook-and-plate", "ours", 8, n == 3));
+    rows.push_back(
+        sample_row(fmt::format("scale/{}", n), "scale", "stacking", "ours", 10 + n, true));
+    Json f6 = sample_row(fmt::format("fig6/{}", n), "fig6", "stacking", "ours", 3, true);
+    f6["validation"] = n - 2;
+    rows.push_back(f6);
+  }
+  for (const char* m : {"ours", "contraction", "hill-climbing", "rib"})
+    rows.push_back(sample_row(fmt::format("s/{}", m), "search", "stacking", m, 3, true));
+  const std::vector<EvaluationFigure> figures = evaluation_figures(rows);
+  std::vector<std::string> names;
+  for (const EvaluationFigure& f : figures) {
+    names.push_back(f.experiment);
+    EXPECT_EQ(f.svg.rfind("<?xml", 0), 0u) << f.file;
+    EXPECT_NE(f.svg.find("</svg>"), std::string::npos) << f.file;
+    EXPECT_GT(f.svg.size(), 2000u) << f.file;  // drawn, not an empty page
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"fig4", "fig5", "fig6", "table1", "scale"}));
+
+  ResultsFile file;
+  file.protocol = {{"rib_seeds", 1}};
+  file.rows = rows;
+  const std::string html = evaluation_report_html(file, figures, {"0.1", "here", "gcc", "cmd"});
+  std::size_t images = 0;
+  for (std::size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 1))
+    ++images;
+  EXPECT_EQ(images, figures.size());
+  // Table I's cook-and-plate at 8 objects: ours 50 % (1 of 2), the paper 40 %.
+  EXPECT_NE(html.find("cook-and-plate at 8 objects: 50 % against the paper's 40 % (+10 points)"),
+            std::string::npos);
+  EXPECT_NE(html.find("data-figures-loaded"), std::string::npos);
+}
+
+RC_GTEST_PROP(WilsonInterval, HoldsTheObservedRateWithinZeroAndOne, ()) {
+  const int n = *rc::gen::inRange(1, 2000);
+  const int k = *rc::gen::inRange(0, n + 1);
+  const auto [lo, hi] = wilson_interval(k, n);
+  const double p = static_cast<double>(k) / n;
+  RC_ASSERT(0.0 <= lo);
+  RC_ASSERT(lo <= p + 1e-12);
+  RC_ASSERT(p <= hi + 1e-12);
+  RC_ASSERT(hi <= 1.0);
+  RC_ASSERT(hi - lo > 0.0);
+}
+
+}  // namespace
+}  // namespace di::experiments
