@@ -60,7 +60,7 @@ std::vector<BcBenchmarkRow> run_bc_benchmark(const BcBenchmarkOptions& options) 
     for (const std::string& kind : kinds) {
       learning::parse_policy_features(kind);
       Loaded l{task, kind, std::max(options.min_objects, info.min_objects),
-               std::min(options.max_objects, info.max_objects), nullptr};
+               std::min(options.max_objects, info.paper_max_objects), nullptr};
       l.policy = std::make_unique<learning::BcPolicy>(learning::BcPolicy::load(
           bc_policy_path(options.policy_dir, task, kind), vocabulary.signature(), task));
       policies.push_back(std::move(l));

@@ -61,7 +61,7 @@ EstimatorBenchResult run_estimator_benchmark(const EstimatorBenchOptions& option
     const inference::DomainSet oracle = inference::domain_set_of(signature, oracle_domain);
     const int lo = info.kind == "basic" ? info.min_objects : std::max(info.min_objects, 3);
     std::vector<Fresh> fresh;
-    for (int n = lo; n <= info.max_objects; ++n) {
+    for (int n = lo; n <= info.paper_max_objects; ++n) {
       for (int k = 0; k < options.per_count; ++k) {
         Fresh f;
         f.problem =

@@ -48,13 +48,14 @@ std::vector<GeneralisationRow> run_generalisation_benchmark(const Generalisation
     GeneralisationRow row;
     row.task = info.name;
     row.kind = info.kind;
-    const int demo_objects = std::clamp(options.demo_objects, info.min_objects, info.max_objects);
+    const int demo_objects =
+        std::clamp(options.demo_objects, info.min_objects, info.paper_max_objects);
     row.validation_objects =
         options.validation_objects > 0
-            ? std::clamp(options.validation_objects, info.min_objects, info.max_objects)
+            ? std::clamp(options.validation_objects, info.min_objects, info.paper_max_objects)
             : tasks::default_validation_objects(info.name);
-    row.sizes = {info.max_objects};
-    if (2 * demo_objects < info.max_objects)
+    row.sizes = {info.paper_max_objects};
+    if (2 * demo_objects < info.paper_max_objects)
       row.sizes.push_back(std::max(info.min_objects, 2 * demo_objects));
     const std::vector<tamp::TampProblem> validation = tasks::generate_many(
         info.name, row.validation_objects, options.validation, options.validation_seed);

@@ -74,7 +74,7 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
     // contraction drop elements that only larger problems need.
     std::vector<tamp::TampProblem> validation;
     for (int i = 0; i < options.validation; ++i) {
-      int n = std::clamp(options.validation_objects + i, info.min_objects, info.max_objects);
+      int n = std::clamp(options.validation_objects + i, info.min_objects, info.paper_max_objects);
       validation.push_back(
           tasks::generate(info.name, n, options.seed + 1000 + static_cast<std::uint64_t>(i)));
     }
@@ -104,9 +104,9 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       row.failure = result.failure;
       row.oracle_minimal = oracle_minimal;
       row.equals_oracle = result.domain_set == oracle_set;
-      row.max_objects = info.max_objects;
+      row.max_objects = info.paper_max_objects;
       if (result.solved) {
-        for (int n = info.min_objects; n <= info.max_objects; ++n) {
+        for (int n = info.min_objects; n <= info.paper_max_objects; ++n) {
           const FreshResult f = solve_fresh(result.domain, info.name, n, options.fresh_per_count,
                                             options.seed + 5000);
           row.fresh_solved += f.solved;
@@ -135,7 +135,7 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
           if (std::find(row.seed_set_domains.begin(), row.seed_set_domains.end(), found) ==
               row.seed_set_domains.end())
             row.seed_set_domains.push_back(found);
-          const FreshResult f = solve_fresh(other.domain, info.name, info.max_objects,
+          const FreshResult f = solve_fresh(other.domain, info.name, info.paper_max_objects,
                                             options.fresh_at_max, options.seed + 6000);
           row.fresh_max_solved += f.solved;
           if (row.fresh_max_failure.empty() && !f.failures.empty())

@@ -34,8 +34,8 @@ const tamp::TampSolver& solver() {
 demo::Demonstration record_oracle_demonstration(const std::string& task, int objects,
                                                 std::uint64_t seed) {
   const tasks::TaskInfo& info = tasks::find_task(task);
-  const tamp::TampProblem p =
-      tasks::generate(info.name, std::clamp(objects, info.min_objects, info.max_objects), seed);
+  const tamp::TampProblem p = tasks::generate(
+      info.name, std::clamp(objects, info.min_objects, info.paper_max_objects), seed);
   tamp::SolveOptions keep;
   keep.keep_trajectory = true;
   const tamp::SolveResult r = solver().solve(tasks::oracle_domain(info.name), p, keep);

@@ -180,14 +180,14 @@ TrackBenchResult run_track_benchmark(const TrackBenchOptions& options) {
     const std::vector<std::string> oracle = oracle_predicates(info.name);
     std::vector<tamp::TampProblem> validation;
     for (int i = 0; i < options.validation; ++i) {
-      const int n = std::clamp(3 + i, info.min_objects, info.max_objects);
+      const int n = std::clamp(3 + i, info.min_objects, info.paper_max_objects);
       validation.push_back(tasks::generate(info.name, n, 1000 + static_cast<std::uint64_t>(i)));
     }
     TaskSweep sweep{info.name, {}, std::nullopt};
     std::vector<Demonstration> demos;
     for (int s = 0; s < options.seeds; ++s) {
       const auto seed = static_cast<std::uint64_t>(s);
-      const int n = std::clamp(options.objects, info.min_objects, info.max_objects);
+      const int n = std::clamp(options.objects, info.min_objects, info.paper_max_objects);
       demos.push_back(record(solver, info.name, n, seed));
       const Demonstration& d = demos.back();
       const LogicalTrajectory clean =

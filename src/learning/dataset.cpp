@@ -133,9 +133,9 @@ Dataset generate_dataset(const tamp::Vocabulary& vocabulary, const DatasetOption
           fmt::format("dataset: '{}' is a {} task; the training set holds basic "
                       "tasks only (the composed ones are for testing)",
                       name, info.kind));
-    if (options.min_objects < info.min_objects || options.max_objects > info.max_objects)
+    if (options.min_objects < info.min_objects || options.max_objects > info.paper_max_objects)
       throw InputError(fmt::format("dataset: task '{}' takes {} to {} objects, not {}-{}", name,
-                                   info.min_objects, info.max_objects, options.min_objects,
+                                   info.min_objects, info.paper_max_objects, options.min_objects,
                                    options.max_objects));
     (void)tasks::oracle_domain(name);  // parsed here, before the threads
   }

@@ -40,14 +40,40 @@ std::uint64_t fnv(std::string_view s) {
 // reaches 10 cm to either side of the fingers (plus the collision margin and some slack).
 constexpr double kHandReach = 0.115;
 
+// The paper's largest problem. Problems of up to this many objects keep the paper-sized layout
+// below exactly (the shipped data, demonstrations, models and measured figures depend on them);
+// larger ones get a denser layout over a wider region.
+constexpr int kPaperMaxObjects = 9;
+
+// Where free spots for bodies on the table are drawn: radius and bearing from the robot base, and
+// the clearance between a new body's edge and a neighbour's centre.
+struct Layout {
+  double r_min = 0.36;
+  double r_max = 0.64;
+  double bearing = 0.6;
+  double clearance = 0.075;
+  double tower_clearance = kHandReach;
+};
+
+// Beyond the paper's sizes: a wider band in front of the robot, still within comfortable reach of
+// a top grasp, and less room between bodies (the fingers still fit beside a neighbour at some
+// yaw). A tower's neighbours keep the hand's reach.
+Layout layout_for(int n) {
+  if (n <= kPaperMaxObjects)
+    return {};
+  return {0.32, 0.68, 0.95, 0.06, kHandReach};
+}
+
 struct Builder {
   TampProblem p;
   Rng rng;
+  Layout layout;
   // A spot new bodies keep clear of (where a tall tower will grow).
   std::optional<Eigen::Vector2d> keep_away;
   double keep_distance = 0.0;
   Builder(std::string_view task, int n, std::uint64_t seed)
-      : rng(fnv(task) ^ (seed * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::uint64_t>(n) << 40)) {
+      : rng(fnv(task) ^ (seed * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::uint64_t>(n) << 40)),
+        layout(layout_for(n)) {
     p.task = std::string(task);
     p.name = fmt::format("{}-n{}-s{}", task, n, seed);
     p.scene = world::make_empty_scene(world::Robot::panda().home());
@@ -80,12 +106,15 @@ struct Builder {
     return b;
   }
 
-  // A free spot for a body's footprint in front of the robot, away from bodies and fixtures.
-  // Throws when there is none (never seen on the shipped tasks' object ranges).
-  Eigen::Vector2d spot(double radius, double clearance = 0.075) {
+  // A free spot for a body's footprint in front of the robot, away from bodies and fixtures, at
+  // least `clearance` from a neighbour's centre beyond the body's radius (the layout's when
+  // negative). Throws when there is none (never seen on the shipped tasks' object ranges).
+  Eigen::Vector2d spot(double radius, double clearance = -1.0) {
+    if (clearance < 0.0)
+      clearance = layout.clearance;
     for (int attempt = 0; attempt < 4000; ++attempt) {
-      const double r = rng.uniform(0.36, 0.64);
-      const double a = rng.uniform(-0.6, 0.6);
+      const double r = rng.uniform(layout.r_min, layout.r_max);
+      const double a = rng.uniform(-layout.bearing, layout.bearing);
       const Eigen::Vector2d q(r * std::cos(a), r * std::sin(a));
       bool free = true;
       for (const Body& o : p.scene.bodies) {
@@ -109,7 +138,7 @@ struct Builder {
 
   // Puts a body on the table at a free spot, or on top of `below` when given.
   void place(Body b, const std::string& type, const Body* below = nullptr,
-             double clearance = 0.075) {
+             double clearance = -1.0) {
     const double yaw = rng.uniform(-0.6, 0.6);
     if (below) {
       const Eigen::Vector3d c = below->pose.translation();
@@ -137,7 +166,7 @@ struct Builder {
     for (const auto& tower : out) {
       const Body* below = nullptr;
       for (const int i : tower) {
-        place(bodies[static_cast<std::size_t>(i)], type, below, kHandReach);
+        place(bodies[static_cast<std::size_t>(i)], type, below, layout.tower_clearance);
         below = &p.scene.bodies.back();
       }
     }
@@ -148,7 +177,14 @@ struct Builder {
     p.goal.push_back({std::move(predicate), std::move(args)});
   }
 
-  void sink() { fixture("sink", Fixture::Kind::Sink, {0.40, 0.40, 0.035}, 0.3, 0.46, "sink"); }
+  // Beyond the paper's sizes the sink holds up to 20 food items side by side: it is larger, and
+  // moved in from the table's edge.
+  void sink(int n) {
+    if (n > kPaperMaxObjects)
+      fixture("sink", Fixture::Kind::Sink, {0.48, 0.48, 0.035}, 0.28, 0.44, "sink");
+    else
+      fixture("sink", Fixture::Kind::Sink, {0.40, 0.40, 0.035}, 0.3, 0.46, "sink");
+  }
   void stove() { fixture("stove", Fixture::Kind::Stove, {0.40, 0.40, 0.02}, 0.3, -0.46, "stove"); }
 };
 
@@ -156,10 +192,39 @@ std::string item_name(const char* prefix, int i) {
   return fmt::format("{}{}", prefix, i);
 }
 
+// The tasks that cannot hold 20 objects, where they stop and why (measured with the oracle domain
+// and the strict solver under `bench tasks`' 30 s limit).
+constexpr int kStackingMax = 17;
+constexpr const char* kStackingReason =
+    "a tower of more than 17 blocks (about 0.75 m) puts the next block above the Panda's reach "
+    "from above, even with the tower at 0.30-0.33 m from the base where the arm reaches highest";
+constexpr int kHanoiMax = 12;
+constexpr const char* kHanoiReason =
+    "the shortest plan has 2^n - 1 moves (4,095 at 12 discs; the oracle's solves take about 12 s "
+    "at 12 and 27 s at 13 against the 30 s limit), and the discs must stay between 2.8 and 6.8 cm, "
+    "what the gripper grasps, so beyond 9 they differ by less and less";
+constexpr int kCookingMax = 17;
+constexpr const char* kCookingReason =
+    "the oracle's plans wash the items in the sink before any is cooked, and beyond 17 the sink "
+    "(48 cm, all the room beside the stove) is so crowded that the fingers can no longer reach in "
+    "around an item to take it out";
+constexpr int kPlateMax = 18;
+constexpr const char* kPlateReason =
+    "a pile of more than 18 food items on the plate (about 0.72 m) puts the next one above the "
+    "Panda's reach from above, even with the plate near the base where the arm reaches highest";
+
 TampProblem stacking(Builder& b, int n) {
   // The tower grows on b0: the others start well away from it, so that the arm can reach them
   // beside a tall tower.
-  b.place(b.block("b0"), "block");
+  if (n > kPaperMaxObjects) {
+    // A tall tower grows where the arm reaches highest from above: near the base, ahead of it.
+    const Layout wide = b.layout;
+    b.layout = {0.30, 0.33, 0.3, wide.clearance, wide.tower_clearance};
+    b.place(b.block("b0"), "block");
+    b.layout = wide;
+  } else {
+    b.place(b.block("b0"), "block");
+  }
   b.keep_away = b.p.scene.bodies.back().pose.translation().head<2>();
   b.keep_distance = 0.2;
   for (int i = 1; i < n; ++i)
@@ -180,8 +245,14 @@ TampProblem unstacking(Builder& b, int n) {
 }
 
 TampProblem sorting(Builder& b, int n) {
-  b.fixture("zone-red", Fixture::Kind::Zone, {0.26, 0.26, 0.0}, 0.22, 0.46, "zone");
-  b.fixture("zone-blue", Fixture::Kind::Zone, {0.26, 0.26, 0.0}, 0.22, -0.46, "zone");
+  if (n > kPaperMaxObjects) {
+    // Room for up to ten blocks in each zone.
+    b.fixture("zone-red", Fixture::Kind::Zone, {0.36, 0.36, 0.0}, 0.24, 0.44, "zone");
+    b.fixture("zone-blue", Fixture::Kind::Zone, {0.36, 0.36, 0.0}, 0.24, -0.44, "zone");
+  } else {
+    b.fixture("zone-red", Fixture::Kind::Zone, {0.26, 0.26, 0.0}, 0.22, 0.46, "zone");
+    b.fixture("zone-blue", Fixture::Kind::Zone, {0.26, 0.26, 0.0}, 0.22, -0.46, "zone");
+  }
   std::vector<int> colour(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     colour[static_cast<std::size_t>(i)] = i % 2;
@@ -196,7 +267,7 @@ TampProblem sorting(Builder& b, int n) {
 }
 
 TampProblem washing(Builder& b, int n) {
-  b.sink();
+  b.sink(n);
   for (int i = 0; i < n; ++i) {
     b.place(b.food(item_name("f", i)), "food");
     b.goal("clean", {item_name("f", i)});
@@ -214,8 +285,14 @@ TampProblem grilling(Builder& b, int n) {
 }
 
 TampProblem cooking(Builder& b, int n) {
-  b.sink();
+  b.sink(n);
   b.stove();
+  if (n > kPaperMaxObjects) {
+    // The sink and the stove take much of the band: a wider one, with less room between items.
+    b.layout.r_min = 0.30;
+    b.layout.r_max = 0.70;
+    b.layout.clearance = 0.055;
+  }
   for (int i = 0; i < n; ++i) {
     b.place(b.food(item_name("f", i)), "food");
     b.goal("clean", {item_name("f", i)});
@@ -226,11 +303,16 @@ TampProblem cooking(Builder& b, int n) {
 
 TampProblem table_cleaning(Builder& b, int n) {
   b.fixture("bin", Fixture::Kind::Bin, {0.36, 0.36, 0.06}, 0.2, 0.48, "bin");
+  // One bin holds about ten items: beyond the paper's sizes a second one, on the other side,
+  // takes every other item.
+  const bool two_bins = n > kPaperMaxObjects;
+  if (two_bins)
+    b.fixture("bin2", Fixture::Kind::Bin, {0.36, 0.36, 0.06}, 0.2, -0.48, "bin");
   for (int i = 0; i < n; ++i) {
     const bool is_food = b.rng.bernoulli(0.5);
     const std::string name = item_name(is_food ? "f" : "b", i);
     b.place(is_food ? b.food(name) : b.block(name), is_food ? "food" : "block");
-    b.goal("in", {name, "bin"});
+    b.goal("in", {name, two_bins && i % 2 == 1 ? "bin2" : "bin"});
   }
   return b.p;
 }
@@ -256,7 +338,10 @@ TampProblem hanoi(Builder& b, int n) {
     Body d;
     d.name = item_name("d", i);
     d.kind = Body::Kind::Disc;
-    const double r = 0.014 + 0.0025 * (i - 1);
+    // Beyond the paper's sizes the discs grow by less from one to the next, so that the largest
+    // is d9's 6.8 cm, which the gripper still opens around.
+    const double r =
+        n <= kPaperMaxObjects ? 0.014 + 0.0025 * (i - 1) : 0.014 + 0.02 * (i - 1) / (n - 1);
     d.extents = {2 * r, 2 * r, 0.02};
     d.pose = make_pose(peg.pose.translation().x(), peg.pose.translation().y(), bottom + 0.01);
     bottom += 0.02;
@@ -296,7 +381,15 @@ TampProblem unpack_and_cook(Builder& b, int n) {
 
 TampProblem cook_and_plate(Builder& b, int n) {
   b.stove();
-  b.fixture("plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, 0.22, 0.42, "plate");
+  if (n > kPaperMaxObjects) {
+    // The tall pile on the plate needs it where the arm reaches highest from above (near the base,
+    // ahead of it), with the food kept away from it like stacking's blocks.
+    b.fixture("plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, 0.27, 0.14, "plate");
+    b.keep_away = Eigen::Vector2d(0.27, 0.14);
+    b.keep_distance = 0.2;
+  } else {
+    b.fixture("plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, 0.22, 0.42, "plate");
+  }
   for (int i = 0; i < n; ++i) {
     b.place(b.food(item_name("f", i)), "food");
     b.goal("cooked", {item_name("f", i)});
@@ -331,28 +424,44 @@ struct Entry {
   Rules rules = nullptr;  // none when null
 };
 
+// A task of the paper's range 2-9 whose generator goes on to `max_objects`, with the reason it
+// stops there when that is below 20.
+TaskInfo info(std::string name, std::string kind, std::string description, int max_objects = 20,
+              std::string limit_reason = {}) {
+  TaskInfo t;
+  t.name = std::move(name);
+  t.kind = std::move(kind);
+  t.min_objects = 2;
+  t.max_objects = max_objects;
+  t.description = std::move(description);
+  t.paper_max_objects = kPaperMaxObjects;
+  t.limit_reason = std::move(limit_reason);
+  return t;
+}
+
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> e = {
-      {{"stacking", "basic", 2, 9, "stack the blocks into one tower in a given order"}, stacking},
-      {{"unstacking", "basic", 2, 9, "take the towers apart: every block on the table"},
-       unstacking},
-      {{"sorting", "basic", 2, 9, "put red blocks in the red zone and blue ones in the blue zone"},
+      {info("stacking", "basic", "stack the blocks into one tower in a given order", kStackingMax,
+            kStackingReason),
+       stacking},
+      {info("unstacking", "basic", "take the towers apart: every block on the table"), unstacking},
+      {info("sorting", "basic", "put red blocks in the red zone and blue ones in the blue zone"),
        sorting},
-      {{"washing", "basic", 2, 9, "wash every food item in the sink"}, washing},
-      {{"grilling", "basic", 2, 9, "cook every food item on the stove"}, grilling},
-      {{"cooking", "basic", 2, 9, "wash and cook every food item"}, cooking},
-      {{"table-cleaning", "basic", 2, 9, "put every item on the table into the bin"},
-       table_cleaning},
-      {{"painting", "basic", 2, 9, "paint every block"}, painting},
-      {{"hanoi", "basic", 2, 9, "move the tower of discs from peg1 to peg3, one disc at a time"},
-       hanoi,
-       hanoi_rules},
-      {{"unpack-and-cook", "composed", 2, 9, "unstack the piles of food and cook every item"},
+      {info("washing", "basic", "wash every food item in the sink"), washing},
+      {info("grilling", "basic", "cook every food item on the stove"), grilling},
+      {info("cooking", "basic", "wash and cook every food item", kCookingMax, kCookingReason),
+       cooking},
+      {info("table-cleaning", "basic", "put every item on the table into the bin"), table_cleaning},
+      {info("painting", "basic", "paint every block"), painting},
+      {info("hanoi", "basic", "move the tower of discs from peg1 to peg3, one disc at a time",
+            kHanoiMax, kHanoiReason),
+       hanoi, hanoi_rules},
+      {info("unpack-and-cook", "composed", "unstack the piles of food and cook every item"),
        unpack_and_cook},
-      {{"cook-and-plate", "composed", 2, 9,
-        "cook every food item and stack them in order on the plate"},
+      {info("cook-and-plate", "composed",
+            "cook every food item and stack them in order on the plate", kPlateMax, kPlateReason),
        cook_and_plate},
-      {{"labeling", "composed", 2, 9, "unstack the piles and label every block with the pen"},
+      {info("labeling", "composed", "unstack the piles and label every block with the pen"),
        labeling},
   };
   return e;

@@ -18,8 +18,15 @@ struct TaskInfo {
   std::string name;
   std::string kind;  // "basic" or "composed"
   int min_objects = 2;
+  // The largest count the generator makes (20, or less for a task that cannot hold 20 objects).
   int max_objects = 9;
   std::string description;
+  // The paper's largest size: the range (min_objects to paper_max_objects) that the protocols,
+  // benchmarks, demonstrations and shipped models use. Problems of up to this many objects are
+  // generated exactly as they always were; larger ones get a denser layout.
+  int paper_max_objects = 9;
+  // Empty when max_objects is 20 or more; else one sentence saying why the task stops there.
+  std::string limit_reason;
 };
 
 // In the paper's order.

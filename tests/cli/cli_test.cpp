@@ -124,6 +124,29 @@ TEST(Cli, BenchPlannerJsonListsCases) {
   EXPECT_GT(j["cases"][0]["median_ms"].get<double>(), 0.0);
 }
 
+// The generators' ranges beyond the paper's, and why a task stops short of 20 objects.
+TEST(Cli, TasksListsTheRangesAndTheLimits) {
+  const Outcome r = run("tasks --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const di::Json j = di::parse_json(r.out, "stdout");
+  ASSERT_EQ(j["tasks"].size(), 12u);
+  for (const di::Json& t : j["tasks"]) {
+    EXPECT_EQ(t["paper_max_objects"], 9) << t.dump();
+    EXPECT_EQ(t["limit_reason"].get<std::string>().empty(), t["max_objects"].get<int>() >= 20)
+        << t.dump();
+  }
+  EXPECT_EQ(j["tasks"][0]["name"], "stacking");
+  EXPECT_EQ(j["tasks"][0]["max_objects"], 17);
+  const Outcome text = run("tasks");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("painting         basic       2-20   2-9   paint every block"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("hanoi stops at 12 objects: the shortest plan has 2^n - 1 moves"),
+            std::string::npos)
+      << text.out;
+}
+
 TEST(Cli, GenerateWritesAProblemFile) {
   const std::string path = temp_path("sorting.json");
   const Outcome g = run("generate --task sorting --objects 4 --seed 5 -o " + path + " --json");
@@ -139,7 +162,7 @@ TEST(Cli, GenerateWritesAProblemFile) {
   std::filesystem::remove(path);
   EXPECT_EQ(run("generate --help").status, 0);
   expect_usage_error("generate --task juggling -o " + path, "unknown task 'juggling'");
-  expect_usage_error("generate --task stacking --objects 12 -o " + path, "2 to 9 objects");
+  expect_usage_error("generate --task stacking --objects 18 -o " + path, "2 to 17 objects");
   EXPECT_EQ(run("generate --task stacking").status, 2);  // no -o
   EXPECT_FALSE(std::filesystem::exists(path));
 }

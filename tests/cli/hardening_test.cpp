@@ -187,7 +187,7 @@ TEST(Hardening, OneValidatorForEveryValueFlag) {
   expect_usage_error(infer_with(demo, "--task stacking --validation-objects 0"),
                      "--validation-objects: expected an integer from 1 to 1000, got '0'");
   expect_usage_error(infer_with(demo, "--task stacking --validation-objects 1"),
-                     "--validation-objects 1: task 'stacking' takes 2 to 9 objects");
+                     "--validation-objects 1: task 'stacking' takes 2 to 17 objects");
   expect_usage_error(infer_with(demo, "--task stacking --validation-seed -1"),
                      "--validation-seed: expected an integer from 0");
   expect_usage_error(infer_with(demo, "--task stacking --max-tests -1"),

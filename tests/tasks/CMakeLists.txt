@@ -1,3 +1,9 @@
 di_add_test(tasks_test
   SOURCES tasks_test.cpp
   LIBS di_tasks)
+# The oracle on the problems beyond the paper's sizes, up to each task's limit (about a minute in
+# Release; too slow for the sanitizer run, hence "slow").
+di_add_test(tasks_scale_test
+  SOURCES tasks_scale_test.cpp
+  LIBS di_tasks
+  LABEL slow)

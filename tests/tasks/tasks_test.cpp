@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <utility>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/rng.h"
+#include "motion/planner.h"
+#include "motion/skills.h"
 #include "pddl/parser.h"
 #include "pddl/validator.h"
 #include "pddl/writer.h"
@@ -17,6 +22,8 @@
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
 #include "tasks/benchmark.h"
+#include "world/robot.h"
+#include "world/scene.h"
 
 namespace di::tasks {
 namespace {
@@ -26,12 +33,105 @@ TEST(Tasks, TwelveTasksNineBasicThreeComposed) {
   int basic = 0;
   for (const TaskInfo& t : task_list()) {
     basic += t.kind == "basic";
-    EXPECT_EQ(t.min_objects, 2);
-    EXPECT_EQ(t.max_objects, 9);
+    EXPECT_EQ(t.min_objects, 2) << t.name;
+    EXPECT_EQ(t.paper_max_objects, 9) << t.name;
+    // Every generator goes beyond the paper's sizes; one that stops short of 20 says why.
+    EXPECT_GE(t.max_objects, 10) << t.name;
+    EXPECT_LE(t.max_objects, 20) << t.name;
+    EXPECT_EQ(t.limit_reason.empty(), t.max_objects >= 20) << t.name;
+    EXPECT_NO_THROW(generate(t.name, t.max_objects, 0)) << t.name;
+    EXPECT_THROW(generate(t.name, t.max_objects + 1, 0), InputError) << t.name;
+    EXPECT_THROW(generate(t.name, 1, 0), InputError) << t.name;
   }
   EXPECT_EQ(basic, 9);
   EXPECT_THROW(find_task("juggling"), InputError);
-  EXPECT_THROW(generate("stacking", 12, 0), InputError);
+  EXPECT_THROW(generate("stacking", 21, 0), InputError);
+  try {
+    generate("hanoi", 21, 0);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("task 'hanoi' takes 2 to "), std::string::npos)
+        << e.what();
+  }
+}
+
+double bounding_radius(const world::Body& b) {
+  return b.kind == world::Body::Kind::Box ? b.extents.head<2>().norm() / 2 : b.radius();
+}
+
+// What is wrong with a generated scene: two bodies overlapping, a body off the table or inside a
+// fixture's footprint, or a clear body (nothing on it) that the arm cannot pick from the start
+// with a top grasp. Empty when nothing is.
+std::string scene_problem(const tamp::TampProblem& p, motion::SkillContext& context) {
+  const world::Scene& s = p.scene;
+  const world::Table& table = s.table;
+  const Eigen::Vector2d table_min =
+      table.pose.translation().head<2>() - table.extents.head<2>() / 2;
+  const Eigen::Vector2d table_max =
+      table.pose.translation().head<2>() + table.extents.head<2>() / 2;
+  constexpr double kEps = 1e-4;
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    const world::Body& a = s.bodies[i];
+    const world::Footprint fa = world::footprint(a);
+    if ((fa.min - table_min).minCoeff() < 0 || (table_max - fa.max).minCoeff() < 0)
+      return a.name + " is off the table";
+    for (std::size_t j = i + 1; j < s.bodies.size(); ++j) {
+      const world::Body& b = s.bodies[j];
+      const double z_overlap = std::min(world::top_z(a), world::top_z(b)) -
+                               std::max(world::bottom_z(a), world::bottom_z(b));
+      // Footprints as their bounding circles (a box's half diagonal): conservative for turned
+      // boxes, which the generators keep further apart than that.
+      const double apart = (a.pose.translation().head<2>() - b.pose.translation().head<2>()).norm();
+      if (z_overlap > kEps && apart < bounding_radius(a) + bounding_radius(b))
+        return a.name + " overlaps " + b.name;
+    }
+    if (std::abs(world::bottom_z(a) - table.top()) < kEps) {
+      for (const world::Fixture& f : s.fixtures) {
+        if (f.extents.z() <= 0.0)
+          continue;  // a zone: a region of the table, no body
+        const Eigen::Matrix2d r = f.pose.linear().topLeftCorner<2, 2>().cwiseAbs();
+        const Eigen::Vector2d half = r * f.extents.head<2>() / 2;
+        const world::Footprint ff{f.pose.translation().head<2>() - half,
+                                  f.pose.translation().head<2>() + half};
+        if (fa.overlaps(ff, kEps))
+          return a.name + " stands in " + f.name;
+      }
+    }
+    if (world::bodies_on(s, static_cast<int>(i)).empty()) {
+      const motion::SkillResult picked = motion::pick(s, a.name, context);
+      if (!picked.ok())
+        return "cannot pick " + a.name + ": " + picked.reason;
+    }
+  }
+  return {};
+}
+
+// Every count each generator makes, the paper's and the larger ones, gives valid scenes whose goal
+// does not hold yet. Under the sanitizers one seed per count (the same code paths); three in
+// Release.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSceneSeeds = 1;
+#else
+constexpr int kSceneSeeds = 3;
+#endif
+
+TEST(Tasks, ScenesAreValidAtEveryObjectCount) {
+  const world::Robot robot = world::Robot::panda();
+  for (const TaskInfo& t : task_list()) {
+    for (int n = t.min_objects; n <= t.max_objects; ++n) {
+      for (int seed = 0; seed < kSceneSeeds; ++seed) {
+        const std::string id = t.name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed);
+        const tamp::TampProblem p = generate(t.name, n, static_cast<std::uint64_t>(seed));
+        motion::MotionPlanner planner;
+        Rng rng(static_cast<std::uint64_t>(seed));
+        motion::SkillContext context(robot, planner, rng);
+        EXPECT_EQ(scene_problem(p, context), "") << id;
+        EXPECT_FALSE(tamp::goal_holds(tamp::Vocabulary::standard(), p, p.scene)) << id;
+        for (const auto& o : p.objects)
+          EXPECT_TRUE(tamp::resolve(p.scene, o.name)) << id << ": " << o.name;
+      }
+    }
+  }
 }
 
 TEST(Tasks, OracleDomainsUseTheVocabulary) {
@@ -136,7 +236,8 @@ class OracleGrid : public ::testing::TestWithParam<std::string> {};
 TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
   const TaskInfo& info = find_task(GetParam());
   const tamp::TampSolver solver(tamp::Vocabulary::standard());
-  for (int n = info.min_objects; n <= info.max_objects; ++n) {
+  // The paper's range; tasks_scale_test solves the larger problems.
+  for (int n = info.min_objects; n <= info.paper_max_objects; ++n) {
     for (int seed = 0; seed < kSeedsPerCount; ++seed) {
       const ProblemOutcome o =
           run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(seed), 30.0);
