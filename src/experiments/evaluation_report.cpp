@@ -298,7 +298,8 @@ std::vector<EvaluationFigure> evaluation_figures(const std::vector<Json>& rows) 
     out.push_back({"fig5", "fig5.svg", "Fig. 5: motion-planner queries of the domain search",
                    draw_svg_figure("Fig. 5 — motion-planner queries spent by the domain search "
                                    "(bars: posed + memoized, the paper's count)",
-                                   {p}, 1, 900, 300, {{"posed only"}, {"× a run failed"}})});
+                                   {p}, 1, 900, 300,
+                                   {{"posed only", false}, {"a run found no domain", true}})});
   }
 
   if (const auto names = tasks_in(rows, "fig6"); !names.empty()) {
@@ -563,9 +564,31 @@ std::string evaluation_report_html(const ResultsFile& results,
     std::string limits;
     for (const tasks::TaskInfo& t : tasks::task_list())
       if (t.kind == "basic" && t.max_objects < *ns.rbegin())
-        limits += fmt::format("<li>{} stops at {} objects</li>", t.name, t.max_objects);
+        limits += fmt::format("<li>{} stops at {} objects: {}</li>", t.name, t.max_objects,
+                              escape(t.limit_reason));
+    // Which BC baseline fig4 found best, over all its problems, against the one scale ran.
+    std::string best;
+    double best_rate = -1;
+    for (const std::string& m : kFig4Methods) {
+      Tally total;
+      for (const auto& [k, t] : tallies)
+        if (std::get<0>(k) == "fig4" && std::get<2>(k) == m && m != "ours") {
+          total.tried += t.tried;
+          total.solved += t.solved;
+        }
+      if (total.tried > 0 && total.rate() > best_rate) {
+        best = m;
+        best_rate = total.rate();
+      }
+    }
+    std::string best_note;
+    if (!best.empty())
+      best_note =
+          fmt::format(" In fig4 the best BC baseline over all problems is {} ({:.1f} %){}.", best,
+                      best_rate, best == bc ? "" : "; scale ran " + bc + " (--scale-bc)");
     body += "<h2>Scale — beyond nine objects</h2>" + figure("scale") +
-            "<p>Not in the paper. Success (%) and mean time per problem (s).</p>" +
+            "<p>Not in the paper. Success (%) and mean time per problem (s)." + escape(best_note) +
+            "</p>" +
             table({"task", "objects", "ours", "ours s/problem", bc, bc + " s/problem"}, cells) +
             (limits.empty() ? "" : "<ul>" + limits + "</ul>");
   }

@@ -9,6 +9,8 @@
 #include <memory>
 #include <set>
 
+#include "world/render.h"
+
 namespace di::experiments {
 
 namespace {
@@ -294,9 +296,17 @@ std::string draw_svg_figure(const std::string& title, const std::vector<PlotPane
   }
   for (const PlotLegendExtra& extra : extras) {
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, 2);
-    cairo_move_to(cr, lx, 37);
-    cairo_line_to(cr, lx + 14, 37);
+    if (extra.cross) {
+      cairo_set_line_width(cr, 1.5);
+      cairo_move_to(cr, lx + 3.5, 33.5);
+      cairo_line_to(cr, lx + 10.5, 40.5);
+      cairo_move_to(cr, lx + 3.5, 40.5);
+      cairo_line_to(cr, lx + 10.5, 33.5);
+    } else {
+      cairo_set_line_width(cr, 2);
+      cairo_move_to(cr, lx, 37);
+      cairo_line_to(cr, lx + 14, 37);
+    }
     cairo_stroke(cr);
     text(cr, lx + 18, 41, extra.label, 10);
     cairo_text_extents_t e;
@@ -317,6 +327,7 @@ std::string draw_svg_figure(const std::string& title, const std::vector<PlotPane
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   cairo_surface_destroy(surface);
+  world::release_text_caches();
   return svg;
 }
 

@@ -32,7 +32,8 @@ struct PlotPanel {
 };
 
 struct PlotLegendExtra {
-  std::string label;  // drawn after the series' entries: a black tick (bars' marker)
+  std::string label;   // drawn after the series' entries
+  bool cross = false;  // with a black × (bars' flag), else a black tick (bars' marker)
 };
 
 // An SVG document of `panels` in `columns` columns, each panel_width × panel_height points, with

@@ -305,10 +305,7 @@ void render(std::span<const Scene> frames, const Robot& robot, const std::string
   std::string png;
   const cairo_status_t status = cairo_surface_write_to_png_stream(surface, &append_png, &png);
   cairo_surface_destroy(surface);
-  // Text loads fontconfig's caches, which otherwise live to the end of the process and show up as
-  // leaks under LeakSanitizer; pictures are rare, so pay for loading them again each time.
-  cairo_debug_reset_static_data();
-  FcFini();
+  release_text_caches();
   if (status != CAIRO_STATUS_SUCCESS) {
     throw InputError(
         fmt::format("{}: cannot encode PNG: {}", path, cairo_status_to_string(status)));
@@ -326,6 +323,11 @@ void render_scene_png(const Scene& scene, const Robot& robot, const std::string&
 void render_strip_png(std::span<const Scene> frames, const Robot& robot, const std::string& path,
                       const RenderOptions& options) {
   render(frames, robot, path, options);
+}
+
+void release_text_caches() {
+  cairo_debug_reset_static_data();
+  FcFini();
 }
 
 }  // namespace di::world

@@ -24,4 +24,10 @@ void render_scene_png(const Scene& scene, const Robot& robot, const std::string&
 void render_strip_png(std::span<const Scene> frames, const Robot& robot, const std::string& path,
                       const RenderOptions& options = {});
 
+// Text loads cairo's and fontconfig's caches, which otherwise live to the end of the process and
+// show up as leaks under LeakSanitizer; pictures are rare, so every drawing of text (the scene
+// pictures here, the evaluation's figures) frees them when done and pays for loading them again.
+// Not while another thread draws.
+void release_text_caches();
+
 }  // namespace di::world
