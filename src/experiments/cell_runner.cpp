@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace di::experiments {
 
@@ -40,9 +42,15 @@ class WorkerPool {
         run_(run) {}
 
   ~WorkerPool() {
-    if (in_flight_ > 0) {  // stopped (or failed) with cells running: they outlive this object
-      (void)parallelism_.release();
-      (void)arena_.release();
+    if (in_flight_ > 0) {
+      // Stopped (or failed) with cells running: they outlive this object, and so must their
+      // arena. Kept where a global still points to it (not a leak to LeakSanitizer); the process
+      // is about to end.
+      static std::mutex mutex;
+      static auto* running = new std::vector<
+          std::pair<std::unique_ptr<tbb::global_control>, std::unique_ptr<tbb::task_arena>>>();
+      const std::lock_guard lock(mutex);
+      running->emplace_back(std::move(parallelism_), std::move(arena_));
     }
   }
 
