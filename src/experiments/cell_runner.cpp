@@ -29,28 +29,29 @@ struct Finished {
   std::exception_ptr error;
 };
 
-// Cells of this process run as oneTBB tasks in an arena of `threads` slots; their rows wait in an
-// outbox for the calling thread. The state the tasks touch is shared, so that a stopped run can
-// return while cells are still in flight (the process ends soon after, without waiting for them).
+// Cells of this process run as oneTBB tasks in an arena of `threads` slots: each task takes the
+// next assignment from an inbox and puts its row in an outbox for the calling thread. Everything
+// the tasks touch is in one shared State (the tasks hold nothing else), so that a stopped run can
+// return while cells are still in flight: the process ends soon after, without waiting for them.
 class WorkerPool {
  public:
   WorkerPool(int threads, const std::function<Json(std::size_t, const Json*)>& run)
       : state_(std::make_shared<State>()),
         parallelism_(std::make_unique<tbb::global_control>(
             tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads) + 1)),
-        arena_(std::make_unique<tbb::task_arena>(threads, 0)),
-        run_(run) {}
+        arena_(std::make_unique<tbb::task_arena>(threads, 0)) {
+    state_->run = run;
+  }
 
   ~WorkerPool() {
     if (in_flight_ > 0) {
       // Stopped (or failed) with cells running: they outlive this object, and so must their
-      // arena. Kept where a global still points to it (not a leak to LeakSanitizer); the process
-      // is about to end.
+      // arena and state. Kept where a global still points to them, so that LeakSanitizer, which
+      // does not scan oneTBB's own memory where the tasks wait, sees none of it as leaked.
       static std::mutex mutex;
-      static auto* running = new std::vector<
-          std::pair<std::unique_ptr<tbb::global_control>, std::unique_ptr<tbb::task_arena>>>();
+      static auto* running = new std::vector<Kept>();
       const std::lock_guard lock(mutex);
-      running->emplace_back(std::move(parallelism_), std::move(arena_));
+      running->push_back({std::move(state_), std::move(parallelism_), std::move(arena_)});
     }
   }
 
@@ -58,13 +59,21 @@ class WorkerPool {
 
   void push(std::size_t cell, std::optional<Json> dependency) {
     ++in_flight_;
-    auto state = state_;
-    auto run = run_;
-    arena_->enqueue([state, run, cell, dependency = std::move(dependency)] {
+    {
+      const std::lock_guard lock(state_->mutex);
+      state_->inbox.emplace_back(cell, std::move(dependency));
+    }
+    arena_->enqueue([state = state_] {
+      std::pair<std::size_t, std::optional<Json>> work;
+      {
+        const std::lock_guard lock(state->mutex);
+        work = std::move(state->inbox.front());
+        state->inbox.pop_front();
+      }
       Finished f;
-      f.cell = cell;
+      f.cell = work.first;
       try {
-        f.row = run(cell, dependency ? &*dependency : nullptr);
+        f.row = state->run(work.first, work.second ? &*work.second : nullptr);
       } catch (...) {
         f.error = std::current_exception();
       }
@@ -91,12 +100,18 @@ class WorkerPool {
   struct State {
     std::mutex mutex;
     std::condition_variable ready;
+    std::function<Json(std::size_t, const Json*)> run;
+    std::deque<std::pair<std::size_t, std::optional<Json>>> inbox;  // one per task enqueued
     std::deque<Finished> outbox;
+  };
+  struct Kept {
+    std::shared_ptr<State> state;
+    std::unique_ptr<tbb::global_control> parallelism;
+    std::unique_ptr<tbb::task_arena> arena;
   };
   std::shared_ptr<State> state_;
   std::unique_ptr<tbb::global_control> parallelism_;
   std::unique_ptr<tbb::task_arena> arena_;
-  std::function<Json(std::size_t, const Json*)> run_;
   int in_flight_ = 0;
 };
 
