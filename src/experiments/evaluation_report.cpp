@@ -45,6 +45,20 @@ std::map<Key, Tally> tally_solves(const std::vector<Json>& rows) {
   return out;
 }
 
+// The tallies whose key `match` accepts, summed.
+template <class Match>
+Tally sum_matching(const std::map<Key, Tally>& tallies, Match match) {
+  Tally total;
+  for (const auto& [k, t] : tallies)
+    if (match(k)) {
+      total.tried += t.tried;
+      total.solved += t.solved;
+      total.time_s += t.time_s;
+      total.queries += t.queries;
+    }
+  return total;
+}
+
 // Task names of the rows of `experiment`, in the paper's order.
 std::vector<std::string> tasks_in(const std::vector<Json>& rows, const std::string& experiment) {
   std::set<std::string> present;
@@ -74,16 +88,11 @@ PlotSeries rate_series(const std::map<Key, Tally>& tallies, const Key& base,
   s.label = std::move(label);
   s.color = color;
   for (const int x : xs) {
-    Tally total;
-    for (const auto& [k, t] : tallies) {
-      if (std::get<0>(k) != std::get<0>(base) || std::get<1>(k) != std::get<1>(base) ||
-          std::get<2>(k) != std::get<2>(base))
-        continue;
-      if ((over_validation ? std::get<3>(k) : std::get<4>(k)) != x)
-        continue;
-      total.tried += t.tried;
-      total.solved += t.solved;
-    }
+    const Tally total = sum_matching(tallies, [&](const Key& k) {
+      return std::get<0>(k) == std::get<0>(base) && std::get<1>(k) == std::get<1>(base) &&
+             std::get<2>(k) == std::get<2>(base) &&
+             (over_validation ? std::get<3>(k) : std::get<4>(k)) == x;
+    });
     if (total.tried == 0)
       continue;
     const auto [lo, hi] = wilson_interval(total.solved, total.tried);
@@ -488,12 +497,9 @@ std::string evaluation_report_html(const ResultsFile& results,
       std::vector<std::string> line = {task};
       double last = kNaN;
       for (const int q : qs) {
-        Tally total;
-        for (const auto& [k, t] : tallies)
-          if (std::get<0>(k) == "fig6" && std::get<1>(k) == task && std::get<3>(k) == q) {
-            total.tried += t.tried;
-            total.solved += t.solved;
-          }
+        const Tally total = sum_matching(tallies, [&](const Key& k) {
+          return std::get<0>(k) == "fig6" && std::get<1>(k) == task && std::get<3>(k) == q;
+        });
         line.push_back(percent(total.rate()));
         last = total.rate();
       }
@@ -570,12 +576,9 @@ std::string evaluation_report_html(const ResultsFile& results,
     std::string best;
     double best_rate = -1;
     for (const std::string& m : kFig4Methods) {
-      Tally total;
-      for (const auto& [k, t] : tallies)
-        if (std::get<0>(k) == "fig4" && std::get<2>(k) == m && m != "ours") {
-          total.tried += t.tried;
-          total.solved += t.solved;
-        }
+      const Tally total = sum_matching(tallies, [&](const Key& k) {
+        return std::get<0>(k) == "fig4" && std::get<2>(k) == m && m != "ours";
+      });
       if (total.tried > 0 && total.rate() > best_rate) {
         best = m;
         best_rate = total.rate();
