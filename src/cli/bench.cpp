@@ -13,7 +13,9 @@
 #include "experiments/estimator_benchmark.h"
 #include "experiments/generalisation.h"
 #include "experiments/inference_benchmark.h"
+#include "experiments/physics_benchmark.h"
 #include "planner/benchmarks.h"
+#include "tasks/tasks.h"
 
 #ifndef DI_SHARED_IPC_DIR
 #define DI_SHARED_IPC_DIR ""
@@ -236,6 +238,42 @@ int run_generalisation_bench(GeneralisationBenchFlags& flags) {
   return kExitSuccess;
 }
 
+struct PhysicsBenchFlags {
+  bool json = false;
+  experiments::PhysicsBenchOptions options;
+};
+
+int run_physics_bench(const PhysicsBenchFlags& flags) {
+  for (const std::string& t : flags.options.tasks)
+    (void)tasks::find_task(t);
+  (void)tasks::find_task(flags.options.solve_task);
+  const experiments::PhysicsBenchResult r = experiments::run_physics_benchmark(flags.options);
+  const Json j = experiments::physics_benchmark_json(r);
+  if (flags.json) {
+    fmt::print("{}\n", j.dump());
+  } else {
+    fmt::print("{:<16} {:>6} {:>11} {:>11} {:>14} {:>15} {:>9}\n", "scene", "bodies",
+               "simulated_s", "cpu_s", "x real (cpu)", "x real (wall)", "contacts");
+    for (const experiments::SceneRate& s : r.scenes)
+      fmt::print("{:<16} {:>6} {:>11.1f} {:>11.3f} {:>14.1f} {:>15.1f} {:>9}\n", s.task, s.bodies,
+                 s.simulated_s, s.cpu_s, s.cpu_rate(), s.wall_rate(), s.peak_contacts);
+    fmt::print("\n{}:\n", r.problem);
+    for (const experiments::SolveTiming& t : r.solves)
+      fmt::print("  {:<30} {:<7} wall {:>7.3f} s, cpu {:>7.3f} s, simulated {:>6.1f} s ({:.1f} s "
+                 "slept through){}\n",
+                 t.execution, t.solved ? "solved" : "failed", t.wall_s, t.cpu_s, t.simulated_s,
+                 t.slept_s, t.solved ? "" : ": " + t.reason);
+    if (j.contains("physical_over_kinematic_wall"))
+      fmt::print("  physical / kinematic: {:.1f}x wall, {:.1f}x cpu\n",
+                 j["physical_over_kinematic_wall"].get<double>(),
+                 j["physical_over_kinematic_cpu"].get<double>());
+  }
+  for (const experiments::SolveTiming& t : r.solves)
+    if (!t.solved)
+      return kExitNegative;
+  return kExitSuccess;
+}
+
 struct BcBenchFlags {
   bool json = false;
   experiments::BcBenchmarkOptions options;
@@ -315,6 +353,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   tasks_checked->seconds("--time-limit", tasks_flags->time_limit, "Seconds per problem");
   tasks_checked->count("--replans", tasks_flags->replans, 0, 1000,
                        "Replans allowed per problem (0: strict)");
+  tasks_cmd->add_flag("--physics", tasks_flags->physics,
+                      "Execute every solve in the physical world (MuJoCo); failures are counted by "
+                      "what happened (fell, slipped, toppled, pushed another body)");
   tasks_cmd->callback([tasks_flags, tasks_checked, &exit_code] {
     exit_code = guarded(*tasks_checked, [&] { return run_tasks_bench(*tasks_flags); });
   });
@@ -415,6 +456,27 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   bc_checked->count("--threads", bc->options.threads, 0, 1024, "Threads (0: all cores)");
   bc_cmd->callback([bc, bc_checked, &exit_code] {
     exit_code = guarded(*bc_checked, [&] { return run_bc_bench(*bc); });
+  });
+
+  auto phys = std::make_shared<PhysicsBenchFlags>();
+  CLI::App* phys_cmd = bench->add_subcommand(
+      "physics", "The physical world's real-time factor per task scene, and one solve timed "
+                 "kinematically and physically");
+  auto phys_checked = std::make_shared<FlagSet>(*phys_cmd);
+  phys_cmd->add_flag("--json", phys->json, "Print one JSON object");
+  phys_cmd->add_option("--task", phys->options.tasks, "Scenes of these tasks (default: all)");
+  phys_checked->count("--objects", phys->options.objects, 1, 20,
+                      "Objects of each scene (within the task's range)");
+  phys_checked->seed("--seed", phys->options.seed, "Generator seed of the scenes");
+  phys_checked->seconds("--seconds", phys->options.seconds, "Simulated seconds per scene");
+  phys_cmd->add_option("--solve-task", phys->options.solve_task, "The task of the timed solve")
+      ->capture_default_str();
+  phys_checked->count("--solve-objects", phys->options.solve_objects, 1, 20,
+                      "Objects of the timed solve");
+  phys_checked->seed("--solve-seed", phys->options.solve_seed, "Seed of the timed solve");
+  phys_checked->seconds("--time-limit", phys->options.time_limit, "Seconds per timed solve");
+  phys_cmd->callback([phys, phys_checked, &exit_code] {
+    exit_code = guarded(*phys_checked, [&] { return run_physics_bench(*phys); });
   });
 }
 

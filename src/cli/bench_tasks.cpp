@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <map>
+
 #include "cli/command.h"
 #include "core/json.h"
 #include "tamp/vocabulary.h"
@@ -17,11 +19,24 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
   options.problems = flags.problems;
   options.time_limit = flags.time_limit;
   options.replans = flags.replans;
+  if (flags.physics)
+    options.physics = physics::PhysicsOptions{};
   int failures = 0;
+  std::map<std::string, int> failures_by_reason;  // physical failures by what happened
+  Json failed = Json::array();
   const tasks::TasksBenchResult r = tasks::run_tasks_benchmark(
       tamp::Vocabulary::standard(), options, [&](const tasks::ProblemOutcome& o) {
         if (!(o.success && o.valid_plan)) {
           ++failures;
+          const std::string kind = o.physical_failure.empty()
+                                       ? (o.limit_hit ? "limit" : "kinematic")
+                                       : o.physical_failure;
+          ++failures_by_reason[kind];
+          failed.push_back({{"task", o.task},
+                            {"objects", o.objects},
+                            {"seed", o.seed},
+                            {"failure", kind},
+                            {"reason", o.reason}});
           fmt::print(stderr, "FAILED {} n={} seed={}: {}\n", o.task, o.objects, o.seed, o.reason);
         } else if (verbosity() > 0) {
           fmt::print(stderr, "solved {} n={} seed={}\n", o.task, o.objects, o.seed);
@@ -45,6 +60,9 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
     fmt::print("{}\n", Json{{"tasks", tasks},
                             {"problems", problems},
                             {"failures", failures},
+                            {"physics", flags.physics},
+                            {"failures_by_reason", failures_by_reason},
+                            {"failed", failed},
                             {"time_limit_s", flags.time_limit},
                             {"replans", flags.replans},
                             {"total_s", r.total_s}}
@@ -58,6 +76,8 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
                  t.median_motion_queries, t.median_plan_length);
     }
     fmt::print("{} problems, {} failed, {:.1f} s in all\n", problems, failures, r.total_s);
+    for (const auto& [kind, count] : failures_by_reason)
+      fmt::print("  {} failed: {}\n", count, kind);
   }
   return failures == 0 ? kExitSuccess : kExitNegative;
 }

@@ -16,6 +16,7 @@ struct TasksBenchFlags {
   int problems = 10;
   double time_limit = 30;
   int replans = 0;  // 0: the strict solver
+  bool physics = false;
 };
 
 // Runs the grid; exit 0 when every problem is solved, 1 otherwise.

@@ -193,7 +193,13 @@ Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
           {"motion_s", r.motion_s},
           {"limit_hit", r.limit_hit},
           {"reason", r.success ? Json(nullptr) : Json(r.reason)},
-          {"render", render.empty() ? Json(nullptr) : Json(render)}};
+          {"render", render.empty() ? Json(nullptr) : Json(render)},
+          {"physics", r.simulated_s > 0 ? Json{{"simulated_s", r.simulated_s},
+                                               {"physics_s", r.physics_s},
+                                               {"failure", r.physical_failure.empty()
+                                                               ? Json(nullptr)
+                                                               : Json(r.physical_failure)}}
+                                        : Json(nullptr)}};
 }
 
 std::pair<int, int> parse_range(const std::string& text, const std::string& flag) {

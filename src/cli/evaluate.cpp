@@ -50,6 +50,7 @@ struct EvaluateFlags {
   std::string policies;
   int threads = 0;
   bool resume = false;
+  bool physics = false;
   bool json = false;
 };
 
@@ -121,6 +122,7 @@ int run_evaluate(const EvaluateFlags& f, experiments::MpiChannel* channel) {
   options.scale_bc = f.scale_bc;
   options.model_path = f.model;
   options.policy_dir = f.policies;
+  options.physics = f.physics;
   const experiments::Evaluation evaluation(options);
   const int threads = f.threads > 0 ? f.threads : default_threads();
   const int rank = channel ? channel->rank() : 0;
@@ -331,6 +333,9 @@ void add_evaluate_command(CLI::App& app, int& exit_code) {
   flags->count("--threads", f->threads, 0, 1024,
                "Threads per process (0: the cores, divided among the processes of this machine)");
   cmd->add_flag("--resume", f->resume, "Go on with DIR/results.json: skip the cells it has");
+  cmd->add_flag("--physics", f->physics,
+                "Also solve fig4's and table1's test problems in the physical world (MuJoCo), "
+                "each beside its kinematic row (a resumed run may add them)");
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->callback([f, flags, &exit_code] {
     std::unique_ptr<experiments::MpiChannel> channel;

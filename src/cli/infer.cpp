@@ -16,6 +16,7 @@
 #include "inference/tamp_tester.h"
 #include "learning/relevance_model.h"
 #include "pddl/writer.h"
+#include "physics/options.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 
@@ -42,6 +43,7 @@ struct InferFlags {
   std::optional<double> time_limit;  // none by default
   double problem_time_limit = 30;
   bool memoize = false;
+  bool physics = false;  // Q_v solved in the physical world
   int tie_breakings = inference::kDefaultTieBreakings;
   int rebound_plans = inference::kDefaultReboundPlans;
   bool other_tasks = false;  // demonstrations of another task than Q_v's are intended
@@ -169,6 +171,8 @@ int run_infer(const InferFlags& flags) {
   inference::TampTesterOptions tester_options;
   tester_options.solve.time_limit = flags.problem_time_limit;
   tester_options.memoize = flags.memoize;
+  if (flags.physics)
+    tester_options.solve.physics = physics::PhysicsOptions{};
   tester_options.tie_breakings = flags.tie_breakings;
   tester_options.rebound_plans = flags.rebound_plans;
   inference::TampTester tester(vocabulary, std::move(problems), tester_options);
@@ -303,6 +307,9 @@ void add_infer_command(CLI::App& app, int& exit_code) {
                 "Answer steps asked again in an identical situation from a memo (exact; counted "
                 "as memoized_motion_queries)");
   add_tester_options(*flags, f->tie_breakings, f->rebound_plans);
+  cmd->add_flag("--physics", f->physics,
+                "Solve the validation problems in the physical world (MuJoCo): a candidate passes "
+                "only if its plans work physically (a memo, with --memoize, is not used then)");
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->callback([f, flags, generator, &exit_code] {
     f->generator_flags_given = std::any_of(generator.begin(), generator.end(),

@@ -1,10 +1,12 @@
-// domain-infer record --task T --objects N --seed S -o demo.json: solve a generated problem with
-// the oracle domain and write the execution as a demonstration@1 file.
+// domain-infer record --task T --objects N --seed S [--physics] -o demo.json: solve a generated
+// problem with the oracle domain and write the execution (kinematic, or physical) as a
+// demonstration@1 file.
 #include <fmt/core.h>
 
 #include "cli/command.h"
 #include "core/json.h"
 #include "demo/demonstration.h"
+#include "physics/options.h"
 #include "tamp/solver.h"
 #include "tasks/tasks.h"
 
@@ -18,6 +20,7 @@ struct RecordFlags {
   int frames_per_action = 8;
   double time_limit = 30;
   bool json = false;
+  bool physics = false;
 };
 
 int run_record(const RecordFlags& f) {
@@ -28,6 +31,8 @@ int run_record(const RecordFlags& f) {
   options.seed = f.problem.seed;
   options.time_limit = f.time_limit;
   options.keep_trajectory = true;
+  if (f.physics)
+    options.physics = physics::PhysicsOptions{};
   const tamp::SolveResult r = tamp::solve(tasks::oracle_domain(f.problem.task), problem, options);
   if (!r.success) {
     fmt::print(stderr, "record: the oracle solve of {} failed: {}\n", problem.name, r.reason);
@@ -63,6 +68,9 @@ void add_record_command(CLI::App& app, int& exit_code) {
       ->required();
   flags->count("--frames-per-action", f->frames_per_action, 2, 1000, "Frames sampled per action");
   flags->seconds("--time-limit", f->time_limit, "Seconds for the solve");
+  cmd->add_flag("--physics", f->physics,
+                "Record the solve executed in the physical world (MuJoCo): the frames are the "
+                "simulated scenes, the bodies where they settled");
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->callback(
       [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_record(*f); }); });

@@ -6,8 +6,8 @@
 #include "cli/command.h"
 #include "core/error.h"
 #include "core/json.h"
-#include "motion/skills.h"
 #include "pddl/parser.h"
+#include "physics/options.h"
 #include "tamp/solver.h"
 #include "tasks/tasks.h"
 #include "world/render.h"
@@ -24,6 +24,7 @@ struct SolveFlags {
   double time_limit = 30;
   bool json = false;
   std::string render;
+  bool physics = false;
 };
 
 // Every check of the flags alone, before any file is read: a bad combination is reported as such,
@@ -37,11 +38,11 @@ void check_flags(const SolveFlags& f) {
 void render_execution(const tamp::TampProblem& problem, const tamp::SolveResult& r,
                       const std::string& path) {
   const world::Robot robot = world::Robot::panda();
-  std::vector<world::Scene> frames{problem.scene};
-  for (const tamp::ExecutedStep& s : r.steps) {
-    auto more = motion::trajectory_frames(s.before, s.trajectory, robot, 2);
-    frames.push_back(more.back());
-  }
+  // The scene each step left: with --physics the settled one, also for a step that failed there
+  // (the bodies where they ended).
+  std::vector<world::Scene> frames{r.steps.empty() ? problem.scene : r.steps.front().before};
+  for (const tamp::ExecutedStep& s : r.steps)
+    frames.push_back(s.after);
   // Eight of the scenes at the steps' ends. motion::trajectory_frames thins the dense states
   // within one trajectory (to the nearest index); this is across the steps, and keeps its picture.
   if (frames.size() > 8) {
@@ -81,6 +82,8 @@ int run_solve(const SolveFlags& f) {
   options.time_limit = f.time_limit;
   options.seed = f.named.generated.seed;
   options.keep_trajectory = !f.render.empty();
+  if (f.physics)
+    options.physics = physics::PhysicsOptions{};
   tamp::SolveResult r;
   if (!f.plan.empty()) {
     pddl::Problem planning;
@@ -105,6 +108,8 @@ int run_solve(const SolveFlags& f) {
         "motion queries {}, planner calls {}, replans {}, time {:.3f} s (planning {:.3f} s, "
         "motion {:.3f} s)\n",
         r.motion_queries, r.planner_calls, r.replans, r.time_s, r.planning_s, r.motion_s);
+    if (f.physics)
+      fmt::print("physics: {:.1f} s simulated in {:.3f} s\n", r.simulated_s, r.physics_s);
     if (!f.render.empty())
       fmt::print("picture of the execution written to {}\n", f.render);
   }
@@ -135,6 +140,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->add_option("--render", f->render,
                   "Write a PNG strip of the execution (also of a failed one)");
+  cmd->add_flag("--physics", f->physics,
+                "Execute every step in the physical world (MuJoCo): the bodies settle after each "
+                "one, and a step whose settled state lacks its effects fails the solve");
   cmd->callback([f, flags, cmd, &exit_code] {
     f->named.objects_given = cmd->count("--objects") > 0;
     exit_code = guarded(*flags, [&] { return run_solve(*f); });

@@ -106,8 +106,16 @@ Demonstration record_demonstration(const tamp::TampProblem& problem,
   };
   add_frame(problem.scene);
   for (const tamp::ExecutedStep& step : solved.steps) {
-    const std::vector<world::Scene> frames = motion::trajectory_frames(
-        step.before, step.trajectory, robot, std::max(2, frames_per_action));
+    // A physical execution's own scenes (its poses settle); else the skill's, replayed.
+    std::vector<world::Scene> frames;
+    if (step.frames.empty()) {
+      frames = motion::trajectory_frames(step.before, step.trajectory, robot,
+                                         std::max(2, frames_per_action));
+    } else {
+      frames = {step.before};
+      frames.insert(frames.end(), step.frames.begin(), step.frames.end());
+      frames = motion::thin_frames(std::move(frames), std::max(2, frames_per_action));
+    }
     ActionSegment seg{step.action, step.args, static_cast<int>(d.frames.size()) - 1, 0};
     for (std::size_t k = 1; k < frames.size(); ++k)
       add_frame(frames[k]);

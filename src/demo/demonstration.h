@@ -78,6 +78,8 @@ struct Demonstration {
 };
 
 // From a solve run with keep_trajectory; `frames_per_action` bounds the frames sampled per step.
+// A physical solve's steps are recorded from the scenes the physical world went through (the
+// settled one last), a kinematic one's from the skills' trajectories.
 Demonstration record_demonstration(const tamp::TampProblem& problem,
                                    const tamp::SolveResult& solved, const world::Robot& robot,
                                    int frames_per_action = 8);

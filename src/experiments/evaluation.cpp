@@ -109,9 +109,10 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
     }
   }
   const auto solves = [&](const std::string& experiment, const tasks::TaskInfo& t,
-                          const std::string& method, int objects, int q) {
+                          const std::string& method, int objects, int q, bool physical = false) {
     for (int i = 0; i < o.problems_per_count; ++i) {
       EvaluationCell c;
+      c.physical = physical;
       c.experiment = experiment;
       c.task = t.name;
       c.method = method;
@@ -124,15 +125,18 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
       c.key = experiment == "fig6"
                   ? fmt::format("{}/{}/{}/q{}/n{}/i{}", experiment, t.name, method, q, objects, i)
                   : fmt::format("{}/{}/{}/n{}/i{}", experiment, t.name, method, objects, i);
+      if (physical)
+        c.key += "/physical";
       list.add(std::move(c));
     }
   };
   if (wanted("fig4")) {
-    for (const auto* t : basic)
-      for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid"})
-        for (int n = std::max(o.min_objects, t->min_objects);
-             n <= std::min(o.max_objects, t->max_objects); ++n)
-          solves("fig4", *t, m, n, o.validation);
+    for (const bool physical : {false, true})
+      for (const auto* t : basic)
+        for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid"})
+          for (int n = std::max(o.min_objects, t->min_objects);
+               n <= std::min(o.max_objects, t->max_objects) && (o.physics || !physical); ++n)
+            solves("fig4", *t, m, n, o.validation, physical);
   }
   if (wanted("fig6")) {
     for (const auto* t : basic)
@@ -142,10 +146,11 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
           solves("fig6", *t, "ours", n, q);
   }
   if (wanted("table1")) {
-    for (const auto* t : composed)
-      for (int n = std::max({3, o.min_objects, t->min_objects});
-           n <= std::min(o.max_objects, t->max_objects); ++n)
-        solves("table1", *t, "ours", n, o.validation);
+    for (const bool physical : {false, true})
+      for (const auto* t : composed)
+        for (int n = std::max({3, o.min_objects, t->min_objects});
+             n <= std::min(o.max_objects, t->max_objects) && (o.physics || !physical); ++n)
+          solves("table1", *t, "ours", n, o.validation, physical);
   }
   if (wanted("scale")) {
     for (const auto* t : basic)
@@ -175,6 +180,7 @@ Json base_row(const EvaluationCell& c) {
           {"tests", 0},
           {"domain_set", ""},
           {"domain", ""},
+          {"execution", c.physical ? "physical" : "kinematic"},
           {"time_s", 0.0}};
 }
 
@@ -349,6 +355,8 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     tamp::SolveOptions so;
     so.time_limit = options_.time_limit;
     so.seed = c.seed;
+    if (c.physical)
+      so.physics = physics::PhysicsOptions{};
     solved = r.solver.solve(domain, problem, so);
   } else {
     const learning::BcPolicy& policy = r.policy(c.task, c.method.substr(3));
@@ -356,6 +364,8 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     ro.step_budget = learning::oracle_step_budget(r.vocabulary, problem).value_or(30 * c.objects);
     ro.time_limit = options_.time_limit;
     ro.seed = c.seed;
+    if (c.physical)
+      ro.physics = physics::PhysicsOptions{};
     const learning::RolloutResult rolled =
         learning::rollout(r.vocabulary, r.solver.robot(), problem, policy, ro);
     solved = rolled.solve;

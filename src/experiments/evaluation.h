@@ -12,6 +12,8 @@
 //   fig6   success on fresh problems of the domain Algorithm 1 finds with |Q_v| = 1 … 5.
 //   table1 the composed tasks at 3–9 objects, ours from one demonstration each.
 //   scale  ours and the best BC baseline at 10, 12, 15 and 20 objects (within each task's range).
+// With `physics`, fig4's and table1's solves also run in the physical world (rows "execution":
+// "physical", cells ".../physical").
 //
 // Cells of two kinds: a "search" cell (experiment "search") runs one domain search; a "solve"
 // cell solves one test problem, and an `ours` solve depends on the search whose domain it uses.
@@ -55,6 +57,9 @@ struct EvaluationOptions {
   std::string scale_bc = "logical";  // the BC baseline of `scale`
   std::string model_path;            // empty: the shipped relevance estimators
   std::string policy_dir;            // empty: data/models/bc
+  // fig4's and table1's test problems solved again in the physical world (tamp::SolveOptions::
+  // physics), each beside its kinematic row. Not part of the protocol: a resumed run may add them.
+  bool physics = false;
 
   // Throws InputError for an unknown experiment, task or BC kind, or a value out of range.
   void check() const;
@@ -73,6 +78,7 @@ struct EvaluationCell {
   int demonstrations = 0;  // a search's (seeds seed + 500, seed + 501, …)
   std::uint64_t seed = 0;  // the problem's generator seed; the method's seed for a search
   int depends_on = -1;     // the search cell whose domain an `ours` solve uses
+  bool physical = false;   // a solve executed in the physical world
   bool is_search() const { return experiment == "search"; }
 };
 

@@ -29,6 +29,11 @@ struct Tally {
 // (experiment, task, method, validation, objects) -> tally, over solve rows.
 using Key = std::tuple<std::string, std::string, std::string, int, int>;
 
+// A method's rows executed in the physical world are tallied as this method.
+std::string physical(const std::string& method) {
+  return method + " (physical)";
+}
+
 std::map<Key, Tally> tally_solves(const std::vector<Json>& rows) {
   std::map<Key, Tally> out;
   for (const Json& r : rows) {
@@ -36,7 +41,10 @@ std::map<Key, Tally> tally_solves(const std::vector<Json>& rows) {
       continue;
     const std::string experiment = r["experiment"];
     const int validation = experiment == "fig6" ? r["validation"].get<int>() : 0;
-    Tally& t = out[{experiment, r["task"], r["method"], validation, r["objects"].get<int>()}];
+    const std::string method = r.value("execution", "kinematic") == "physical"
+                                   ? physical(r["method"].get<std::string>())
+                                   : r["method"].get<std::string>();
+    Tally& t = out[{experiment, r["task"], method, validation, r["objects"].get<int>()}];
     ++t.tried;
     t.solved += r["success"].get<bool>();
     t.time_s += r["time_s"].get<double>();
@@ -256,12 +264,15 @@ std::vector<EvaluationFigure> evaluation_figures(const std::vector<Json>& rows) 
     for (const std::string& task : names) {
       PlotPanel p = rate_panel(task, values_of(tallies, "fig4", false), "objects");
       p.reference = kPaperFig4Claim;
-      for (const std::string& m : kFig4Methods) {
-        PlotSeries s = rate_series(tallies, {"fig4", task, m, 0, 0},
-                                   values_of(tallies, "fig4", false), false, m, method_color(m));
-        if (!s.x.empty())
-          p.series.push_back(std::move(s));
-      }
+      for (const std::string& m : kFig4Methods)
+        for (const bool in_physics : {false, true}) {
+          PlotSeries s = rate_series(tallies, {"fig4", task, in_physics ? physical(m) : m, 0, 0},
+                                     values_of(tallies, "fig4", false), false,
+                                     in_physics ? physical(m) : m, method_color(m));
+          s.dashed = in_physics;
+          if (!s.x.empty())
+            p.series.push_back(std::move(s));
+        }
       panels.push_back(std::move(p));
     }
     out.push_back({"fig4", "fig4.svg",
@@ -333,6 +344,12 @@ std::vector<EvaluationFigure> evaluation_figures(const std::vector<Json>& rows) 
       PlotPanel p = rate_panel(task, ns, "objects");
       p.series.push_back(rate_series(tallies, {"table1", task, "ours", 0, 0}, ns, false, "ours",
                                      method_color("ours")));
+      if (PlotSeries s = rate_series(tallies, {"table1", task, physical("ours"), 0, 0}, ns, false,
+                                     physical("ours"), method_color("ours"));
+          !s.x.empty()) {
+        s.dashed = true;
+        p.series.push_back(std::move(s));
+      }
       for (const PaperTable1Row& paper : paper_table1()) {
         if (paper.task != task)
           continue;
@@ -415,8 +432,12 @@ std::string evaluation_report_html(const ResultsFile& results,
     for (const int n : ns)
       head.push_back(std::to_string(n));
     std::vector<std::vector<std::string>> cells;
+    std::vector<std::string> methods;  // each beside its physical rows, when there are some
+    for (const std::string& m : kFig4Methods)
+      for (const std::string& variant : {m, physical(m)})
+        methods.push_back(variant);
     for (const std::string& task : names) {
-      for (const std::string& m : kFig4Methods) {
+      for (const std::string& m : methods) {
         std::vector<std::string> line = {task, m};
         bool any = false;
         for (const int n : ns) {
@@ -434,8 +455,10 @@ std::string evaluation_report_html(const ResultsFile& results,
       }
     }
     body += "<h2>Fig. 4 — planning success, ours against behaviour cloning</h2>" + figure("fig4") +
-            "<p>Success (%) per basic task and object count. The paper gives Fig. 4 as a plot; "
-            "its text claims ours stays above 90 % up to nine objects.</p>" +
+            "<p>Success (%) per basic task and object count; rows marked (physical) are the same "
+            "problems executed in the physical world (MuJoCo: a step fails when its settled state "
+            "lacks its effects). The paper gives Fig. 4 as a plot; its text claims ours stays "
+            "above 90 % up to nine objects.</p>" +
             table(head, cells);
   }
 
@@ -524,10 +547,15 @@ std::string evaluation_report_html(const ResultsFile& results,
     std::vector<std::vector<std::string>> cells;
     for (const std::string& task : names) {
       std::vector<std::string> ours = {task, "ours"}, paper = {"", "paper"};
+      std::vector<std::string> in_physics = {"", physical("ours")};
+      bool any_physical = false;
       for (const int n : ns) {
         const auto it = tallies.find({"table1", task, "ours", 0, n});
         const double rate = it == tallies.end() ? kNaN : it->second.rate();
         ours.push_back(percent(rate));
+        const auto p = tallies.find({"table1", task, physical("ours"), 0, n});
+        any_physical = any_physical || p != tallies.end();
+        in_physics.push_back(p == tallies.end() ? "–" : percent(p->second.rate()));
         double published = kNaN;
         for (const PaperTable1Row& p : paper_table1())
           if (p.task == task && n >= 3 && n - 3 < static_cast<int>(p.success.size()))
@@ -540,11 +568,14 @@ std::string evaluation_report_html(const ResultsFile& results,
                           task, n, rate, published, rate - published));
       }
       cells.push_back(std::move(ours));
+      if (any_physical)
+        cells.push_back(std::move(in_physics));
       cells.push_back(std::move(paper));
     }
     body += "<h2>Table I — composed tasks</h2>" + figure("table1") +
-            "<p>Success (%) of the domain Algorithm 1 infers from one demonstration, next to the "
-            "paper's Table I.</p>" +
+            "<p>Success (%) of the domain Algorithm 1 infers from one demonstration, executed "
+            "kinematically and (physical) in the physical world, next to the paper's Table "
+            "I.</p>" +
             table(head, cells);
   }
 

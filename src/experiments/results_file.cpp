@@ -32,6 +32,7 @@ const std::vector<std::string>& result_columns() {
                                                    "tests",
                                                    "domain_set",
                                                    "domain",
+                                                   "execution",
                                                    "time_s"};
   return columns;
 }
@@ -103,6 +104,13 @@ ResultsFile results_from_json(const Json& json, const std::string& source) {
     checked["seed"] = row["seed"].unsigned_integer();
     checked["success"] = row["success"].boolean();
     checked["time_s"] = row["time_s"].number_in(0, 1e9);
+    // Added with physical execution (issue 26): rows of earlier files are kinematic.
+    checked["execution"] = "kinematic";
+    if (const auto execution = row.optional("execution")) {
+      checked["execution"] = execution->text();
+      if (checked["execution"] != "kinematic" && checked["execution"] != "physical")
+        execution->fail("expected \"kinematic\" or \"physical\"");
+    }
     if (checked["kind"] != "search" && checked["kind"] != "solve")
       row["kind"].fail("expected \"search\" or \"solve\"");
     const std::string method = checked["method"].get<std::string>();

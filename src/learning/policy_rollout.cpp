@@ -79,6 +79,8 @@ std::string to_string(RolloutResult::Stop stop) {
       return "time limit";
     case RolloutResult::Stop::kRuleBroken:
       return "rule broken";
+    case RolloutResult::Stop::kPhysicalFailure:
+      return "physical failure";
   }
   return "unknown";
 }
@@ -91,6 +93,7 @@ RolloutResult rollout(const tamp::Vocabulary& vocabulary, const world::Robot& ro
   tamp::SolveOptions solve_options;
   solve_options.time_limit = options.time_limit;
   solve_options.seed = options.seed;
+  solve_options.physics = options.physics;
   tamp::Execution run(vocabulary, robot, problem, solve_options);
   RolloutResult out;
   auto stop = [&](RolloutResult::Stop why, bool success, std::string reason) {
@@ -135,6 +138,8 @@ RolloutResult rollout(const tamp::Vocabulary& vocabulary, const world::Robot& ro
         return time_limit();
       if (r.outcome == tamp::Execution::Outcome::kRuleBroken)
         return stop(RolloutResult::Stop::kRuleBroken, false, r.reason);
+      if (r.outcome == tamp::Execution::Outcome::kPhysicsFailed)
+        return stop(RolloutResult::Stop::kPhysicalFailure, false, r.reason);
       ++out.rejected_tries;
       last_refusal = r.reason;
     }

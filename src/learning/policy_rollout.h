@@ -66,11 +66,14 @@ struct RolloutOptions {
   int step_budget = 30;    // decisions (each executes one step, or tries K and fails)
   double time_limit = 30;  // seconds for the whole rollout
   std::uint64_t seed = 0;  // of the skills' sampling
+  // Execute the steps in the physical world (tamp::SolveOptions::physics); a step that fails
+  // there ends the rollout, as it ends a strict solve.
+  std::optional<physics::PhysicsOptions> physics;
 };
 
 struct RolloutResult {
   tamp::SolveResult solve;  // success, plan, motion queries, time, reason, final scene
-  enum class Stop { kGoal, kStepBudget, kTimeLimit, kRuleBroken };
+  enum class Stop { kGoal, kStepBudget, kTimeLimit, kRuleBroken, kPhysicalFailure };
   Stop stop = Stop::kStepBudget;
   int decisions = 0;
   int rejected_tries = 0;  // ground actions the world refused

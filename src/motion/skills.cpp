@@ -682,6 +682,10 @@ std::vector<Scene> trajectory_frames(const Scene& start, const Trajectory& traje
         break;
     }
   }
+  return thin_frames(std::move(all), max_frames);
+}
+
+std::vector<Scene> thin_frames(std::vector<Scene> all, int max_frames) {
   if (max_frames <= 1 || static_cast<int>(all.size()) <= max_frames) {
     return all;
   }

@@ -176,5 +176,8 @@ class SkillLibrary {
 // Scenes along a trajectory (the start, then one per `every`-th dense state) for pictures.
 std::vector<world::Scene> trajectory_frames(const world::Scene& start, const Trajectory& trajectory,
                                             const world::Robot& robot, int max_frames);
+// At most `max_frames` of the scenes (all of them when max_frames <= 1), evenly spaced, the first
+// and the last kept.
+std::vector<world::Scene> thin_frames(std::vector<world::Scene> all, int max_frames);
 
 }  // namespace di::motion

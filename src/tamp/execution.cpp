@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "core/timer.h"
+#include "tamp/physical_check.h"
+
 namespace di::tamp {
 
 std::string step_text(const std::string& action, const std::vector<std::string>& args) {
@@ -47,7 +50,19 @@ Execution::Execution(const Vocabulary& vocabulary, const world::Robot& robot,
       rng_(options.seed),
       motion_planner_(options.motion),
       context_(robot, motion_planner_, rng_, options.skills),
-      scene_(problem.scene) {}
+      scene_(problem.scene) {
+  if (options.physics) {
+    Stopwatch clock;
+    physics_ = std::make_unique<physics::PhysicsWorld>(robot, problem.scene, *options.physics);
+    physics_->settle();
+    scene_ = physics_->scene();
+    result_.physics_s += clock.seconds();
+    result_.simulated_s = physics_->simulated_seconds();
+    result_.slept_s = physics_->slept_seconds();
+  }
+}
+
+Execution::~Execution() = default;
 
 Execution::StepResult Execution::step(const std::string& action,
                                       const std::vector<std::string>& args) {
@@ -58,15 +73,49 @@ Execution::StepResult Execution::step(const std::string& action,
   }
   const motion::SkillResult r =
       run_step(vocabulary_.skills(), action, scene_, args, context_, rng_,
-               options_.keep_trajectory ? nullptr : options_.memo, result_);
+               options_.keep_trajectory || physics_ ? nullptr : options_.memo, result_);
   if (!r.ok()) {
     return {Outcome::kSkillFailed, fmt::format("step {} {} failed: {}", result_.plan.size() + 1,
                                                step_text(action, args), r.reason)};
   }
+  if (physics_)
+    return physical_step(action, args, r);
   if (options_.keep_trajectory)
-    result_.steps.push_back({action, args, scene_, r.trajectory});
+    result_.steps.push_back({action, args, scene_, r.trajectory, r.scene, {}});
   result_.plan.push_back(step_text(action, args));
   scene_ = r.scene;
+  return rules_kept();
+}
+
+Execution::StepResult Execution::physical_step(const std::string& action,
+                                               const std::vector<std::string>& args,
+                                               const motion::SkillResult& skill) {
+  Stopwatch clock;
+  std::vector<world::Scene> frames;
+  std::vector<world::Scene>* sampled = options_.keep_trajectory ? &frames : nullptr;
+  const physics::ExecutionReport report =
+      physics_->execute(skill.trajectory, sampled, options_.physics_frame_period);
+  physics_->settle(sampled, options_.physics_frame_period);
+  world::Scene settled = physics_->scene();
+  result_.physics_s += clock.seconds();
+  result_.simulated_s = physics_->simulated_seconds();
+  result_.slept_s = physics_->slept_seconds();
+  const PhysicalVerdict verdict =
+      check_physical_step(vocabulary_, problem_, {scene_, skill.scene, settled, report});
+  if (options_.keep_trajectory)
+    result_.steps.push_back({action, args, scene_, skill.trajectory, settled, std::move(frames)});
+  result_.plan.push_back(step_text(action, args));
+  scene_ = std::move(settled);
+  if (!verdict.ok()) {
+    result_.physical_failure = std::string(to_string(verdict.failure));
+    return {Outcome::kPhysicsFailed, fmt::format("step {} {} failed in the physical world: {}",
+                                                 result_.plan.size(), result_.plan.back(),
+                                                 verdict.reason)};
+  }
+  return rules_kept();
+}
+
+Execution::StepResult Execution::rules_kept() const {
   for (const TaskRule& rule : problem_.rules) {
     if (auto broken = rule.violated(scene_)) {
       return {Outcome::kRuleBroken, fmt::format("step {} {} breaks the rule: {}",

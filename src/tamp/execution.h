@@ -5,6 +5,7 @@
 // method's steps, motion-planner queries and limits are counted alike.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "motion/planner.h"
 #include "motion/skills.h"
 #include "pddl/model.h"
+#include "physics/world.h"
 #include "tamp/problem.h"
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
@@ -28,12 +30,17 @@ class Execution {
  public:
   // `vocabulary`, `robot`, `problem` and `options` must outlive the execution. The deadline is
   // options.time_limit from now; the skills' random source is seeded with options.seed.
+  // With options.physics, the problem's scene is built in the physical world and settles first.
   Execution(const Vocabulary& vocabulary, const world::Robot& robot, const TampProblem& problem,
             const SolveOptions& options);
+  ~Execution();
   Execution(const Execution&) = delete;
   Execution& operator=(const Execution&) = delete;
 
-  enum class Outcome { kDone, kSkillFailed, kRuleBroken, kTimeLimit };
+  // kPhysicsFailed: the skill ran in the physical world but its settled state is not what the step
+  // should have made (tamp/physical_check.h); the step is part of the execution then, as the world
+  // has moved.
+  enum class Outcome { kDone, kSkillFailed, kRuleBroken, kTimeLimit, kPhysicsFailed };
   struct StepResult {
     Outcome outcome = Outcome::kDone;
     std::string reason;  // of a failure
@@ -64,6 +71,12 @@ class Execution {
   std::optional<std::string> initial_rule_broken() const;
 
  private:
+  // The skill's trajectory run in the physical world, the bodies settled, and the step checked.
+  StepResult physical_step(const std::string& action, const std::vector<std::string>& args,
+                           const motion::SkillResult& skill);
+  // kRuleBroken when the scene breaks one of the problem's rules, else kDone.
+  StepResult rules_kept() const;
+
   const Vocabulary& vocabulary_;
   const TampProblem& problem_;
   const SolveOptions& options_;
@@ -73,6 +86,7 @@ class Execution {
   motion::MotionPlanner motion_planner_;
   motion::SkillContext context_;
   SolveResult result_;
+  std::unique_ptr<physics::PhysicsWorld> physics_;
   world::Scene scene_;
 };
 

@@ -250,6 +250,14 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
         replanned = true;
         break;
       }
+      // The physical world moved on from what the plan expected: plan again from where it is.
+      if (r.outcome == Execution::Outcome::kPhysicsFailed && result.replans < options.replans) {
+        ++result.replans;
+        result.physical_failure.clear();
+        blocked.clear();
+        replanned = true;
+        break;
+      }
       if (r.outcome != Execution::Outcome::kDone)
         return run.finish(false, r.reason);
       if (k == 0)

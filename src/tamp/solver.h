@@ -18,6 +18,7 @@
 #include "motion/planner.h"
 #include "motion/skills.h"
 #include "pddl/model.h"
+#include "physics/options.h"
 #include "pddl/parser.h"
 #include "planner/planner.h"
 #include "tamp/problem.h"
@@ -46,8 +47,17 @@ struct SolveOptions {
   // The task planner's planner::Options::tie_breaking_seed (off: the grounding's order).
   std::optional<std::uint64_t> planner_tie_breaking_seed;
   // Answers skills from this memo when it has seen the step (not owned; ignored with
-  // keep_trajectory, as the memo keeps no trajectories).
+  // keep_trajectory or physics, as the memo keeps no trajectories).
   SkillMemo* memo = nullptr;
+  // Execute every step in the physical world (physics/world.h) instead of kinematically: the
+  // initial scene settles first, each skill's trajectory runs there and the bodies settle, and
+  // the next step starts from the settled scene. A step whose settled state lacks its expected
+  // effects, or breaks a goal atom already reached, fails the solve with the reason
+  // (tamp/physical_check.h); success is the goal on the settled state. Unset: kinematic.
+  std::optional<physics::PhysicsOptions> physics;
+  // With physics and keep_trajectory, a scene of the physical execution every this many simulated
+  // seconds (for demonstrations and pictures).
+  double physics_frame_period = 0.25;
 };
 
 struct ExecutedStep {
@@ -55,6 +65,10 @@ struct ExecutedStep {
   std::vector<std::string> args;
   world::Scene before;  // the scene when the step was triggered
   motion::Trajectory trajectory;
+  world::Scene after;  // the scene it left: the skill's, or the physical one settled
+  // Physical executions only: scenes sampled along it (SolveOptions::physics_frame_period), the
+  // settled one last.
+  std::vector<world::Scene> frames;
 };
 
 struct SolveResult {
@@ -73,7 +87,14 @@ struct SolveResult {
   double planning_s = 0.0;
   double motion_s = 0.0;
   std::string reason;  // why it failed; empty on success
-  world::Scene final_scene;
+  world::Scene final_scene;  // with physics: where the bodies ended, also after a failed step
+  // Physical executions only: what failed (PhysicalFailure's names: "fell", "slipped", "toppled",
+  // "pushed another body", "other"; empty when no step failed physically), the simulated time
+  // and the part of it slept through, and the wall-clock time spent simulating (also in time_s).
+  std::string physical_failure;
+  double simulated_s = 0.0;
+  double slept_s = 0.0;  // of simulated_s, moves slept through (physics::PhysicsOptions)
+  double physics_s = 0.0;
 };
 
 // Throws InputError unless every type, predicate and action of `domain` is in the vocabulary of

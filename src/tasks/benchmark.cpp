@@ -22,13 +22,15 @@ double median(std::vector<double> v) {
 }  // namespace
 
 ProblemOutcome run_oracle_problem(const tamp::TampSolver& solver, const std::string& task,
-                                  int objects, std::uint64_t seed, double time_limit, int replans) {
+                                  int objects, std::uint64_t seed, double time_limit, int replans,
+                                  const std::optional<physics::PhysicsOptions>& physics) {
   const pddl::Domain& domain = oracle_domain(task);
   const tamp::TampProblem problem = generate(task, objects, seed);
   tamp::SolveOptions options;
   options.time_limit = time_limit;
   options.replans = replans;
   options.seed = seed;
+  options.physics = physics;
   const tamp::SolveResult r = solver.solve(domain, problem, options);
   ProblemOutcome out;
   out.task = task;
@@ -41,6 +43,8 @@ ProblemOutcome run_oracle_problem(const tamp::TampSolver& solver, const std::str
   out.planner_calls = r.planner_calls;
   out.plan_length = static_cast<int>(r.plan.size());
   out.reason = r.reason;
+  out.physical_failure = r.physical_failure;
+  out.simulated_s = r.simulated_s;
   if (r.success) {
     pddl::Problem initial;
     std::string why;
@@ -77,7 +81,8 @@ TasksBenchResult run_tasks_benchmark(const tamp::Vocabulary& vocabulary,
          n <= std::min(options.max_objects, info.max_objects); ++n) {
       for (int s = 0; s < options.problems; ++s) {
         ProblemOutcome o = run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(s),
-                                              options.time_limit, options.replans);
+                                              options.time_limit, options.replans,
+                                              options.physics);
         ++summary.problems;
         if (o.success && o.valid_plan)
           ++summary.solved;

@@ -5,8 +5,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "physics/options.h"
 
 namespace di::tamp {
 class TampSolver;
@@ -22,6 +25,8 @@ struct TasksBenchOptions {
   int problems = 10;  // per task and object count, seeds 0 .. problems-1
   double time_limit = 30.0;
   int replans = 0;
+  // Execute in the physical world (tamp::SolveOptions::physics) instead of kinematically.
+  std::optional<physics::PhysicsOptions> physics;
 };
 
 struct ProblemOutcome {
@@ -36,6 +41,8 @@ struct ProblemOutcome {
   int planner_calls = 0;
   int plan_length = 0;
   std::string reason;
+  std::string physical_failure;  // tamp::SolveResult's, with physics
+  double simulated_s = 0.0;
 };
 
 struct TaskSummary {
@@ -58,7 +65,8 @@ struct TasksBenchResult {
 // One oracle solve with `solver` and plan validation.
 ProblemOutcome run_oracle_problem(const tamp::TampSolver& solver, const std::string& task,
                                   int objects, std::uint64_t seed, double time_limit,
-                                  int replans = 0);
+                                  int replans = 0,
+                                  const std::optional<physics::PhysicsOptions>& physics = {});
 
 // The grid, solved with `vocabulary`'s classifiers and skills and the shipped Panda.
 TasksBenchResult run_tasks_benchmark(

@@ -211,6 +211,8 @@ struct CollisionChecker::Impl {
       if (q.hit) {
         return {-2, -(q.env + 10)};
       }
+      if (!options.self_collision)
+        return {-1, -1};
       for (int i : attached_checks) {
         TightObject* o = parts[static_cast<std::size_t>(i)].object.get();
         if (attached->overlaps(*o) && narrow(attached.get(), o)) {
@@ -218,6 +220,8 @@ struct CollisionChecker::Impl {
         }
       }
     }
+    if (!options.self_collision)
+      return {-1, -1};
     for (const auto& [i, j] : self_pairs) {
       TightObject* a = parts[static_cast<std::size_t>(i)].object.get();
       TightObject* b = parts[static_cast<std::size_t>(j)].object.get();

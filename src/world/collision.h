@@ -18,6 +18,9 @@ namespace di::world {
 
 struct CollisionOptions {
   double margin = 0.005;  // metres
+  // Also the robot's links against each other (and a grasped body against them); false: only
+  // against the scene (a clearance check, where the margin would make neighbouring links touch).
+  bool self_collision = true;
 };
 
 class CollisionChecker {

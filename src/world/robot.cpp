@@ -46,6 +46,7 @@ struct Robot::Impl {
   KDL::Chain chain;
   std::vector<SegmentModel> segments;
   JointVector lower, upper, home;
+  JointVector velocity = JointVector::Zero(), effort = JointVector::Zero();
   std::vector<std::string> joint_names;  // of the revolute joints, base first
   std::vector<RobotLink> links;
   std::vector<FingerJoint> fingers;
@@ -132,6 +133,43 @@ std::vector<PlacedShape> link_geometry(const urdf::Link& link, const std::string
   return out;
 }
 
+RobotJoint joint_of(const urdf::Joint& j) {
+  RobotJoint out;
+  out.name = j.name;
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      out.kind = RobotJoint::Kind::Revolute;
+      break;
+    case urdf::Joint::PRISMATIC:
+      out.kind = RobotJoint::Kind::Prismatic;
+      break;
+    default:
+      out.kind = RobotJoint::Kind::Fixed;
+  }
+  out.origin = to_eigen(j.parent_to_joint_origin_transform);
+  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  out.axis = axis.norm() > 0 ? axis.normalized() : Eigen::Vector3d::UnitZ();
+  if (j.type == urdf::Joint::CONTINUOUS) {
+    out.lower = -std::numbers::pi;
+    out.upper = std::numbers::pi;
+  }
+  if (j.limits) {
+    if (j.type != urdf::Joint::CONTINUOUS) {
+      out.lower = j.limits->lower;
+      out.upper = j.limits->upper;
+    }
+    out.velocity = j.limits->velocity;
+    out.effort = j.limits->effort;
+  }
+  if (j.mimic) {
+    out.mimic = j.mimic->joint_name;
+    out.mimic_multiplier = j.mimic->multiplier;
+    out.mimic_offset = j.mimic->offset;
+  }
+  return out;
+}
+
 void wrap_into_limits(JointVector& q, const JointVector& lo, const JointVector& hi) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   for (int i = 0; i < kArmDof; ++i) {
@@ -184,6 +222,8 @@ Robot Robot::load(const std::string& urdf_path, const std::string& base_link,
     rl.frame = frame;
     rl.parent = parent;
     rl.finger = finger;
+    if (l.parent_joint && parent >= 0)
+      rl.joint = joint_of(*l.parent_joint);
     rl.geometry = link_geometry(l, urdf_path);
     link_index[l.name] = static_cast<int>(impl->links.size());
     impl->links.push_back(std::move(rl));
@@ -224,6 +264,16 @@ Robot Robot::load(const std::string& urdf_path, const std::string& base_link,
   for (int i = 0; i < kArmDof; ++i) {
     impl->lower[i] = lo[i];
     impl->upper[i] = hi[i];
+  }
+  {
+    int i = 0;
+    for (const RobotLink& l : impl->links) {
+      if (l.joint.kind == RobotJoint::Kind::Revolute) {
+        impl->velocity[i] = l.joint.velocity;
+        impl->effort[i] = l.joint.effort;
+        ++i;
+      }
+    }
   }
   impl->tcp_frame = static_cast<int>(joints.size());
   int frame = impl->tcp_frame + 1;
@@ -328,6 +378,12 @@ bool Robot::within_limits(const JointVector& q) const {
 
 const std::vector<std::string>& Robot::joint_names() const {
   return impl_->joint_names;
+}
+const JointVector& Robot::velocity_limits() const {
+  return impl_->velocity;
+}
+const JointVector& Robot::effort_limits() const {
+  return impl_->effort;
 }
 
 void Robot::check_configuration(const JointVector& q, double gripper,

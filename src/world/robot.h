@@ -13,6 +13,23 @@
 
 namespace di::world {
 
+// The joint that moves a link relative to its parent link, as the URDF gives it: for engines that
+// rebuild the robot's kinematic tree (the physics layer's MuJoCo model).
+struct RobotJoint {
+  enum class Kind { Fixed, Revolute, Prismatic };
+  std::string name;  // empty for the base link
+  Kind kind = Kind::Fixed;
+  // The joint frame in the parent link's frame at zero joint value (the child link's frame then).
+  Pose origin = Pose::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the joint frame
+  double lower = 0.0, upper = 0.0;                  // radians or metres
+  double velocity = 0.0;                            // the URDF's limit, rad/s or m/s; 0 if none
+  double effort = 0.0;                              // N m or N; 0 if none
+  // The joint this one mimics, if any: its value times the multiplier plus the offset.
+  std::string mimic;
+  double mimic_multiplier = 1.0, mimic_offset = 0.0;
+};
+
 // One rigid body of the robot with its collision geometry (in the link frame).
 struct RobotLink {
   std::string name;
@@ -23,6 +40,7 @@ struct RobotLink {
   // Fingers move with the gripper width instead of the arm joints.
   bool finger = false;
   std::vector<PlacedShape> geometry;
+  RobotJoint joint;  // from the parent link; Fixed with an identity origin for the base
 };
 
 struct IkOptions {
@@ -53,6 +71,9 @@ class Robot {
   static constexpr double kLimitTolerance = 1e-9;
   // The revolute joints' names, base first (the order of JointVector).
   const std::vector<std::string>& joint_names() const;
+  // The URDF's velocity and effort limits of the revolute joints (0 where it gives none).
+  const JointVector& velocity_limits() const;
+  const JointVector& effort_limits() const;
   // Throws InputError "<where>: joint 4 (panda_joint4) is 0.5 rad, outside the limits of panda
   // [-3.0718, -0.0698]" unless q is within the joint limits and the gripper opening within
   // [0, max_gripper_width()]. For loaders of configurations (a scene's start, a demonstration's

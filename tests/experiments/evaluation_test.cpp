@@ -145,6 +145,38 @@ TEST(EvaluationCells, BadOptionsAreRefusedByName) {
   EXPECT_THROW(Evaluation{o}, InputError);
 }
 
+TEST(EvaluationCells, WithPhysicsFig4AndTable1SolveEachProblemAgainInThePhysicalWorld) {
+  EvaluationOptions o = small_options();
+  const Evaluation kinematic(o);
+  o.physics = true;
+  const Evaluation both(o);
+  std::set<std::string> keys;
+  for (const EvaluationCell& c : kinematic.cells())
+    keys.insert(c.key);
+  std::size_t physical = 0;
+  for (const EvaluationCell& c : both.cells()) {
+    if (!c.physical) {
+      EXPECT_TRUE(keys.count(c.key)) << c.key;  // the kinematic cells are the same
+      continue;
+    }
+    ++physical;
+    EXPECT_TRUE(c.experiment == "fig4" || c.experiment == "table1") << c.key;
+    ASSERT_GE(c.key.size(), 9u);
+    EXPECT_EQ(c.key.substr(c.key.size() - 9), "/physical");
+    // Beside a kinematic cell of the same problem and method.
+    EXPECT_TRUE(keys.count(c.key.substr(0, c.key.size() - 9))) << c.key;
+    if (c.method == "ours")
+      EXPECT_EQ(both.cells()[static_cast<std::size_t>(c.depends_on)].method, "ours");
+  }
+  std::size_t fig4_and_table1 = 0;
+  for (const EvaluationCell& c : kinematic.cells())
+    fig4_and_table1 += c.experiment == "fig4" || c.experiment == "table1";
+  EXPECT_EQ(physical, fig4_and_table1);
+  EXPECT_EQ(both.cells().size(), kinematic.cells().size() + physical);
+  // The protocol does not change: a resumed run may add the physical cells.
+  EXPECT_EQ(both.options().protocol_json(), kinematic.options().protocol_json());
+}
+
 TEST(EvaluationRun, ABcSolveIsTheSameRowTwiceAndHasEveryColumn) {
   EvaluationOptions o = small_options();
   o.experiments = {"fig4"};
@@ -369,6 +401,7 @@ Json sample_row(const std::string& cell, const std::string& experiment, const st
       {"tests", 0},
       {"domain_set", "{on, holding | pick, stack}"},
       {"domain", experiment == "search" ? "(define (domain d)\n  (:requirements :strips))" : ""},
+      {"execution", "kinematic"},
       {"time_s", 0.25}};
 }
 
@@ -425,6 +458,14 @@ TEST(ResultsFiles, RoundTripAndCorruptFilesAreRefusedByName) {
   bad = results_json(file);
   bad["rows"].push_back(bad["rows"][0]);
   refused(bad.dump(), "twice");
+  bad = results_json(file);
+  bad["rows"][0]["execution"] = "teleported";
+  refused(bad.dump(), "rows[0].execution");
+  // Files from before physical execution have no such column: their rows are kinematic.
+  Json old_file = results_json(file);
+  old_file["rows"][0].erase("execution");
+  write_json_file(path, old_file);
+  EXPECT_EQ(read_results(path).rows, file.rows);
   std::filesystem::remove(path);
 }
 
@@ -477,6 +518,47 @@ TEST(EvaluationFigures, EachExperimentWithRowsHasAFigureAndTheReportShowsThemAll
   EXPECT_NE(html.find("cook-and-plate at 8 objects: 50 % against the paper's 40 % (+10 points)"),
             std::string::npos);
   EXPECT_NE(html.find("data-figures-loaded"), std::string::npos);
+}
+
+// The report's HTML table row of cells `line`, as evaluation_report_html writes them.
+std::string table_row(const std::vector<std::string>& line) {
+  std::string out = "<tr>";
+  for (const std::string& cell : line)
+    out += "<td>" + cell + "</td>";
+  return out + "</tr>";
+}
+
+TEST(EvaluationFigures, TheReportShowsPhysicalSuccessBesideKinematicForFig4AndTable1) {
+  std::vector<Json> rows;
+  for (const bool success : {true, false}) {
+    const std::string i = success ? "a" : "b";
+    rows.push_back(sample_row("fig4/" + i, "fig4", "stacking", "ours", 3, true));
+    Json physical = sample_row("fig4/" + i + "/physical", "fig4", "stacking", "ours", 3, success);
+    physical["execution"] = "physical";
+    rows.push_back(physical);
+    rows.push_back(sample_row("t/" + i, "table1", "cook-and-plate", "ours", 5, true));
+    physical = sample_row("t/" + i + "/physical", "table1", "cook-and-plate", "ours", 5, false);
+    physical["execution"] = "physical";
+    rows.push_back(physical);
+  }
+  ResultsFile file;
+  file.rows = rows;
+  const std::vector<EvaluationFigure> figures = evaluation_figures(rows);
+  const std::string html = evaluation_report_html(file, figures, {"0.1", "here", "gcc", "cmd"});
+  // fig4: ours 100 % kinematically, 50 % physically, in adjacent rows.
+  const std::size_t kinematic = html.find(table_row({"stacking", "ours", "100"}));
+  const std::size_t physical = html.find(table_row({"stacking", "ours (physical)", "50"}));
+  ASSERT_NE(kinematic, std::string::npos) << html;
+  ASSERT_NE(physical, std::string::npos) << html;
+  EXPECT_LT(kinematic, physical);
+  // Table I: ours 100 %, ours (physical) 0 %, then the paper's row.
+  EXPECT_NE(html.find(table_row({"cook-and-plate", "ours", "100"}) +
+                      table_row({"", "ours (physical)", "0"})),
+            std::string::npos)
+      << html;
+  for (const EvaluationFigure& f : figures)
+    if (f.experiment == "fig4" || f.experiment == "table1")
+      EXPECT_NE(f.svg.find("ours (physical)"), std::string::npos) << f.file;
 }
 
 RC_GTEST_PROP(WilsonInterval, HoldsTheObservedRateWithinZeroAndOne, ()) {

@@ -1,3 +1,4 @@
 di_add_test(tamp_test
   SOURCES vocabulary_test.cpp solver_test.cpp problem_io_test.cpp skill_memo_test.cpp
+          physical_execution_test.cpp
   LIBS di_tasks di_tamp)

@@ -1,0 +1,63 @@
+// The settings of the physical world: MuJoCo's integration and contact model, the materials of
+// bodies that do not say theirs, the arm's and the gripper's control, and when bodies count as
+// settled.
+#pragma once
+
+namespace di::physics {
+
+struct PhysicsOptions {
+  double timestep = 0.005;  // seconds
+  // Contacts as MuJoCo's documentation advises for grasps held by friction: elliptic friction
+  // cones, a large friction-to-normal impedance ratio, the Newton solver with a tight tolerance,
+  // and the no-slip post-processor.
+  double impratio = 10.0;
+  int noslip_iterations = 0;
+  int solver_iterations = 50;
+  double solver_tolerance = 1e-8;
+  // solref's time constant of every contact (seconds, at least two timesteps): how soft contacts
+  // are; with critical damping, a body at rest sinks about g (1 - impedance) t^2 into its support.
+  double contact_timeconst = 0.01;
+  // solimp's impedance of a contact at rest (MuJoCo's default is 0.9, rising to 0.95 with depth;
+  // here to 1 - (1 - this) / 10): the closer to 1, the less a contact gives, in depth and in
+  // friction. At 0.9 a block held in the fingers crept down them at 4 mm/s and a pile of food
+  // leaned until it fell at six items; at 0.99 neither.
+  double contact_impedance = 0.99;
+  // Materials: a body's "friction" and "mass" properties when it has them, else these.
+  double body_friction = 0.7;
+  double body_density = 700.0;  // kg/m^3 (wood, packaged food)
+  double table_friction = 0.7;  // the table and the fixtures
+  double finger_friction = 1.2; // rubber pads
+  double torsional_friction = 0.01;  // metres: the fingers' resistance to a body turning between them
+  // The arm tracks its reference with computed torque (the model's own inertia and gravity) plus a
+  // PD correction of this natural frequency (Hz), critically damped, within the joints' efforts.
+  double tracking_frequency = 15.0;
+  // Fractions of the Panda's joint velocity and acceleration limits the trajectories use: with
+  // the hand empty, and carrying a body (at full speed a food item carried sideways turned out of
+  // the fingers, one in four piles of nine fell; at half speed none did).
+  double velocity_scale = 1.0;
+  double acceleration_scale = 1.0;
+  double carry_velocity_scale = 0.5;
+  double carry_acceleration_scale = 0.5;
+  // The gripper: each finger pushes with at most grip_force (N) and moves at most finger_speed
+  // (m/s, set by the fingers' damping).
+  double grip_force = 30.0;
+  double finger_speed = 0.08;
+  // Settled: every free body slower than these (m/s, rad/s) for settle_quiet seconds; at least
+  // settle_min, at most settle_cap simulated seconds. The fingers have closed (or opened) when
+  // they have moved slower than finger_quiet for settle_quiet seconds.
+  double settle_linear = 0.004;
+  double settle_angular = 0.05;
+  double settle_quiet = 0.05;
+  double settle_min = 0.0;
+  double settle_cap = 3.0;
+  double finger_quiet = 0.002;
+  // A move of the empty hand while every body rests is slept through, not stepped, when every
+  // part of the arm keeps this much room (m) from every body and fixture all along it: nothing
+  // can touch anything, so nothing can happen but the arm's going (MuJoCo 2.2.2 has no sleeping
+  // bodies of its own). 0: every move is stepped.
+  double sleep_clearance = 0.03;
+  // The fingers close (or open) until they stop, at most this long (seconds).
+  double gripper_cap = 1.5;
+};
+
+}  // namespace di::physics
