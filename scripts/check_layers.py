@@ -10,7 +10,8 @@ The table below is the one place the rule lives; it quotes the "uses" column of 
   | planner     | pddl                                                       |
   | world       | core, Eigen, urdfdom, orocos-kdl, FCL, cairo               |
   | motion      | world, OMPL                                                |
-  | tamp        | pddl, planner, world, motion                               |
+  | physics     | motion, MuJoCo                                             |
+  | tamp        | pddl, planner, world, motion, physics                      |
   | tasks       | tamp                                                       |
   | demo        | tamp                                                       |
   | inference   | tamp, demo, planner                                        |
@@ -20,7 +21,8 @@ The table below is the one place the rule lives; it quotes the "uses" column of 
 
 A layer may use what the layers it uses may use (tamp uses pddl, so it may include core/), so the
 allowed set is the transitive closure of that column. Third-party libraries are kept where DESIGN.md
-keeps them: libtorch inside learning, OMPL inside motion, FCL and KDL inside world.
+keeps them: libtorch inside learning, OMPL inside motion, FCL and KDL inside world, MuJoCo inside
+physics (issue 26: "a physics world, its own layer ..., behind a pimpl like the other engines").
 
 Usage: check_layers.py [SRC_DIR]       check a tree (default: the src/ beside this script)
        check_layers.py --self-test     check that the check refuses a bad include (a temporary tree)
@@ -39,21 +41,22 @@ USES = {
     "planner": ["pddl"],
     "world": ["core"],
     "motion": ["world"],
-    "tamp": ["pddl", "planner", "world", "motion"],
+    "physics": ["motion"],
+    "tamp": ["pddl", "planner", "world", "motion", "physics"],
     "tasks": ["tamp"],
     "demo": ["tamp"],
     "inference": ["tamp", "demo", "planner"],
     "learning": ["tamp", "tasks", "demo", "inference"],
-    "experiments": ["core", "pddl", "planner", "world", "motion", "tamp", "tasks", "demo",
-                    "inference", "learning"],
-    "cli": ["core", "pddl", "planner", "world", "motion", "tamp", "tasks", "demo", "inference",
-            "learning", "experiments"],
+    "experiments": ["core", "pddl", "planner", "world", "motion", "physics", "tamp", "tasks",
+                    "demo", "inference", "learning"],
+    "cli": ["core", "pddl", "planner", "world", "motion", "physics", "tamp", "tasks", "demo",
+            "inference", "learning", "experiments"],
 }
 
 # Third-party headers (by the first component of their include path) and the one layer that may
 # include them.
 CONTAINED = {"torch": "learning", "ATen": "learning", "ompl": "motion", "fcl": "world",
-             "kdl": "world"}
+             "kdl": "world", "mujoco": "physics"}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^">]+)[">]')
 

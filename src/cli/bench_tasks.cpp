@@ -22,14 +22,16 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
   if (flags.physics)
     options.physics = physics::PhysicsOptions{};
   int failures = 0;
-  std::map<std::string, int> failures_by_reason;  // physical failures by what happened
+  // Failures by what happened: a physical failure's reason (tamp::PhysicalFailure), a limit, or
+  // "not physical" (a skill or the task planner failed, or the goal was false at the end).
+  std::map<std::string, int> failures_by_reason;
   Json failed = Json::array();
   const tasks::TasksBenchResult r = tasks::run_tasks_benchmark(
       tamp::Vocabulary::standard(), options, [&](const tasks::ProblemOutcome& o) {
         if (!(o.success && o.valid_plan)) {
           ++failures;
           const std::string kind = o.physical_failure.empty()
-                                       ? (o.limit_hit ? "limit" : "kinematic")
+                                       ? (o.limit_hit ? "limit" : "not physical")
                                        : o.physical_failure;
           ++failures_by_reason[kind];
           failed.push_back({{"task", o.task},

@@ -7,9 +7,12 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "core/error.h"
 #include "demo/fields.h"
+#include "world/scene_io.h"
 
 namespace di::demo::bop {
 
@@ -49,6 +52,18 @@ double rounded(double x, double unit) {
 
 Json vector_to_json(const Eigen::Vector3d& v, double unit) {
   return {rounded(v.x(), unit), rounded(v.y(), unit), rounded(v.z(), unit)};
+}
+
+// A translation in millimetres within the scene's coordinate range (world::kMaxCoordinate metres),
+// so that no later average or transform of it overflows.
+template <typename Where>
+Eigen::Vector3d checked_translation(const Eigen::Vector3d& t_mm, const Where& where) {
+  const double limit_mm = world::kMaxCoordinate * 1000.0;
+  if (!(t_mm.cwiseAbs().maxCoeff() <= limit_mm)) {
+    fail(where(), fmt::format("translation ({:.6g}, {:.6g}, {:.6g}) mm is beyond {:.0f} m",
+                              t_mm.x(), t_mm.y(), t_mm.z(), world::kMaxCoordinate));
+  }
+  return t_mm;
 }
 
 world::Pose make_pose(const Eigen::Matrix3d& r, const Eigen::Vector3d& t_mm) {
@@ -112,8 +127,10 @@ class GtReader : public nlohmann::json_sax<Json> {
   bool start_object(std::size_t) override {
     if (enter_skipped())
       return true;
-    if (state_ == kList)
+    if (state_ == kList) {
       have_ = 0;
+      other_keys_.clear();
+    }
     return step({{kStart, kTop}, {kList, kDetection}});
   }
   bool end_object() override {
@@ -125,13 +142,15 @@ class GtReader : public nlohmann::json_sax<Json> {
     const std::size_t i = f.detections.size();
     Detection d;
     d.obj_id = obj_id_;
-    d.model_to_camera =
-        make_pose(checked_rotation(r_,
-                                   [&] {
-                                     return fmt::format("{} (obj_id {}): cam_R_m2c",
-                                                        pose_where(source_, f.id, i), obj_id_);
-                                   }),
-                  t_);
+    d.model_to_camera = make_pose(
+        checked_rotation(r_,
+                         [&] {
+                           return fmt::format("{} (obj_id {}): cam_R_m2c",
+                                              pose_where(source_, f.id, i), obj_id_);
+                         }),
+        checked_translation(t_, [&] {
+          return fmt::format("{} (obj_id {}): cam_t_m2c", pose_where(source_, f.id, i), obj_id_);
+        }));
     f.detections.push_back(d);
     state_ = kList;
     return true;
@@ -158,7 +177,9 @@ class GtReader : public nlohmann::json_sax<Json> {
     if (state_ == kTop) {
       int id = -1;
       const auto [ptr, ec] = std::from_chars(k.data(), k.data() + k.size(), id);
-      if (k.empty() || ec != std::errc() || ptr != k.data() + k.size() || id < 0)
+      // A frame id given twice stops the stream: the document reader refuses the duplicate key.
+      if (k.empty() || ec != std::errc() || ptr != k.data() + k.size() || id < 0 ||
+          !seen_ids_.insert(id).second)
         return false;
       frames.push_back({id, {}});
       state_ = kFrame;
@@ -166,14 +187,17 @@ class GtReader : public nlohmann::json_sax<Json> {
     }
     if (state_ != kDetection)
       return false;
-    if (k == "obj_id")
-      state_ = kExpectId;
-    else if (k == "cam_R_m2c")
-      state_ = kExpectR;
-    else if (k == "cam_t_m2c")
-      state_ = kExpectT;
-    else
+    // A field given twice stops the stream too (see above).
+    if (k == "obj_id" || k == "cam_R_m2c" || k == "cam_t_m2c") {
+      const int bit = k == "obj_id" ? 1 : k == "cam_R_m2c" ? 2 : 4;
+      if ((have_ & bit) != 0)
+        return false;
+      state_ = k == "obj_id" ? kExpectId : k == "cam_R_m2c" ? kExpectR : kExpectT;
+    } else if (!other_keys_.insert(k).second) {
+      return false;
+    } else {
       state_ = kSkipValue;
+    }
     return true;
   }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
@@ -263,8 +287,10 @@ class GtReader : public nlohmann::json_sax<Json> {
 
   const std::string& source_;
   State state_ = kStart;
-  int skip_ = 0;  // depth inside a skipped value
-  int have_ = 0;  // bits: obj_id, R, t
+  int skip_ = 0;                      // depth inside a skipped value
+  int have_ = 0;                      // bits: obj_id, R, t
+  std::set<std::string> other_keys_;  // of the detection being read
+  std::set<int> seen_ids_;            // frame ids
   int obj_id_ = 0;
   int count_ = 0;
   Eigen::Matrix3d r_ = Eigen::Matrix3d::Zero();
@@ -285,7 +311,9 @@ Json rotation_to_json(const Eigen::Matrix3d& r) {
   return out;
 }
 
-std::vector<GtFrame> read_scene_gt(const Json& json, const std::string& source) {
+namespace {
+
+std::vector<GtFrame> scene_gt_from_document(const Json& json, const std::string& source) {
   if (!json.is_object())
     fail(source, "expected an object mapping each im_id to its list of object poses");
   std::vector<GtFrame> frames;
@@ -303,8 +331,9 @@ std::vector<GtFrame> read_scene_gt(const Json& json, const std::string& source) 
       d.obj_id = integer(member(list[i], "obj_id", wi), wi + ": obj_id");
       const Eigen::Matrix3d r = rotation_from_json(
           member(list[i], "cam_R_m2c", wi), fmt::format("{} (obj_id {}): cam_R_m2c", wi, d.obj_id));
-      const Eigen::Vector3d t =
-          vec3_from_json(member(list[i], "cam_t_m2c", wi), wi + ": cam_t_m2c");
+      const std::string wt = fmt::format("{} (obj_id {}): cam_t_m2c", wi, d.obj_id);
+      const Eigen::Vector3d t = checked_translation(
+          vec3_from_json(member(list[i], "cam_t_m2c", wi), wt), [&] { return wt; });
       d.model_to_camera = make_pose(r, t);
       f.detections.push_back(d);
     }
@@ -313,15 +342,36 @@ std::vector<GtFrame> read_scene_gt(const Json& json, const std::string& source) 
   return sorted_frames(std::move(frames), source);
 }
 
+std::map<int, CameraFrame> scene_camera_from_document(const Json& json, const std::string& source);
+std::map<int, Eigen::Vector3d> models_info_from_document(const Json& json,
+                                                         const std::string& source);
+
+}  // namespace
+
+std::vector<GtFrame> read_scene_gt(const Json& json, const std::string& source) {
+  return with_file_located(source, [&] { return scene_gt_from_document(json, source); });
+}
+
 std::vector<GtFrame> read_scene_gt_text(const std::string& text, const std::string& source) {
-  GtReader reader(source);
-  if (Json::sax_parse(text, &reader) && reader.done()) {
-    return sorted_frames(std::move(reader.frames), source);
-  }
-  return read_scene_gt(parse_json(text, source), source);
+  return with_file_located(source, [&] {
+    GtReader reader(source);
+    if (Json::sax_parse(text, &reader) && reader.done())
+      return sorted_frames(std::move(reader.frames), source);
+    return scene_gt_from_document(parse_json(text, source), source);
+  });
 }
 
 std::map<int, CameraFrame> read_scene_camera(const Json& json, const std::string& source) {
+  return with_file_located(source, [&] { return scene_camera_from_document(json, source); });
+}
+
+std::map<int, Eigen::Vector3d> read_models_info(const Json& json, const std::string& source) {
+  return with_file_located(source, [&] { return models_info_from_document(json, source); });
+}
+
+namespace {
+
+std::map<int, CameraFrame> scene_camera_from_document(const Json& json, const std::string& source) {
   if (!json.is_object())
     fail(source, "expected an object mapping each im_id to its camera");
   std::map<int, CameraFrame> out;
@@ -335,8 +385,10 @@ std::map<int, CameraFrame> read_scene_camera(const Json& json, const std::string
     if (has_r != has_t)
       fail(w, "cam_R_w2c and cam_t_w2c come together (one of them is missing)");
     if (has_r) {
-      c.world_to_camera = make_pose(rotation_from_json(cam["cam_R_w2c"], w + ": cam_R_w2c"),
-                                    vec3_from_json(cam["cam_t_w2c"], w + ": cam_t_w2c"));
+      c.world_to_camera =
+          make_pose(rotation_from_json(cam["cam_R_w2c"], w + ": cam_R_w2c"),
+                    checked_translation(vec3_from_json(cam["cam_t_w2c"], w + ": cam_t_w2c"),
+                                        [&] { return w + ": cam_t_w2c"; }));
     }
     if (!out.emplace(c.id, c).second)
       fail(source, fmt::format("frame {} is listed twice", c.id));
@@ -344,7 +396,8 @@ std::map<int, CameraFrame> read_scene_camera(const Json& json, const std::string
   return out;
 }
 
-std::map<int, Eigen::Vector3d> read_models_info(const Json& json, const std::string& source) {
+std::map<int, Eigen::Vector3d> models_info_from_document(const Json& json,
+                                                         const std::string& source) {
   if (!json.is_object())
     fail(source, "expected an object mapping each obj_id to its model's information");
   std::map<int, Eigen::Vector3d> out;
@@ -360,6 +413,8 @@ std::map<int, Eigen::Vector3d> read_models_info(const Json& json, const std::str
   }
   return out;
 }
+
+}  // namespace
 
 Json scene_gt_to_json(const std::vector<GtFrame>& frames) {
   Json out = Json::object();

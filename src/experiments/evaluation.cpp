@@ -109,10 +109,9 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
     }
   }
   const auto solves = [&](const std::string& experiment, const tasks::TaskInfo& t,
-                          const std::string& method, int objects, int q, bool physical = false) {
+                          const std::string& method, int objects, int q) {
     for (int i = 0; i < o.problems_per_count; ++i) {
       EvaluationCell c;
-      c.physical = physical;
       c.experiment = experiment;
       c.task = t.name;
       c.method = method;
@@ -125,18 +124,15 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
       c.key = experiment == "fig6"
                   ? fmt::format("{}/{}/{}/q{}/n{}/i{}", experiment, t.name, method, q, objects, i)
                   : fmt::format("{}/{}/{}/n{}/i{}", experiment, t.name, method, objects, i);
-      if (physical)
-        c.key += "/physical";
       list.add(std::move(c));
     }
   };
   if (wanted("fig4")) {
-    for (const bool physical : {false, true})
-      for (const auto* t : basic)
-        for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid"})
-          for (int n = std::max(o.min_objects, t->min_objects);
-               n <= std::min(o.max_objects, t->max_objects) && (o.physics || !physical); ++n)
-            solves("fig4", *t, m, n, o.validation, physical);
+    for (const auto* t : basic)
+      for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid"})
+        for (int n = std::max(o.min_objects, t->min_objects);
+             n <= std::min(o.max_objects, t->max_objects); ++n)
+          solves("fig4", *t, m, n, o.validation);
   }
   if (wanted("fig6")) {
     for (const auto* t : basic)
@@ -146,11 +142,10 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
           solves("fig6", *t, "ours", n, q);
   }
   if (wanted("table1")) {
-    for (const bool physical : {false, true})
-      for (const auto* t : composed)
-        for (int n = std::max({3, o.min_objects, t->min_objects});
-             n <= std::min(o.max_objects, t->max_objects) && (o.physics || !physical); ++n)
-          solves("table1", *t, "ours", n, o.validation, physical);
+    for (const auto* t : composed)
+      for (int n = std::max({3, o.min_objects, t->min_objects});
+           n <= std::min(o.max_objects, t->max_objects); ++n)
+        solves("table1", *t, "ours", n, o.validation);
   }
   if (wanted("scale")) {
     for (const auto* t : basic)
@@ -180,7 +175,6 @@ Json base_row(const EvaluationCell& c) {
           {"tests", 0},
           {"domain_set", ""},
           {"domain", ""},
-          {"execution", c.physical ? "physical" : "kinematic"},
           {"time_s", 0.0}};
 }
 
@@ -189,6 +183,13 @@ Json base_row(const EvaluationCell& c) {
 const std::vector<std::string>& experiment_names() {
   static const std::vector<std::string> names = {"fig4", "fig5", "fig6", "table1", "scale"};
   return names;
+}
+
+std::vector<std::string> evaluation_output_files() {
+  std::vector<std::string> files = {"results.json", "results.csv", "report.html"};
+  for (const std::string& e : experiment_names())
+    files.push_back(e + ".svg");
+  return files;
 }
 
 void EvaluationOptions::check() const {
@@ -294,6 +295,31 @@ Evaluation::Evaluation(EvaluationOptions options) : options_(std::move(options))
 
 Evaluation::~Evaluation() = default;
 
+void Evaluation::check_resumed_row(const Json& row, const std::string& where) const {
+  const std::string key = row.at("cell").get<std::string>();
+  const auto cell = std::find_if(all_cells_.begin(), all_cells_.end(),
+                                 [&](const EvaluationCell& c) { return c.key == key; });
+  if (cell == all_cells_.end())
+    throw InputError(fmt::format("{}: cell '{}' is not a cell of this protocol", where, key));
+  const Json expected = base_row(*cell);
+  for (const char* field : {"experiment", "kind", "task", "method", "objects", "seed", "validation",
+                            "demonstrations"}) {
+    if (row.at(field) != expected.at(field)) {
+      throw InputError(fmt::format("{}: {} is {}, but cell '{}' has {}", where, field,
+                                   row.at(field).dump(), key, expected.at(field).dump()));
+    }
+  }
+  const std::string domain = row.at("domain").get<std::string>();
+  if (!domain.empty()) {
+    try {
+      tamp::check_domain(resources_->vocabulary.signature(),
+                         pddl::parse_domain(domain, where + ": domain"));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: domain: {}", where, e.what()));
+    }
+  }
+}
+
 Json Evaluation::run(std::size_t index, const Json* dependency) const {
   const EvaluationCell& c = cells_.at(index);
   const Resources& r = *resources_;
@@ -355,8 +381,6 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     tamp::SolveOptions so;
     so.time_limit = options_.time_limit;
     so.seed = c.seed;
-    if (c.physical)
-      so.physics = physics::PhysicsOptions{};
     solved = r.solver.solve(domain, problem, so);
   } else {
     const learning::BcPolicy& policy = r.policy(c.task, c.method.substr(3));
@@ -364,8 +388,6 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     ro.step_budget = learning::oracle_step_budget(r.vocabulary, problem).value_or(30 * c.objects);
     ro.time_limit = options_.time_limit;
     ro.seed = c.seed;
-    if (c.physical)
-      ro.physics = physics::PhysicsOptions{};
     const learning::RolloutResult rolled =
         learning::rollout(r.vocabulary, r.solver.robot(), problem, policy, ro);
     solved = rolled.solve;

@@ -12,8 +12,6 @@
 //   fig6   success on fresh problems of the domain Algorithm 1 finds with |Q_v| = 1 … 5.
 //   table1 the composed tasks at 3–9 objects, ours from one demonstration each.
 //   scale  ours and the best BC baseline at 10, 12, 15 and 20 objects (within each task's range).
-// With `physics`, fig4's and table1's solves also run in the physical world (rows "execution":
-// "physical", cells ".../physical").
 //
 // Cells of two kinds: a "search" cell (experiment "search") runs one domain search; a "solve"
 // cell solves one test problem, and an `ours` solve depends on the search whose domain it uses.
@@ -37,6 +35,9 @@ namespace di::experiments {
 
 // In the report's order.
 const std::vector<std::string>& experiment_names();  // fig4, fig5, fig6, table1, scale
+// Every file evaluate may write into its --out folder: results.json, results.csv, report.html and
+// one <experiment>.svg per experiment.
+std::vector<std::string> evaluation_output_files();
 
 struct EvaluationOptions {
   std::vector<std::string> experiments;  // empty: all of experiment_names()
@@ -57,9 +58,6 @@ struct EvaluationOptions {
   std::string scale_bc = "logical";  // the BC baseline of `scale`
   std::string model_path;            // empty: the shipped relevance estimators
   std::string policy_dir;            // empty: data/models/bc
-  // fig4's and table1's test problems solved again in the physical world (tamp::SolveOptions::
-  // physics), each beside its kinematic row. Not part of the protocol: a resumed run may add them.
-  bool physics = false;
 
   // Throws InputError for an unknown experiment, task or BC kind, or a value out of range.
   void check() const;
@@ -78,7 +76,6 @@ struct EvaluationCell {
   int demonstrations = 0;  // a search's (seeds seed + 500, seed + 501, …)
   std::uint64_t seed = 0;  // the problem's generator seed; the method's seed for a search
   int depends_on = -1;     // the search cell whose domain an `ours` solve uses
-  bool physical = false;   // a solve executed in the physical world
   bool is_search() const { return experiment == "search"; }
 };
 
@@ -99,6 +96,12 @@ class Evaluation {
   // Runs one cell and returns its results@1 row. `dependency` is the row of cells()[c].depends_on
   // (null when it has none). Thread-safe; the row depends on the cell alone, but for time_s.
   Json run(std::size_t c, const Json* dependency) const;
+
+  // A row of a results file being resumed, checked before any work: its cell is one of
+  // all_cells(), the row's identity (experiment, kind, task, method, objects, seed, validation,
+  // demonstrations) is that cell's, and a search row's domain, which solves will use, is PDDL of
+  // the vocabulary. Throws InputError naming `where` ("results.json: rows[12]") otherwise.
+  void check_resumed_row(const Json& row, const std::string& where) const;
 
  private:
   struct Resources;

@@ -1,9 +1,8 @@
 #include "experiments/physics_benchmark.h"
 
-#include <time.h>
-
 #include <algorithm>
 
+#include "core/cpu_time.h"
 #include "core/timer.h"
 #include "physics/world.h"
 #include "tamp/solver.h"
@@ -13,11 +12,6 @@ namespace di::experiments {
 
 namespace {
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 SolveTiming time_solve(const tamp::TampProblem& problem, const std::string& execution,
                        const tamp::SolveOptions& options) {

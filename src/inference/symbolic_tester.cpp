@@ -1,30 +1,19 @@
 #include "inference/symbolic_tester.h"
 
 #include <algorithm>
+#include <span>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
 #include "inference/domain_builder.h"
+#include "pddl/validator.h"
 
 namespace di::inference {
 
 namespace {
 
-using State = std::set<pddl::GroundAtom>;
-
-pddl::GroundAtom ground(const pddl::Atom& atom, const std::vector<pddl::ObjectId>& args) {
-  pddl::GroundAtom g{atom.predicate, {}};
-  for (const pddl::Term& t : atom.args)
-    g.args.push_back(t.is_parameter() ? args.at(static_cast<std::size_t>(t.index)) : t.index);
-  return g;
-}
-
-bool holds(const State& state, const pddl::GroundAtom& atom) {
-  if (atom.predicate == pddl::kEquality)
-    return atom.args.size() == 2 && atom.args[0] == atom.args[1];
-  return state.count(atom) > 0;
-}
+using pddl::State;
 
 // Why the step cannot be applied, or nullopt when it can.
 std::optional<std::string> check_step(const pddl::Domain& domain, const pddl::Problem& problem,
@@ -39,21 +28,9 @@ std::optional<std::string> check_step(const pddl::Domain& domain, const pddl::Pr
       return fmt::format("object '{}' cannot bind to {} of '{}'", o.name, action.parameters[i].name,
                          action.name);
   }
-  for (const pddl::Literal& l : action.precondition) {
-    pddl::GroundAtom g = ground(l.atom, step.args);
-    if (holds(state, g) != l.positive)
-      return fmt::format("precondition {} is false",
-                         to_string(domain, problem, pddl::GroundLiteral{g, l.positive}));
-  }
+  if (const auto g = pddl::false_precondition(domain, state, step))
+    return fmt::format("precondition {} is false", to_string(domain, problem, *g));
   return std::nullopt;
-}
-
-void apply(const pddl::Domain& domain, State& state, const pddl::PlanStep& step) {
-  const pddl::Action& action = domain.actions.at(static_cast<std::size_t>(step.action));
-  for (const pddl::Atom& a : action.delete_effects)
-    state.erase(ground(a, step.args));
-  for (const pddl::Atom& a : action.add_effects)
-    state.insert(ground(a, step.args));
 }
 
 tamp::NamedAtom named(const pddl::Domain& domain, const pddl::Problem& problem,
@@ -66,9 +43,9 @@ tamp::NamedAtom named(const pddl::Domain& domain, const pddl::Problem& problem,
 }
 
 tamp::LogicalState named(const pddl::Domain& domain, const pddl::Problem& problem,
-                         const State& state) {
+                         std::span<const pddl::GroundAtom> atoms) {
   tamp::LogicalState out;
-  for (const pddl::GroundAtom& a : state)
+  for (const pddl::GroundAtom& a : atoms)
     out.insert(named(domain, problem, a));
   return out;
 }
@@ -80,27 +57,35 @@ std::string step_text(const pddl::Domain& domain, const pddl::Problem& problem,
 
 }  // namespace
 
-tamp::Signature signature_of(const pddl::Domain& domain) {
+tamp::Signature signature_of(const pddl::Domain& domain, const pddl::DomainSource* source) {
   tamp::Signature s;
   s.types.name = domain.name + "-types";
   s.types.requirements = {":strips", ":typing"};
   s.types.types = domain.types;
-  auto element = [&](const std::string& name, const std::vector<pddl::Parameter>& params) {
+  s.types.constants = domain.constants;
+  auto element = [&](const std::string& name, const std::vector<pddl::Parameter>& params,
+                     const std::vector<SourceLocation>* where, std::size_t index) {
     tamp::ElementSignature e{name, {}};
     for (const pddl::Parameter& p : params) {
-      if (p.types.size() != 1)
-        throw InputError(
-            fmt::format("'{}': parameter {} has an (either ...) type, which a "
-                        "vocabulary signature cannot express",
-                        name, p.name));
+      if (p.types.size() != 1) {
+        const std::string what = fmt::format(
+            "'{}': parameter {} has an (either ...) type, which a vocabulary signature cannot "
+            "express",
+            name, p.name);
+        if (where && index < where->size())
+          throw InputError((*where)[index], what);
+        throw InputError(what);
+      }
       e.parameter_types.push_back(domain.types.at(static_cast<std::size_t>(p.types[0])).name);
     }
     return e;
   };
-  for (const pddl::Predicate& p : domain.predicates)
-    s.predicates.push_back(element(p.name, p.parameters));
-  for (const pddl::Action& a : domain.actions)
-    s.actions.push_back(element(a.name, a.parameters));
+  for (std::size_t i = 0; i < domain.predicates.size(); ++i)
+    s.predicates.push_back(element(domain.predicates[i].name, domain.predicates[i].parameters,
+                                   source ? &source->predicates : nullptr, i));
+  for (std::size_t i = 0; i < domain.actions.size(); ++i)
+    s.actions.push_back(element(domain.actions[i].name, domain.actions[i].parameters,
+                                source ? &source->actions : nullptr, i));
   return s;
 }
 
@@ -121,32 +106,45 @@ LogicalProblem logical_problem_of(const pddl::Domain& domain, const pddl::Proble
   return out;
 }
 
+demo::LogicalTrajectory logical_trajectory(const pddl::Domain& domain, const pddl::Problem& problem,
+                                           const pddl::Trace& trace) {
+  demo::LogicalTrajectory out;
+  for (const pddl::Object& o : problem.objects)
+    out.objects.push_back(
+        tamp::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
+  std::vector<tamp::LogicalState> states;
+  for (const auto& s : trace.states)
+    states.push_back(named(domain, problem, s));
+  out.initial = states.front();
+  out.final = states.back();
+  for (std::size_t i = 0; i < trace.actions.size(); ++i) {
+    const pddl::PlanStep& step = trace.actions[i];
+    demo::LogicalStep ls;
+    ls.action = domain.actions.at(static_cast<std::size_t>(step.action)).name;
+    for (const pddl::ObjectId o : step.args)
+      ls.args.push_back(pddl::object_at(domain, problem, o).name);
+    ls.pre_image = states[i];
+    ls.post_image = states[i + 1];
+    out.steps.push_back(std::move(ls));
+  }
+  return out;
+}
+
 demo::LogicalTrajectory record_trajectory(const pddl::Domain& domain, const pddl::Problem& problem,
                                           const pddl::Plan& plan) {
-  if (!domain.constants.empty())
-    throw InputError("record_trajectory: domains with constants are not supported");
-  demo::LogicalTrajectory t;
-  for (const pddl::Object& o : problem.objects)
-    t.objects.push_back(
-        tamp::ObjectDecl{o.name, domain.types.at(static_cast<std::size_t>(o.type)).name});
+  pddl::Trace trace;
   State state(problem.init.begin(), problem.init.end());
-  t.initial = named(domain, problem, state);
+  trace.states.emplace_back(state.begin(), state.end());
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const pddl::PlanStep& step = plan[i];
     if (auto why = check_step(domain, problem, state, step))
       throw InputError(fmt::format("record_trajectory: step {} {}: {}", i + 1,
                                    step_text(domain, problem, step), *why));
-    demo::LogicalStep ls;
-    ls.action = domain.actions.at(static_cast<std::size_t>(step.action)).name;
-    for (pddl::ObjectId o : step.args)
-      ls.args.push_back(pddl::object_at(domain, problem, o).name);
-    ls.pre_image = named(domain, problem, state);
-    apply(domain, state, step);
-    ls.post_image = named(domain, problem, state);
-    t.steps.push_back(std::move(ls));
+    pddl::apply(domain, state, step);
+    trace.actions.push_back(step);
+    trace.states.emplace_back(state.begin(), state.end());
   }
-  t.final = named(domain, problem, state);
-  return t;
+  return logical_trajectory(domain, problem, trace);
 }
 
 SymbolicTester::SymbolicTester(pddl::Domain reference, std::vector<LogicalProblem> problems,
@@ -208,10 +206,10 @@ std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
     if (auto why = check_step(reference_, world, state, step))
       return fmt::format("step {} {} fails in the world: {}", i + 1,
                          step_text(reference_, world, step), *why);
-    apply(reference_, state, step);
+    pddl::apply(reference_, state, step);
   }
   for (const pddl::GroundLiteral& g : world.goal)
-    if (holds(state, g.atom) != g.positive)
+    if (!pddl::holds(state, g))
       return fmt::format("plan of {} steps ends with goal {} false", r.plan.size(),
                          to_string(reference_, world, g));
   return {};

@@ -23,6 +23,7 @@
 #include "demo/logical.h"
 #include "inference/tester.h"
 #include "pddl/model.h"
+#include "pddl/parser.h"
 #include "planner/planner.h"
 #include "tamp/signature.h"
 
@@ -38,12 +39,19 @@ struct LogicalProblem {
   bool operator==(const LogicalProblem&) const = default;
 };
 
-// The signature of a domain's predicates and actions, with its type hierarchy. Throws InputError on
-// an (either ...) parameter type, which a vocabulary signature cannot express.
-tamp::Signature signature_of(const pddl::Domain& domain);
+// The signature of a domain's predicates and actions, with its type hierarchy and constants. Throws
+// InputError on an (either ...) parameter type, which a vocabulary signature cannot express (at the
+// element's location when `source` says where the domain declared it).
+tamp::Signature signature_of(const pddl::Domain& domain,
+                             const pddl::DomainSource* source = nullptr);
 
 // A PDDL problem as a LogicalProblem. Throws InputError on a negative goal literal.
 LogicalProblem logical_problem_of(const pddl::Domain& domain, const pddl::Problem& problem);
+
+// The logical trajectory of a trace: the problem's objects, its states by name, each action with
+// the state before it as its pre-image and the state after it as its post-image.
+demo::LogicalTrajectory logical_trajectory(const pddl::Domain& domain, const pddl::Problem& problem,
+                                           const pddl::Trace& trace);
 
 // Executes `plan` in `domain` from the problem's initial state and records the logical trajectory:
 // every step with its pre-image (state before) and post-image (state after), as the classifiers of

@@ -59,11 +59,13 @@ std::vector<RankedAction> rank_ground_actions(const tamp::Signature& signature,
 }
 
 std::optional<int> oracle_step_budget(const tamp::Vocabulary& vocabulary,
-                                      const tamp::TampProblem& problem) {
+                                      const tamp::TampProblem& problem, const Deadline& deadline) {
   if (problem.task.empty())
     return std::nullopt;
+  tamp::SolveOptions options;
+  options.deadline = deadline;
   const auto plan =
-      tamp::initial_task_plan(vocabulary, tasks::oracle_domain(problem.task), problem, {});
+      tamp::initial_task_plan(vocabulary, tasks::oracle_domain(problem.task), problem, options);
   if (!plan)
     return std::nullopt;
   return std::max(1, 3 * static_cast<int>(plan->size()));
@@ -79,8 +81,6 @@ std::string to_string(RolloutResult::Stop stop) {
       return "time limit";
     case RolloutResult::Stop::kRuleBroken:
       return "rule broken";
-    case RolloutResult::Stop::kPhysicalFailure:
-      return "physical failure";
   }
   return "unknown";
 }
@@ -93,7 +93,7 @@ RolloutResult rollout(const tamp::Vocabulary& vocabulary, const world::Robot& ro
   tamp::SolveOptions solve_options;
   solve_options.time_limit = options.time_limit;
   solve_options.seed = options.seed;
-  solve_options.physics = options.physics;
+  solve_options.deadline = options.deadline;
   tamp::Execution run(vocabulary, robot, problem, solve_options);
   RolloutResult out;
   auto stop = [&](RolloutResult::Stop why, bool success, std::string reason) {
@@ -138,8 +138,6 @@ RolloutResult rollout(const tamp::Vocabulary& vocabulary, const world::Robot& ro
         return time_limit();
       if (r.outcome == tamp::Execution::Outcome::kRuleBroken)
         return stop(RolloutResult::Stop::kRuleBroken, false, r.reason);
-      if (r.outcome == tamp::Execution::Outcome::kPhysicsFailed)
-        return stop(RolloutResult::Stop::kPhysicalFailure, false, r.reason);
       ++out.rejected_tries;
       last_refusal = r.reason;
     }

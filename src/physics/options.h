@@ -9,9 +9,10 @@ struct PhysicsOptions {
   double timestep = 0.005;  // seconds
   // Contacts as MuJoCo's documentation advises for grasps held by friction: elliptic friction
   // cones, a large friction-to-normal impedance ratio, the Newton solver with a tight tolerance,
-  // and the no-slip post-processor.
+  // and the no-slip post-processor (run only while the fingers grip: PhysicsWorld turns it off
+  // otherwise, as it costs a second pass over every contact).
   double impratio = 10.0;
-  int noslip_iterations = 0;
+  int noslip_iterations = 10;
   int solver_iterations = 50;
   double solver_tolerance = 1e-8;
   // solref's time constant of every contact (seconds, at least two timesteps): how soft contacts

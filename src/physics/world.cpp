@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -12,6 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/cpu_time.h"
 #include "core/timer.h"
 #include "motion/planner.h"
 #include "world/collision.h"
@@ -59,12 +58,6 @@ mjModel* compile(const std::string& xml) {
   return m;
 }
 
-// This thread's processor time: what the steps cost on one core, whatever else the machine runs.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 world::Pose pose_of(const mjtNum* pos, const mjtNum* quat) {
   world::Pose p = world::Pose::Identity();
@@ -297,7 +290,9 @@ struct PhysicsWorld::Impl {
     world::Scene s = scene;
     for (std::size_t b = 0; b < s.bodies.size(); ++b)
       s.bodies[b].pose = body_pose(static_cast<int>(b));
-    s.robot.joints = arm_joints();
+    // MuJoCo's joint limits are soft: a joint pressed against one passes it by a fraction of a
+    // milliradian, which the configuration checks of scenes and demonstrations would refuse.
+    s.robot.joints = arm_joints().cwiseMax(robot.lower()).cwiseMin(robot.upper());
     s.robot.gripper = std::clamp(gripper_width(), 0.0, robot.max_gripper_width());
     s.robot.attached.reset();
     if (const int h = held(); h >= 0)

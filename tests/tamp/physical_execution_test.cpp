@@ -108,7 +108,8 @@ TEST(PhysicalExecution, ABlockPlacedHalfOffItsSupportTopplesAndTheStepFails) {
   EXPECT_FALSE(overhanging.holds(r.final_scene, {"on", {"b1", "b0"}}));
   EXPECT_EQ(r.plan.size(), 2u);
   // With its centre over the support it stands.
-  const TampSolver centred(with_stack(overhanging_stack(0.1)));
+  const Vocabulary nearly_centred = with_stack(overhanging_stack(0.1));
+  const TampSolver centred(nearly_centred);
   const SolveResult ok = centred.solve(tasks::oracle_domain("stacking"), p, physical());
   EXPECT_TRUE(ok.success) << ok.reason;
 }
