@@ -254,17 +254,18 @@ int run_physics_bench(const PhysicsBenchFlags& flags) {
   if (flags.json) {
     fmt::print("{}\n", j.dump());
   } else {
-    fmt::print("{:<16} {:>6} {:>11} {:>11} {:>14} {:>15} {:>9}\n", "scene", "bodies",
-               "simulated_s", "cpu_s", "x real (cpu)", "x real (wall)", "contacts");
+    fmt::print("{:<16} {:>6} {:>11} {:>11} {:>14} {:>15} {:>9}\n", "scene", "bodies", "simulated_s",
+               "cpu_s", "x real (cpu)", "x real (wall)", "contacts");
     for (const experiments::SceneRate& s : r.scenes)
       fmt::print("{:<16} {:>6} {:>11.1f} {:>11.3f} {:>14.1f} {:>15.1f} {:>9}\n", s.task, s.bodies,
                  s.simulated_s, s.cpu_s, s.cpu_rate(), s.wall_rate(), s.peak_contacts);
     fmt::print("\n{}:\n", r.problem);
     for (const experiments::SolveTiming& t : r.solves)
-      fmt::print("  {:<30} {:<7} wall {:>7.3f} s, cpu {:>7.3f} s, simulated {:>6.1f} s ({:.1f} s "
-                 "slept through){}\n",
-                 t.execution, t.solved ? "solved" : "failed", t.wall_s, t.cpu_s, t.simulated_s,
-                 t.slept_s, t.solved ? "" : ": " + t.reason);
+      fmt::print(
+          "  {:<30} {:<7} wall {:>7.3f} s, cpu {:>7.3f} s, simulated {:>6.1f} s ({:.1f} s "
+          "slept through){}\n",
+          t.execution, t.solved ? "solved" : "failed", t.wall_s, t.cpu_s, t.simulated_s, t.slept_s,
+          t.solved ? "" : ": " + t.reason);
     if (j.contains("physical_over_kinematic_wall"))
       fmt::print("  physical / kinematic: {:.1f}x wall, {:.1f}x cpu\n",
                  j["physical_over_kinematic_wall"].get<double>(),
@@ -463,8 +464,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
 
   auto phys = std::make_shared<PhysicsBenchFlags>();
   CLI::App* phys_cmd = bench->add_subcommand(
-      "physics", "The physical world's real-time factor per task scene, and one solve timed "
-                 "kinematically and physically");
+      "physics",
+      "The physical world's real-time factor per task scene, and one solve timed "
+      "kinematically and physically");
   auto phys_checked = std::make_shared<FlagSet>(*phys_cmd);
   phys_checked->json(phys->json);
   phys_cmd->add_option("--task", phys->options.tasks, "Scenes of these tasks (default: all)");

@@ -193,12 +193,12 @@ Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
           {"limit_hit", r.limit_hit},
           {"reason", r.success ? Json(nullptr) : Json(r.reason)},
           {"render", render.empty() ? Json(nullptr) : Json(render)},
-          {"physics", r.simulated_s > 0 ? Json{{"simulated_s", r.simulated_s},
-                                               {"physics_s", r.physics_s},
-                                               {"failure", r.physical_failure.empty()
-                                                               ? Json(nullptr)
-                                                               : Json(r.physical_failure)}}
-                                        : Json(nullptr)}};
+          {"physics", r.simulated_s > 0
+                          ? Json{{"simulated_s", r.simulated_s},
+                                 {"physics_s", r.physics_s},
+                                 {"failure", r.physical_failure.empty() ? Json(nullptr)
+                                                                        : Json(r.physical_failure)}}
+                          : Json(nullptr)}};
 }
 
 void add_all_commands(CLI::App& app, int& exit_code) {

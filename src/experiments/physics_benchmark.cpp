@@ -12,7 +12,6 @@ namespace di::experiments {
 
 namespace {
 
-
 SolveTiming time_solve(const tamp::TampProblem& problem, const std::string& execution,
                        const tamp::SolveOptions& options) {
   SolveTiming t;

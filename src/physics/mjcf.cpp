@@ -179,10 +179,12 @@ std::string scene_mjcf(const world::Robot& robot, const world::Scene& scene,
   x += fmt::format("  <size nconmax=\"{}\" njmax=\"{}\" nstack=\"{}\"/>\n", 100 + 20 * bodies,
                    njmax, 50000 + 400 * njmax);
   x += fmt::format(
-      "  <default>\n    <geom condim=\"3\" friction=\"{} 0.005 0.0001\" solref=\"{} 1\" solimp=\"{}\"/>\n"
+      "  <default>\n    <geom condim=\"3\" friction=\"{} 0.005 0.0001\" solref=\"{} 1\" "
+      "solimp=\"{}\"/>\n"
       "  </default>\n",
       num(o.table_friction), num(o.contact_timeconst),
-      fmt::format("{} {} 0.001", num(o.contact_impedance), num(1 - (1 - o.contact_impedance) / 10)));
+      fmt::format("{} {} 0.001", num(o.contact_impedance),
+                  num(1 - (1 - o.contact_impedance) / 10)));
   x += "  <worldbody>\n";
   // The table's top is a plane (MuJoCo collides cylinders with a plane analytically, with a box
   // only by multi-point MPR at twice the cost of the whole step); a body whose centre leaves the

@@ -25,10 +25,11 @@ struct PhysicsOptions {
   double contact_impedance = 0.99;
   // Materials: a body's "friction" and "mass" properties when it has them, else these.
   double body_friction = 0.7;
-  double body_density = 700.0;  // kg/m^3 (wood, packaged food)
-  double table_friction = 0.7;  // the table and the fixtures
-  double finger_friction = 1.2; // rubber pads
-  double torsional_friction = 0.01;  // metres: the fingers' resistance to a body turning between them
+  double body_density = 700.0;   // kg/m^3 (wood, packaged food)
+  double table_friction = 0.7;   // the table and the fixtures
+  double finger_friction = 1.2;  // rubber pads
+  // Metres: the fingers' resistance to a body turning between them.
+  double torsional_friction = 0.01;
   // The arm tracks its reference with computed torque (the model's own inertia and gravity) plus a
   // PD correction of this natural frequency (Hz), critically damped, within the joints' efforts.
   double tracking_frequency = 15.0;

@@ -6,16 +6,16 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <optional>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "core/cpu_time.h"
 #include "core/timer.h"
 #include "motion/planner.h"
-#include "world/collision.h"
 #include "physics/mjcf.h"
 #include "physics/timing.h"
+#include "world/collision.h"
 #include "world/state.h"
 
 namespace di::physics {
@@ -58,11 +58,11 @@ mjModel* compile(const std::string& xml) {
   return m;
 }
 
-
 world::Pose pose_of(const mjtNum* pos, const mjtNum* quat) {
   world::Pose p = world::Pose::Identity();
   p.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-  p.linear() = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+  p.linear() =
+      Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
   return p;
 }
 
@@ -123,8 +123,8 @@ struct PhysicsWorld::Impl {
   std::vector<int> body_qpos;   // and its first position
   std::vector<char> off_table;  // its centre has left the table's footprint
   std::vector<GeomOwner> geom_owner;
-  std::vector<int> geom_body;   // scene body of each MuJoCo geom, -1 for others
-  std::vector<int> geom_finger; // finger (index into fingers) of each geom, -1 for others
+  std::vector<int> geom_body;    // scene body of each MuJoCo geom, -1 for others
+  std::vector<int> geom_finger;  // finger (index into fingers) of each geom, -1 for others
 
   JointLimits limits, carry_limits;
   double kp = 0.0, kd = 0.0;
@@ -314,9 +314,9 @@ struct PhysicsWorld::Impl {
     world::Scene now = scene_now();
     now.robot.gripper = std::max(now.robot.gripper, 2 * finger_target);
     if (!clearance)
-      clearance.emplace(robot, now,
-                        world::CollisionOptions{.margin = options.sleep_clearance,
-                                                .self_collision = false});
+      clearance.emplace(
+          robot, now,
+          world::CollisionOptions{.margin = options.sleep_clearance, .self_collision = false});
     else
       clearance->set_scene(now);
     const int bad = motion::check_path(*clearance, path, kSleepCheckStep);
@@ -435,10 +435,10 @@ ExecutionReport PhysicsWorld::execute(const motion::Trajectory& trajectory,
     if (++watch_counter % 10 != 0)
       return;
     const world::Pose tcp = w.tcp();
-    report.tracking_error =
-        std::max(report.tracking_error,
-                 (tcp.translation() - world::tcp_world(w.scene, w.robot, w.reference.q).translation())
-                     .norm());
+    report.tracking_error = std::max(
+        report.tracking_error,
+        (tcp.translation() - world::tcp_world(w.scene, w.robot, w.reference.q).translation())
+            .norm());
     if (w.grasped < 0)
       return;
     const world::Pose in_tcp = tcp.inverse() * w.body_pose(w.grasped);
@@ -479,8 +479,7 @@ ExecutionReport PhysicsWorld::execute(const motion::Trajectory& trajectory,
         w.gripping = true;
         const double t0 = w.d->time;
         double quiet = 0.0;
-        while (w.d->time - t0 < w.options.gripper_cap &&
-               quiet < w.options.settle_quiet) {
+        while (w.d->time - t0 < w.options.gripper_cap && quiet < w.options.settle_quiet) {
           w.step();
           quiet = w.fastest_finger() < w.options.finger_quiet ? quiet + w.options.timestep : 0.0;
           sample();

@@ -118,9 +118,9 @@ Execution::StepResult Execution::physical_step(const std::string& action,
   scene_ = std::move(settled);
   if (!verdict.ok()) {
     result_.physical_failure = std::string(to_string(verdict.failure));
-    return {Outcome::kPhysicsFailed, fmt::format("step {} {} failed in the physical world: {}",
-                                                 result_.plan.size(), result_.plan.back(),
-                                                 verdict.reason)};
+    return {Outcome::kPhysicsFailed,
+            fmt::format("step {} {} failed in the physical world: {}", result_.plan.size(),
+                        result_.plan.back(), verdict.reason)};
   }
   return rules_kept();
 }

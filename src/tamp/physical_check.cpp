@@ -61,22 +61,21 @@ PhysicalVerdict explain(const PhysicalStep& s, int body, const std::string& what
             fmt::format("{} slipped out of the fingers before it was released (it ended {}): {}",
                         name, where(), what)};
   if (s.report.slip > kSlipDistance && handled(s, body))
-    return {PhysicalFailure::kSlipped,
-            fmt::format("{} slipped {:.1f} cm in the fingers: {}", name, 100 * s.report.slip, what)};
+    return {PhysicalFailure::kSlipped, fmt::format("{} slipped {:.1f} cm in the fingers: {}", name,
+                                                   100 * s.report.slip, what)};
   const bool other = !handled(s, body);
   if (angle > kToppledAngle)
-    return {PhysicalFailure::kToppled,
-            fmt::format("{}{} toppled (tilted {:.0f} degrees, {}): {}",
-                        other ? "another body was pushed: " : "", name,
-                        angle * 180 / std::numbers::pi, where(), what)};
+    return {PhysicalFailure::kToppled, fmt::format("{}{} toppled (tilted {:.0f} degrees, {}): {}",
+                                                   other ? "another body was pushed: " : "", name,
+                                                   angle * 180 / std::numbers::pi, where(), what)};
   if (other && distance > kMovedDistance)
     return {PhysicalFailure::kPushed,
             fmt::format("pushed another body: {} moved {:.1f} cm: {}", name, 100 * distance, what)};
   if (settled.pose.translation().z() < planned.pose.translation().z() - kMovedDistance)
-    return {PhysicalFailure::kFell, fmt::format("{} fell (it ended {:.1f} cm lower, {}): {}", name,
-                                                100 * (planned.pose.translation().z() -
-                                                       settled.pose.translation().z()),
-                                                where(), what)};
+    return {PhysicalFailure::kFell,
+            fmt::format("{} fell (it ended {:.1f} cm lower, {}): {}", name,
+                        100 * (planned.pose.translation().z() - settled.pose.translation().z()),
+                        where(), what)};
   if (distance > kMovedDistance)
     return {PhysicalFailure::kFell,
             fmt::format("{} did not stay where it was put (it ended {}): {}", name, where(), what)};

@@ -18,8 +18,8 @@
 #include "motion/planner.h"
 #include "motion/skills.h"
 #include "pddl/model.h"
-#include "physics/options.h"
 #include "pddl/parser.h"
+#include "physics/options.h"
 #include "planner/planner.h"
 #include "tamp/problem.h"
 #include "tamp/skill_memo.h"
@@ -89,7 +89,7 @@ struct SolveResult {
   double time_s = 0.0;
   double planning_s = 0.0;
   double motion_s = 0.0;
-  std::string reason;  // why it failed; empty on success
+  std::string reason;        // why it failed; empty on success
   world::Scene final_scene;  // with physics: where the bodies ended, also after a failed step
   // Physical executions only: what failed (PhysicalFailure's names: "fell", "slipped", "toppled",
   // "pushed another body", "other"; empty when no step failed physically), the simulated time

@@ -81,8 +81,7 @@ TasksBenchResult run_tasks_benchmark(const tamp::Vocabulary& vocabulary,
          n <= std::min(options.max_objects, info.max_objects); ++n) {
       for (int s = 0; s < options.problems; ++s) {
         ProblemOutcome o = run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(s),
-                                              options.time_limit, options.replans,
-                                              options.physics);
+                                              options.time_limit, options.replans, options.physics);
         ++summary.problems;
         if (o.success && o.valid_plan)
           ++summary.solved;

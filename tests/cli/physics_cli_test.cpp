@@ -50,9 +50,9 @@ TEST(PhysicsCli, RecordPhysicsWritesSettledPosesThatAbstractAsTheKinematicOnes) 
 }
 
 TEST(PhysicsCli, BenchPhysicsTimesAScenesSimulationAndTheSolves) {
-  const Outcome r = run(
-      "bench physics --task stacking --objects 2 --seconds 0.5 --solve-task stacking "
-      "--solve-objects 2 --json");
+  const Outcome r =
+      run("bench physics --task stacking --objects 2 --seconds 0.5 --solve-task stacking "
+          "--solve-objects 2 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const di::Json j = di::parse_json(r.out, "stdout");
   ASSERT_EQ(j["scenes"].size(), 1u);

@@ -21,11 +21,16 @@ using world::Scene;
 Scene mixed_scene(const world::Robot& robot) {
   Scene s = world::make_empty_scene(robot.home());
   s.robot.base = world::make_pose(0.01, -0.02, 0.0, 0.05);
-  s.fixtures.push_back({"sink", Fixture::Kind::Sink, {0.4, 0.4, 0.035}, world::make_pose(0.3, 0.46, 0, 0.1), {}});
-  s.fixtures.push_back({"stove", Fixture::Kind::Stove, {0.4, 0.4, 0.02}, world::make_pose(0.3, -0.46, 0), {}});
-  s.fixtures.push_back({"plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, world::make_pose(0.55, 0.1, 0), {}});
-  s.fixtures.push_back({"zone", Fixture::Kind::Zone, {0.2, 0.2, 0.0}, world::make_pose(0.6, -0.2, 0), {}});
-  s.fixtures.push_back({"bin", Fixture::Kind::Bin, {0.36, 0.36, 0.06}, world::make_pose(-0.1, 0.5, 0), {}});
+  s.fixtures.push_back(
+      {"sink", Fixture::Kind::Sink, {0.4, 0.4, 0.035}, world::make_pose(0.3, 0.46, 0, 0.1), {}});
+  s.fixtures.push_back(
+      {"stove", Fixture::Kind::Stove, {0.4, 0.4, 0.02}, world::make_pose(0.3, -0.46, 0), {}});
+  s.fixtures.push_back(
+      {"plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, world::make_pose(0.55, 0.1, 0), {}});
+  s.fixtures.push_back(
+      {"zone", Fixture::Kind::Zone, {0.2, 0.2, 0.0}, world::make_pose(0.6, -0.2, 0), {}});
+  s.fixtures.push_back(
+      {"bin", Fixture::Kind::Bin, {0.36, 0.36, 0.06}, world::make_pose(-0.1, 0.5, 0), {}});
   Body box;
   box.name = "block";
   box.extents = {0.04, 0.05, 0.045};

@@ -33,7 +33,8 @@ double tilt_degrees(const world::Pose& p) {
 }
 
 // Runs a skill's trajectory in the world and lets it settle; returns the settled scene.
-Scene run(PhysicsWorld& world, const motion::SkillResult& skill, ExecutionReport* report = nullptr) {
+Scene run(PhysicsWorld& world, const motion::SkillResult& skill,
+          ExecutionReport* report = nullptr) {
   EXPECT_TRUE(skill.ok()) << skill.reason;
   const ExecutionReport r = world.execute(skill.trajectory);
   if (report)
@@ -72,8 +73,8 @@ TEST_F(PhysicsWorldTest, ABodyReleasedAboveTheTableLandsOnIt) {
 TEST_F(PhysicsWorldTest, ABodyThatLeavesTheTableFallsToTheFloor) {
   Scene s = empty;
   // Its centre beyond the table's edge (x = 0.95): it tips over the edge and falls.
-  s.bodies.push_back(block("b0", s.table.pose.translation().x() + s.table.extents.x() / 2 + 0.01,
-                           0.0, 0.0));
+  s.bodies.push_back(
+      block("b0", s.table.pose.translation().x() + s.table.extents.x() / 2 + 0.01, 0.0, 0.0));
   PhysicsWorld world(robot, s);
   world.hold(1.0);
   EXPECT_LT(world.scene().bodies[0].pose.translation().z(), s.table.top() - 0.5);
@@ -113,7 +114,8 @@ TEST_F(PhysicsWorldTest, ATowerOfFivePlacedByTheSkillsStillStandsAfterFiveSecond
   EXPECT_NEAR(world::top_z(later.bodies[4]), s.table.top() + 5 * 0.045, 0.005);
 }
 
-TEST_F(PhysicsWorldTest, AGraspedBlockCarriedThirtyCentimetresMovesLessThanFiveMillimetresInTheFingers) {
+TEST_F(PhysicsWorldTest,
+       AGraspedBlockCarriedThirtyCentimetresMovesLessThanFiveMillimetresInTheFingers) {
   Scene s = empty;
   s.bodies.push_back(block("b0", 0.45, -0.15, 0.0, 0.3));
   s.bodies[0].properties["mass"] = 0.5;  // the heaviest the generators make
@@ -129,8 +131,8 @@ TEST_F(PhysicsWorldTest, AGraspedBlockCarriedThirtyCentimetresMovesLessThanFiveM
   world::Pose target = tcp0;
   target.translation().y() += 0.30;
   world::CollisionChecker& checker = context.checker_for(grasped);
-  const auto q = motion::solve_ik(context, checker, grasped, target, grasped.robot.joints,
-                                  nullptr, 30);
+  const auto q =
+      motion::solve_ik(context, checker, grasped, target, grasped.robot.joints, nullptr, 30);
   ASSERT_TRUE(q);
   motion::SkillBuilder carry(grasped, context);
   ASSERT_TRUE(carry.move_to(*q, "carry")) << carry.last_problem();
