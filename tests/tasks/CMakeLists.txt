@@ -7,3 +7,6 @@ di_add_test(tasks_scale_test
   SOURCES tasks_scale_test.cpp
   LIBS di_tasks
   LABEL slow)
+di_add_test(generation_digest_test
+  SOURCES generation_digest_test.cpp
+  LIBS di_tasks)
