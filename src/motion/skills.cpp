@@ -20,58 +20,14 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double angle_diff(double a, double b) {
-  return std::abs(std::remainder(a - b, 2 * kPi));
-}
-
 Pose raised(Pose p, double dz) {
   p.translation().z() += dz;
   return p;
 }
 
-struct Grasp {
-  Pose tcp;  // world
-  double width;
-};
-
 // The lift that makes a grasped body (inflated by the margin) clear the surface it rested on.
 double lift_offset(const SkillContext& c) {
   return c.options().collision.margin + 0.001;
-}
-
-std::vector<Grasp> top_grasps(const Scene& s, int index, SkillContext& c) {
-  const Body& b = s.bodies[static_cast<std::size_t>(index)];
-  const double max_width = c.robot().max_gripper_width() - 2 * c.options().finger_clearance;
-  const double natural = natural_yaw(c.robot(), s, b.pose.translation());
-  const double body_yaw = world::yaw_of(b.pose);
-  std::vector<std::pair<double, double>> options;  // (tool yaw, width across the fingers)
-  if (b.kind == Body::Kind::Box) {
-    for (int k = 0; k < 4; ++k) {
-      // k even: fingers across the body's y extent; odd: across its x extent.
-      const double width = k % 2 == 0 ? b.extents.y() : b.extents.x();
-      options.emplace_back(body_yaw + k * kPi / 2, width);
-    }
-  } else {
-    for (double yaw : alternating_yaws(natural, std::max(1, c.options().grasp_candidates))) {
-      options.emplace_back(yaw, b.extents.x());
-    }
-  }
-  std::stable_sort(options.begin(), options.end(), [&](const auto& a, const auto& o) {
-    return angle_diff(a.first, natural) < angle_diff(o.first, natural);
-  });
-  const double depth = std::min(b.height() / 2.0, 0.03);
-  // The finger tips reach beyond the tcp and must keep the margin from the support.
-  const double lowest = world::bottom_z(b) + world::finger_geometry(c.robot()).reach +
-                        c.options().collision.margin + 0.003;
-  Eigen::Vector3d at = b.pose.translation();
-  at.z() = std::max(world::top_z(b) - depth, lowest);
-  std::vector<Grasp> out;
-  for (const auto& [yaw, width] : options) {
-    if (width <= max_width && static_cast<int>(out.size()) < c.options().grasp_candidates) {
-      out.push_back({top_grasp_pose(at, yaw), width});
-    }
-  }
-  return out;
 }
 
 // A body (not `moving`, not held) that overlaps `at` in height and comes within `clearance` of it
@@ -119,14 +75,48 @@ std::optional<std::pair<JointVector, JointVector>> approach_configurations(
   return std::nullopt;
 }
 
+// When the straight joint-space motion from where the arm is to `goal` is blocked (it sways
+// sideways on its way down or up, and a neighbour is near), the same move made straight in space:
+// the tool centre point from `from` to `to` in steps of kCartesianStep, each step's configuration
+// found by IK from the previous one (no random restarts, so no random numbers are drawn), each
+// short joint segment checked densely. The moves of a straight descent are what grasp_blocker
+// (motion/grasp.h) checks the hand along. False when a step has no configuration near the last
+// or is blocked itself.
+bool move_straight_in_space(SkillBuilder& b, const Pose& from, const Pose& to,
+                            const std::string& label, std::span<const int> ignored) {
+  SkillContext& c = b.context();
+  const double length = (to.translation() - from.translation()).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / kCartesianStep)));
+  for (int k = 1; k <= steps; ++k) {
+    Pose at = from;
+    at.translation() += (static_cast<double>(k) / steps) * (to.translation() - from.translation());
+    const Scene& now = b.scene();
+    world::CollisionChecker& checker = c.checker_for(now);
+    for (const int i : ignored) {
+      checker.set_ignored(i, true);
+    }
+    const auto q = solve_ik(c, checker, now, at, now.robot.joints, &now.robot.joints, 0);
+    if (!q || !b.move_straight(*q, label, ignored)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Puts the held body at one of `targets` (final resting poses), trying them in order.
 struct Placement {
   Pose final_pose;    // where the body comes to rest
   double drop = 0.0;  // released this high above it (over a container's walls) and falls
 };
 
+// Whether a placement must keep every body graspable from above (grasp_blocker) that was so
+// before: required where the skill chooses the spot among many (on the table), preferred where
+// the spot is given or the room is short (on a body, in a container: the other targets are tried
+// first, then these as a last resort, so that a full bin still takes one more item).
+enum class KeepGraspable { kRequired, kPreferred };
+
 SkillResult place_at(const Scene& scene, const std::vector<Placement>& targets, SkillContext& c,
-                     const std::string& what) {
+                     const std::string& what, KeepGraspable keep) {
   SkillBuilder b(scene, c);
   if (!scene.robot.attached) {
     return b.fail(Failure::NotHolding, fmt::format("cannot place {}: the gripper is empty", what));
@@ -139,10 +129,42 @@ SkillResult place_at(const Scene& scene, const std::vector<Placement>& targets, 
   Failure failure = Failure::NoIk;
   std::string reason = fmt::format("no collision-free configuration puts {} {}", held.name, what);
   int occupied = 0;
-  for (const Placement& placement : targets) {
+  // The motion of one placement, or nullopt (with failure and reason updated) when it fails.
+  const auto place = [&](const Placement& placement) -> std::optional<SkillResult> {
     const Pose& target = placement.final_pose;
+    const Pose tcp = raised(target, lift_offset(c) + placement.drop) * tcp_to_body.inverse();
+    const Pose pre = raised(tcp, c.options().approach_height);
+    world::CollisionChecker& checker = c.checker_for(scene);
+    const auto q = approach_configurations(c, checker, scene, pre, tcp, -1);
+    if (!q) {
+      return std::nullopt;
+    }
+    const auto& [q_pre, q_place] = *q;
+    SkillBuilder attempt(b);
+    if (!attempt.move_to(q_pre, "transfer")) {
+      failure = Failure::NoPath;
+      reason = fmt::format("no path to above the target {}: {}", what, attempt.last_problem());
+      return std::nullopt;
+    }
+    if (!attempt.move_straight(q_place, "lower")) {
+      failure = Failure::NoPath;
+      reason = fmt::format("cannot lower {} {}: {}", held.name, what, attempt.last_problem());
+      return std::nullopt;
+    }
+    attempt.release(target, open);
+    const int ignored[] = {index};
+    if (!attempt.move_straight(q_pre, "retreat", ignored)) {
+      failure = Failure::NoPath;
+      reason =
+          fmt::format("cannot retreat after placing {}: {}", held.name, attempt.last_problem());
+      return std::nullopt;
+    }
+    return attempt.succeed();
+  };
+  std::vector<const Placement*> last_resort;
+  for (const Placement& placement : targets) {
     Body at = held;
-    at.pose = target;
+    at.pose = placement.final_pose;
     // A body set down within the collision margin of another could not be lifted again.
     const double clearance = c.options().collision.margin + 0.002;
     if (const int o = occupant(scene, index, at, clearance); o >= 0) {
@@ -151,34 +173,27 @@ SkillResult place_at(const Scene& scene, const std::vector<Placement>& targets, 
                            scene.bodies[static_cast<std::size_t>(o)].name);
       continue;
     }
-    const Pose tcp = raised(target, lift_offset(c) + placement.drop) * tcp_to_body.inverse();
-    const Pose pre = raised(tcp, c.options().approach_height);
-    world::CollisionChecker& checker = c.checker_for(scene);
-    const auto q = approach_configurations(c, checker, scene, pre, tcp, -1);
-    if (!q) {
+    Scene after = scene;
+    world::detach(after);
+    after.bodies[static_cast<std::size_t>(index)].pose = placement.final_pose;
+    if (const auto blocks = placement_blocks_grasp(c, scene, after, index)) {
+      if (keep == KeepGraspable::kPreferred) {
+        last_resort.push_back(&placement);
+      } else {
+        ++occupied;
+        reason =
+            fmt::format("putting {} {} would leave it too close: {}", held.name, what, *blocks);
+      }
       continue;
     }
-    const auto& [q_pre, q_place] = *q;
-    SkillBuilder attempt(b);
-    if (!attempt.move_to(q_pre, "transfer")) {
-      failure = Failure::NoPath;
-      reason = fmt::format("no path to above the target {}: {}", what, attempt.last_problem());
-      continue;
+    if (auto done = place(placement)) {
+      return std::move(*done);
     }
-    if (!attempt.move_straight(q_place, "lower")) {
-      failure = Failure::NoPath;
-      reason = fmt::format("cannot lower {} {}: {}", held.name, what, attempt.last_problem());
-      continue;
+  }
+  for (const Placement* placement : last_resort) {
+    if (auto done = place(*placement)) {
+      return std::move(*done);
     }
-    attempt.release(target, open);
-    const int ignored[] = {index};
-    if (!attempt.move_straight(q_pre, "retreat", ignored)) {
-      failure = Failure::NoPath;
-      reason =
-          fmt::format("cannot retreat after placing {}: {}", held.name, attempt.last_problem());
-      continue;
-    }
-    return attempt.succeed();
   }
   if (occupied == static_cast<int>(targets.size()) && occupied > 0) {
     failure = Failure::TargetOccupied;
@@ -432,16 +447,25 @@ SkillResult pick(const Scene& scene, std::string_view name, SkillContext& c) {
       continue;
     }
     const int ignored[] = {index};
+    // A failed move leaves the attempt where it was (above the grasp), to go on from.
     if (!attempt.move_straight(q_grasp, "descend", ignored)) {
-      failure = Failure::NoPath;
-      reason = fmt::format("cannot pick {}: cannot descend: {}", name, attempt.last_problem());
-      continue;
+      const std::string blocked = attempt.last_problem();
+      if (!move_straight_in_space(attempt, pre, g.tcp, "descend", ignored)) {
+        failure = Failure::NoPath;
+        reason = fmt::format("cannot pick {}: cannot descend: {}", name, blocked);
+        continue;
+      }
     }
+    const Pose grasped = world::tcp_world(attempt.scene(), c.robot(), attempt.scene().robot.joints);
     attempt.grasp(index, g.width, lift_offset(c));
     if (!attempt.move_straight(q_pre, "lift")) {
-      failure = Failure::NoPath;
-      reason = fmt::format("cannot pick {}: cannot lift: {}", name, attempt.last_problem());
-      continue;
+      const std::string blocked = attempt.last_problem();
+      if (!move_straight_in_space(attempt, grasped, raised(grasped, c.options().approach_height),
+                                  "lift", {})) {
+        failure = Failure::NoPath;
+        reason = fmt::format("cannot pick {}: cannot lift: {}", name, blocked);
+        continue;
+      }
     }
     return attempt.succeed();
   }
@@ -457,7 +481,8 @@ SkillResult place_on_table(const Scene& scene, double x, double y, double yaw, S
   for (double a : yaw_variants(held, yaw, false)) {
     targets.push_back({resting_pose(held, x, y, scene.table.top(), a)});
   }
-  return place_at(scene, targets, c, fmt::format("on the table at ({:.3f}, {:.3f})", x, y));
+  return place_at(scene, targets, c, fmt::format("on the table at ({:.3f}, {:.3f})", x, y),
+                  KeepGraspable::kRequired);
 }
 
 SkillResult place_on(const Scene& scene, std::string_view support, SkillContext& c) {
@@ -482,7 +507,38 @@ SkillResult place_on(const Scene& scene, std::string_view support, SkillContext&
     targets.push_back({resting_pose(held, base.pose.translation().x(), base.pose.translation().y(),
                                     world::top_z(base), a)});
   }
-  return place_at(scene, targets, c, fmt::format("on {}", support));
+  return place_at(scene, targets, c, fmt::format("on {}", support), KeepGraspable::kPreferred);
+}
+
+std::optional<ContainerRoom> container_room(const SkillContext& c, const world::Fixture& fx,
+                                            const Body& body) {
+  const world::PlacementRegion region = world::placement_region(fx);
+  const double half =
+      body.kind == Body::Kind::Box ? body.extents.head<2>().norm() / 2 : body.radius();
+  ContainerRoom out;
+  out.floor = region.floor;
+  out.room = region.half_extents - Eigen::Vector2d(half, half);
+  if (out.room.x() < 0 || out.room.y() < 0) {
+    return std::nullopt;
+  }
+  // Into a container the body is dropped from just above its walls, as the hand cannot reach in.
+  double wall_top = 0.0;
+  for (const world::PlacedShape& ps : world::fixture_geometry(fx)) {
+    wall_top = std::max(wall_top, ps.origin.translation().z() + ps.shape.size.z() / 2);
+  }
+  out.drop = wall_top > region.floor + 1e-6 ? wall_top - region.floor + 0.01 : 0.0;
+  if (out.drop > 0.0) {
+    // Keep room for the open fingers between the body and the walls, so that it can be picked
+    // out again (a body dropped against a wall cannot be grasped from above).
+    const double widest =
+        body.kind == Body::Kind::Box ? body.extents.head<2>().maxCoeff() : body.extents.x();
+    // The open fingers (as thick as the robot model's) keep the collision margin.
+    const double fingers =
+        std::max(0.0, grasp_opening(c, widest) / 2 + world::finger_geometry(c.robot()).thickness +
+                          c.options().collision.margin - half);
+    out.room = (out.room - Eigen::Vector2d(fingers, fingers)).cwiseMax(0.0);
+  }
+  return out;
 }
 
 SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext& c) {
@@ -495,42 +551,24 @@ SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext&
     return b.fail(Failure::BadRequest, fmt::format("cannot place in {}: no such fixture", fixture));
   }
   const world::Fixture& fx = scene.fixtures[static_cast<std::size_t>(f)];
-  const world::PlacementRegion region = world::placement_region(fx);
   const Body& held = scene.bodies[static_cast<std::size_t>(scene.robot.attached->body)];
-  const double half =
-      held.kind == Body::Kind::Box ? held.extents.head<2>().norm() / 2 : held.radius();
-  Eigen::Vector2d room = region.half_extents - Eigen::Vector2d(half, half);
-  if (room.x() < 0 || room.y() < 0) {
+  const std::optional<ContainerRoom> slot = container_room(c, fx, held);
+  if (!slot) {
     return b.fail(Failure::BadRequest,
                   fmt::format("cannot place {} in {}: it does not fit", held.name, fixture));
   }
+  const Eigen::Vector2d room = slot->room;
+  const double drop = slot->drop;
   const double yaw = world::yaw_of(fx.pose);
-  // Into a container the body is dropped from just above its walls, as the hand cannot reach in.
-  double wall_top = 0.0;
-  for (const world::PlacedShape& ps : world::fixture_geometry(fx)) {
-    wall_top = std::max(wall_top, ps.origin.translation().z() + ps.shape.size.z() / 2);
-  }
-  const double drop = wall_top > region.floor + 1e-6 ? wall_top - region.floor + 0.01 : 0.0;
-  if (drop > 0.0) {
-    // Keep room for the open fingers between the body and the walls, so that it can be picked
-    // out again (a body dropped against a wall cannot be grasped from above).
-    const double widest =
-        held.kind == Body::Kind::Box ? held.extents.head<2>().maxCoeff() : held.extents.x();
-    // The open fingers (as thick as the robot model's) keep the collision margin.
-    const double fingers =
-        std::max(0.0, grasp_opening(c, widest) / 2 + world::finger_geometry(c.robot()).thickness +
-                          c.options().collision.margin - half);
-    room = (room - Eigen::Vector2d(fingers, fingers)).cwiseMax(0.0);
-  }
   std::vector<Placement> targets;
   for (int k = 0; k < c.options().placement_candidates; ++k) {
     const Eigen::Vector2d local = k == 0 ? Eigen::Vector2d::Zero()
                                          : Eigen::Vector2d(c.rng().uniform(-room.x(), room.x()),
                                                            c.rng().uniform(-room.y(), room.y()));
-    const Eigen::Vector3d at = fx.pose * Eigen::Vector3d(local.x(), local.y(), region.floor);
+    const Eigen::Vector3d at = fx.pose * Eigen::Vector3d(local.x(), local.y(), slot->floor);
     targets.push_back({resting_pose(held, at.x(), at.y(), at.z(), yaw + (k % 2) * kPi / 2), drop});
   }
-  return place_at(scene, targets, c, fmt::format("in {}", fixture));
+  return place_at(scene, targets, c, fmt::format("in {}", fixture), KeepGraspable::kPreferred);
 }
 
 SkillResult retreat(const Scene& scene, SkillContext& c) {

@@ -32,7 +32,8 @@ enum class Failure {
   NoGrasp,         // the body does not fit between the fingers
   NoIk,            // no collision-free configuration reaches the grasp or placement
   NoPath,          // the motion planner found no collision-free path
-  TargetOccupied,  // another body is where this one would go
+  TargetOccupied,  // another body is where this one would go, or so near that one of the two
+                   // could no longer be grasped from above
 };
 std::string_view to_string(Failure f);
 
@@ -146,6 +147,17 @@ SkillResult place_on_table(const world::Scene& scene, double x, double y, double
                            SkillContext& context);
 // Puts the grasped body on top of another body, centred.
 SkillResult place_on(const world::Scene& scene, std::string_view support, SkillContext& context);
+// Where in a fixture a body may come to rest so that the open fingers can take it out again: its
+// centre within ±room of the fixture's centre (fixture frame), on the floor `floor` above the
+// fixture's pose, released `drop` above it (over a container's walls; 0 on a flat fixture).
+// nullopt when the body does not fit.
+struct ContainerRoom {
+  Eigen::Vector2d room = Eigen::Vector2d::Zero();
+  double floor = 0.0;
+  double drop = 0.0;
+};
+std::optional<ContainerRoom> container_room(const SkillContext& context,
+                                            const world::Fixture& fixture, const world::Body& body);
 // Puts the grasped body inside a fixture's placement region (sink, bin, tray, zone, stove, ...).
 SkillResult place_in(const world::Scene& scene, std::string_view fixture, SkillContext& context);
 // Moves the gripper straight up by the approach height.

@@ -367,6 +367,26 @@ std::optional<std::pair<std::string, std::string>> CollisionChecker::first_conta
   return std::make_pair(part_name(a), b >= 0 ? part_name(b) : impl_->env_name(-b - 10));
 }
 
+std::optional<std::string> CollisionChecker::hand_contact(const Pose& tcp,
+                                                          double gripper_width) const {
+  Impl& m = *impl_;
+  m.robot.link_frames(m.robot.home(), gripper_width, m.frames);
+  const Pose tcp_to_world = tcp * m.frames[static_cast<std::size_t>(m.robot.tcp_frame())].inverse();
+  const auto& links = m.robot.links();
+  const int hand = m.robot.hand_link();
+  for (const RobotPart& p : m.parts) {
+    const RobotLink& link = links[static_cast<std::size_t>(p.link)];
+    if (p.link != hand && !link.finger)
+      continue;
+    p.object->place(tcp_to_world * m.frames[static_cast<std::size_t>(link.frame)] * p.origin);
+    Impl::Query q{&m, p.object.get(), false};
+    m.manager.collide(p.object.get(), &q, &Impl::callback);
+    if (q.hit)
+      return m.env_name(q.env);
+  }
+  return std::nullopt;
+}
+
 long long CollisionChecker::checks() const {
   return impl_->checks;
 }

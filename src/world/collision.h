@@ -43,6 +43,13 @@ class CollisionChecker {
   // "joint limits" names a configuration outside the limits.
   std::optional<std::pair<std::string, std::string>> first_contact(const JointVector& q) const;
 
+  // What the hand and the fingers alone (opened `gripper_width` wide), with their tool centre point
+  // at `tcp` (world frame), would touch: the name of a fixture, a body (not ignored) or "table";
+  // nullopt when they are free. The arm behind the hand is not placed, so this answers where
+  // the hand can be without a configuration (whether a body can be reached between its
+  // neighbours), cheaply and without inverse kinematics.
+  std::optional<std::string> hand_contact(const Pose& tcp, double gripper_width) const;
+
   // Number of valid() / first_contact() calls so far.
   long long checks() const;
   const Robot& robot() const;
