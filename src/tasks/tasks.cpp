@@ -4,23 +4,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <filesystem>
 #include <map>
+#include <memory>
 #include <mutex>
-#include <numeric>
 #include <optional>
 #include <stdexcept>
 
 #include "core/data_dir.h"
 #include "core/error.h"
-#include "core/rng.h"
 #include "pddl/parser.h"
 #include "tamp/problem_io.h"
+#include "tasks/builder.h"
+#include "tasks/file_generator.h"
+#include "tasks/task_file.h"
 #include "world/robot.h"
 
 namespace di::tasks {
 
-using tamp::NamedAtom;
-using tamp::ObjectDecl;
 using tamp::TampProblem;
 using world::Body;
 using world::Fixture;
@@ -28,169 +30,6 @@ using world::make_pose;
 using world::Scene;
 
 namespace {
-
-std::uint64_t fnv(std::string_view s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : s)
-    h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  return h;
-}
-
-// Clearance from a body's centre that keeps a tall neighbour out of the way of the hand, which
-// reaches 10 cm to either side of the fingers (plus the collision margin and some slack).
-constexpr double kHandReach = 0.115;
-
-// The paper's largest problem. Problems of up to this many objects keep the paper-sized layout
-// below exactly (the shipped data, demonstrations, models and measured figures depend on them);
-// larger ones get a denser layout over a wider region.
-constexpr int kPaperMaxObjects = 9;
-
-// Where free spots for bodies on the table are drawn: radius and bearing from the robot base, and
-// the clearance between a new body's edge and a neighbour's centre.
-struct Layout {
-  double r_min = 0.36;
-  double r_max = 0.64;
-  double bearing = 0.6;
-  double clearance = 0.075;
-  double tower_clearance = kHandReach;
-};
-
-// Beyond the paper's sizes: a wider band in front of the robot, still within comfortable reach of
-// a top grasp, and less room between bodies (the fingers still fit beside a neighbour at some
-// yaw). A tower's neighbours keep the hand's reach.
-Layout layout_for(int n) {
-  if (n <= kPaperMaxObjects)
-    return {};
-  return {0.32, 0.68, 0.95, 0.06, kHandReach};
-}
-
-struct Builder {
-  TampProblem p;
-  Rng rng;
-  Layout layout;
-  // A spot new bodies keep clear of (where a tall tower will grow).
-  std::optional<Eigen::Vector2d> keep_away;
-  double keep_distance = 0.0;
-  Builder(std::string_view task, int n, std::uint64_t seed)
-      : rng(fnv(task) ^ (seed * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::uint64_t>(n) << 40)),
-        layout(layout_for(n)) {
-    p.task = std::string(task);
-    p.name = fmt::format("{}-n{}-s{}", task, n, seed);
-    p.scene = world::make_empty_scene(world::Robot::panda().home());
-  }
-
-  void fixture(const std::string& name, Fixture::Kind kind, Eigen::Vector3d size, double x,
-               double y, const std::string& type) {
-    p.scene.fixtures.push_back({name, kind, size, make_pose(x, y, p.scene.table.top()), {}});
-    p.objects.push_back({name, type});
-  }
-
-  Body block(const std::string& name) {
-    Body b;
-    b.name = name;
-    const double s = rng.uniform(0.04, 0.046);
-    b.extents = {s, s, s};
-    b.properties = {{"mass", rng.uniform(0.1, 0.5)}};
-    return b;
-  }
-  Body food(const std::string& name) {
-    Body b;
-    b.name = name;
-    b.kind = Body::Kind::Cylinder;
-    const double r = rng.uniform(0.019, 0.023);
-    b.extents = {2 * r, 2 * r, rng.uniform(0.035, 0.042)};
-    b.properties = {{"dirt", rng.uniform(0.5, 1.0)},
-                    {"temperature", 20.0},
-                    {"doneness", 0.0},
-                    {"mass", rng.uniform(0.05, 0.4)}};
-    return b;
-  }
-
-  // A free spot for a body's footprint in front of the robot, away from bodies and fixtures, at
-  // least `clearance` from a neighbour's centre beyond the body's radius (the layout's when
-  // negative). Throws when there is none (never seen on the shipped tasks' object ranges).
-  Eigen::Vector2d spot(double radius, double clearance = -1.0) {
-    if (clearance < 0.0)
-      clearance = layout.clearance;
-    for (int attempt = 0; attempt < 4000; ++attempt) {
-      const double r = rng.uniform(layout.r_min, layout.r_max);
-      const double a = rng.uniform(-layout.bearing, layout.bearing);
-      const Eigen::Vector2d q(r * std::cos(a), r * std::sin(a));
-      bool free = true;
-      for (const Body& o : p.scene.bodies) {
-        free = free && (o.pose.translation().head<2>() - q).norm() > radius + clearance;
-      }
-      if (keep_away)
-        free = free && (*keep_away - q).norm() > keep_distance;
-      for (const Fixture& f : p.scene.fixtures) {
-        // The hand reaches 10 cm to either side of the fingers, low enough to hit a tall fixture.
-        const double keep = std::max(radius + 0.04, f.extents.z() > 0.04 ? kHandReach : 0.0);
-        const Eigen::Vector3d local = f.pose.inverse() * Eigen::Vector3d(q.x(), q.y(), 0.0);
-        free = free && (std::abs(local.x()) > f.extents.x() / 2 + keep ||
-                        std::abs(local.y()) > f.extents.y() / 2 + keep);
-      }
-      if (free)
-        return q;
-    }
-    throw std::runtime_error(fmt::format(
-        "{}: no free spot on the table for another body of radius {:.3f} m", p.name, radius));
-  }
-
-  // Puts a body on the table at a free spot, or on top of `below` when given.
-  void place(Body b, const std::string& type, const Body* below = nullptr,
-             double clearance = -1.0) {
-    const double yaw = rng.uniform(-0.6, 0.6);
-    if (below) {
-      const Eigen::Vector3d c = below->pose.translation();
-      b.pose = make_pose(c.x(), c.y(), world::top_z(*below) + b.height() / 2,
-                         world::yaw_of(below->pose));
-    } else {
-      const Eigen::Vector2d q = spot(std::max(b.extents.x(), b.extents.y()) / 2, clearance);
-      b.pose = make_pose(q.x(), q.y(), p.scene.table.top() + b.height() / 2, yaw);
-    }
-    p.objects.push_back({b.name, type});
-    p.scene.bodies.push_back(std::move(b));
-  }
-
-  // Bodies in towers of at most `height`, far enough apart for the hand to reach between them;
-  // returns the towers bottom first.
-  std::vector<std::vector<int>> towers(std::vector<Body> bodies, const std::string& type,
-                                       int height) {
-    std::vector<std::vector<int>> out;
-    const int n = static_cast<int>(bodies.size());
-    const int count = (n + height - 1) / height;
-    for (int t = 0; t < count; ++t)
-      out.emplace_back();
-    for (int i = 0; i < n; ++i)
-      out[static_cast<std::size_t>(i % count)].push_back(i);
-    for (const auto& tower : out) {
-      const Body* below = nullptr;
-      for (const int i : tower) {
-        place(bodies[static_cast<std::size_t>(i)], type, below, layout.tower_clearance);
-        below = &p.scene.bodies.back();
-      }
-    }
-    return out;
-  }
-
-  void goal(std::string predicate, std::vector<std::string> args) {
-    p.goal.push_back({std::move(predicate), std::move(args)});
-  }
-
-  // Beyond the paper's sizes the sink holds up to 20 food items side by side: it is larger, and
-  // moved in from the table's edge.
-  void sink(int n) {
-    if (n > kPaperMaxObjects)
-      fixture("sink", Fixture::Kind::Sink, {0.48, 0.48, 0.035}, 0.28, 0.44, "sink");
-    else
-      fixture("sink", Fixture::Kind::Sink, {0.40, 0.40, 0.035}, 0.3, 0.46, "sink");
-  }
-  void stove() { fixture("stove", Fixture::Kind::Stove, {0.40, 0.40, 0.02}, 0.3, -0.46, "stove"); }
-};
-
-std::string item_name(const char* prefix, int i) {
-  return fmt::format("{}{}", prefix, i);
-}
 
 // The tasks that cannot hold 20 objects, where they stop and why (measured with the oracle domain
 // and the strict solver under `bench tasks`' 30 s limit).
@@ -208,11 +47,6 @@ constexpr const char* kCookingReason =
     "the oracle's plans wash the items in the sink before any is cooked, and beyond 17 the sink "
     "(48 cm, all the room beside the stove) is so crowded that the fingers can no longer reach in "
     "around an item to take it out";
-constexpr int kPlateMax = 18;
-constexpr const char* kPlateReason =
-    "a pile of more than 18 food items on the plate (about 0.72 m) puts the next one above the "
-    "Panda's reach from above, even with the plate near the base where the arm reaches highest";
-
 TampProblem stacking(Builder& b, int n) {
   // The tower grows on b0: the others start well away from it, so that the arm can reach them
   // beside a tall tower.
@@ -225,8 +59,7 @@ TampProblem stacking(Builder& b, int n) {
   } else {
     b.place(b.block("b0"), "block");
   }
-  b.keep_away = b.p.scene.bodies.back().pose.translation().head<2>();
-  b.keep_distance = 0.2;
+  b.keep_away.push_back({b.p.scene.bodies.back().pose.translation().head<2>(), 0.2});
   for (int i = 1; i < n; ++i)
     b.place(b.block(item_name("b", i)), "block");
   for (int i = 1; i < n; ++i)
@@ -354,154 +187,263 @@ TampProblem hanoi(Builder& b, int n) {
   return b.p;
 }
 
-std::vector<tamp::TaskRule> hanoi_rules() {
-  return {{"no disc on a smaller disc", [](const Scene& s) -> std::optional<std::string> {
-             for (std::size_t i = 0; i < s.bodies.size(); ++i) {
-               for (const int j : world::bodies_on(s, static_cast<int>(i))) {
-                 const Body& top = s.bodies[static_cast<std::size_t>(j)];
-                 if (top.extents.x() > s.bodies[i].extents.x() + 1e-6) {
-                   return fmt::format("{} rests on the smaller {}", top.name, s.bodies[i].name);
-                 }
-               }
-             }
-             return std::nullopt;
-           }}};
-}
-
-TampProblem unpack_and_cook(Builder& b, int n) {
-  b.stove();
-  std::vector<Body> food;
-  for (int i = 0; i < n; ++i)
-    food.push_back(b.food(item_name("f", i)));
-  b.towers(food, "food", 3);
-  for (int i = 0; i < n; ++i)
-    b.goal("cooked", {item_name("f", i)});
-  return b.p;
-}
-
-TampProblem cook_and_plate(Builder& b, int n) {
-  b.stove();
-  if (n > kPaperMaxObjects) {
-    // The tall pile on the plate needs it where the arm reaches highest from above (near the base,
-    // ahead of it), with the food kept away from it like stacking's blocks.
-    b.fixture("plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, 0.27, 0.14, "plate");
-    b.keep_away = Eigen::Vector2d(0.27, 0.14);
-    b.keep_distance = 0.2;
-  } else {
-    b.fixture("plate", Fixture::Kind::Plate, {0.12, 0.12, 0.015}, 0.22, 0.42, "plate");
-  }
-  for (int i = 0; i < n; ++i) {
-    b.place(b.food(item_name("f", i)), "food");
-    b.goal("cooked", {item_name("f", i)});
-  }
-  b.goal("in", {"f0", "plate"});
-  for (int i = 1; i < n; ++i)
-    b.goal("on", {item_name("f", i), item_name("f", i - 1)});
-  return b.p;
-}
-
-TampProblem labeling(Builder& b, int n) {
-  std::vector<Body> blocks;
-  for (int i = 0; i < n; ++i)
-    blocks.push_back(b.block(item_name("b", i)));
-  b.towers(blocks, "block", 3);
-  Body pen;
-  pen.name = "pen";
-  pen.kind = Body::Kind::Cylinder;
-  pen.extents = {0.014, 0.014, 0.1};
-  b.place(pen, "pen", nullptr, kHandReach);
-  for (int i = 0; i < n; ++i)
-    b.goal("labeled", {item_name("b", i)});
-  return b.p;
+// The rules a task may have, by the name task files give them (task_file.h known_rule_names).
+tamp::TaskRule named_rule(std::string_view name) {
+  if (name != "no-larger-on-smaller")
+    throw std::logic_error(fmt::format("no rule '{}'", name));
+  return {"no disc on a smaller disc", [](const Scene& s) -> std::optional<std::string> {
+            for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+              for (const int j : world::bodies_on(s, static_cast<int>(i))) {
+                const Body& top = s.bodies[static_cast<std::size_t>(j)];
+                if (top.extents.x() > s.bodies[i].extents.x() + 1e-6) {
+                  return fmt::format("{} rests on the smaller {}", top.name, s.bodies[i].name);
+                }
+              }
+            }
+            return std::nullopt;
+          }};
 }
 
 using Generator = TampProblem (*)(Builder&, int);
-using Rules = std::vector<tamp::TaskRule> (*)();
 
+// A task: compiled (a generator) or defined by a task file.
 struct Entry {
   TaskInfo info;
-  Generator generate;
-  Rules rules = nullptr;  // none when null
+  Generator generate = nullptr;
+  std::shared_ptr<const TaskDefinition> definition;
+  std::vector<std::string> rules;
 };
 
-// A task of the paper's range 2-9 whose generator goes on to `max_objects`, with the reason it
-// stops there when that is below 20.
-TaskInfo info(std::string name, std::string kind, std::string description, int max_objects = 20,
-              std::string limit_reason = {}) {
-  TaskInfo t;
-  t.name = std::move(name);
-  t.kind = std::move(kind);
-  t.min_objects = 2;
-  t.max_objects = max_objects;
-  t.description = std::move(description);
-  t.paper_max_objects = kPaperMaxObjects;
-  t.limit_reason = std::move(limit_reason);
-  return t;
-}
-
-const std::vector<Entry>& entries() {
-  static const std::vector<Entry> e = {
-      {info("stacking", "basic", "stack the blocks into one tower in a given order", kStackingMax,
-            kStackingReason),
-       stacking},
-      {info("unstacking", "basic", "take the towers apart: every block on the table"), unstacking},
-      {info("sorting", "basic", "put red blocks in the red zone and blue ones in the blue zone"),
-       sorting},
-      {info("washing", "basic", "wash every food item in the sink"), washing},
-      {info("grilling", "basic", "cook every food item on the stove"), grilling},
-      {info("cooking", "basic", "wash and cook every food item", kCookingMax, kCookingReason),
-       cooking},
-      {info("table-cleaning", "basic", "put every item on the table into the bin"), table_cleaning},
-      {info("painting", "basic", "paint every block"), painting},
-      {info("hanoi", "basic", "move the tower of discs from peg1 to peg3, one disc at a time",
-            kHanoiMax, kHanoiReason),
-       hanoi, hanoi_rules},
-      {info("unpack-and-cook", "composed", "unstack the piles of food and cook every item"),
-       unpack_and_cook},
-      {info("cook-and-plate", "composed",
-            "cook every food item and stack them in order on the plate", kPlateMax, kPlateReason),
-       cook_and_plate},
-      {info("labeling", "composed", "unstack the piles and label every block with the pen"),
-       labeling},
-  };
+// A compiled task of the paper's range 2-9 whose generator goes on to `max_objects`, with the
+// reason it stops there when that is below 20.
+Entry compiled(std::string name, std::string description, Generator generate, int max_objects = 20,
+               std::string limit_reason = {}, std::vector<std::string> rules = {}) {
+  Entry e;
+  e.info.name = std::move(name);
+  e.info.kind = "basic";
+  e.info.min_objects = 2;
+  e.info.max_objects = max_objects;
+  e.info.description = std::move(description);
+  e.info.paper_max_objects = kPaperMaxObjects;
+  e.info.limit_reason = std::move(limit_reason);
+  e.info.paper = true;
+  e.info.reference_domain = data_path(fmt::format("domains/{}.pddl", e.info.name));
+  e.generate = generate;
+  e.rules = std::move(rules);
   return e;
 }
 
-const Entry& find_entry(std::string_view name) {
-  for (const Entry& e : entries())
-    if (e.info.name == name)
-      return e;
-  std::string known;
-  for (const Entry& e : entries())
-    known += (known.empty() ? "" : ", ") + e.info.name;
-  throw InputError(fmt::format("unknown task '{}' (known: {})", name, known));
+// The paper's composed tasks, defined by their shipped task files (data/tasks/<name>.json).
+constexpr const char* kComposedTasks[] = {"unpack-and-cook", "cook-and-plate", "labeling"};
+
+std::string hex(std::uint64_t v) {
+  return fmt::format("{:016x}", v);
 }
+
+std::uint64_t fnv_text(std::string_view s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : s)
+    h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return h;
+}
+
+Entry from_file(const std::string& path, bool paper) {
+  auto definition = std::make_shared<TaskDefinition>(load_task_file(path));
+  check_definition(*definition);
+  Entry e;
+  e.info.name = definition->name;
+  e.info.kind = definition->kind;
+  e.info.min_objects = definition->min_objects;
+  e.info.max_objects = definition->max_objects;
+  e.info.description = definition->description;
+  e.info.paper_max_objects = std::min(kPaperMaxObjects, definition->max_objects);
+  e.info.limit_reason = definition->limit_reason;
+  e.info.paper = paper;
+  e.info.file = path;
+  e.info.reference_domain = definition->reference_domain_path;
+  e.info.fingerprint = hex(fnv_text(task_definition_to_json(*definition).dump()));
+  e.rules = definition->rules;
+  e.definition = std::move(definition);
+  return e;
+}
+
+std::string shipped_file(std::string_view name) {
+  return data_path(fmt::format("tasks/{}.json", name));
+}
+
+// Every task of the process: the twelve from the start, task files as they are resolved. Entries
+// never move (a deque), so the TaskInfo references handed out stay valid.
+class Registry {
+ public:
+  static Registry& get() {
+    static Registry r;
+    return r;
+  }
+
+  const std::vector<TaskInfo>& paper() const { return paper_; }
+
+  const Entry* by_name(std::string_view name) {
+    const std::lock_guard lock(mutex_);
+    return by_name_locked(name);
+  }
+
+  const Entry& resolve(std::string_view task) {
+    if (is_task_file_reference(task))
+      return by_file(std::string(task));
+    if (const Entry* e = by_name(task))
+      return *e;
+    std::string known;
+    for (const TaskInfo& t : paper_)
+      known += (known.empty() ? "" : ", ") + t.name;
+    std::vector<std::string> files;
+    for (const TaskInfo& t : shipped_tasks())
+      files.push_back(t.name);
+    throw InputError(fmt::format(
+        "unknown task '{}' (known: {}; task files: {}; or the path of a "
+        "task file, FILE.json)",
+        task, known, files.empty() ? "none" : fmt::format("{}", fmt::join(files, ", "))));
+  }
+
+ private:
+  Registry() {
+    add(compiled("stacking", "stack the blocks into one tower in a given order", stacking,
+                 kStackingMax, kStackingReason));
+    add(compiled("unstacking", "take the towers apart: every block on the table", unstacking));
+    add(compiled("sorting", "put red blocks in the red zone and blue ones in the blue zone",
+                 sorting));
+    add(compiled("washing", "wash every food item in the sink", washing));
+    add(compiled("grilling", "cook every food item on the stove", grilling));
+    add(compiled("cooking", "wash and cook every food item", cooking, kCookingMax, kCookingReason));
+    add(compiled("table-cleaning", "put every item on the table into the bin", table_cleaning));
+    add(compiled("painting", "paint every block", painting));
+    add(compiled("hanoi", "move the tower of discs from peg1 to peg3, one disc at a time", hanoi,
+                 kHanoiMax, kHanoiReason, {"no-larger-on-smaller"}));
+    for (const char* name : kComposedTasks) {
+      const std::string path = shipped_file(name);
+      Entry e = from_file(path, true);
+      if (e.info.name != name)
+        throw InputError(fmt::format("{}: name: expected '{}'", path, name));
+      e.info.kind = "composed";
+      add(std::move(e));
+      files_[std::filesystem::weakly_canonical(path).string()] = &entries_.back();
+    }
+    for (const Entry& e : entries_)
+      paper_.push_back(e.info);
+  }
+
+  void add(Entry e) {
+    entries_.push_back(std::move(e));
+    names_[entries_.back().info.name] = &entries_.back();
+  }
+
+  const Entry* by_name_locked(std::string_view name) {
+    if (const auto it = names_.find(name); it != names_.end())
+      return it->second;
+    // A shipped task file of that name, loaded on first use.
+    if (name.empty() || is_task_file_reference(name) ||
+        name.find_first_of(" \t\n()") != std::string_view::npos)
+      return nullptr;
+    const std::string path = shipped_file(name);
+    if (!std::filesystem::is_regular_file(path))
+      return nullptr;
+    const Entry& e = by_file_locked(path);
+    if (e.info.name != name)
+      throw InputError(
+          fmt::format("{}: name: a shipped task file is named after its file ('{}')", path, name));
+    return &e;
+  }
+
+  const Entry& by_file(const std::string& path) {
+    const std::lock_guard lock(mutex_);
+    return by_file_locked(path);
+  }
+
+  const Entry& by_file_locked(const std::string& path) {
+    std::error_code ec;
+    const std::string canonical = std::filesystem::weakly_canonical(path, ec).string();
+    if (const auto it = files_.find(canonical); !ec && it != files_.end())
+      return *it->second;
+    Entry e = from_file(path, false);
+    if (const auto it = names_.find(e.info.name); it != names_.end()) {
+      const Entry& other = *it->second;
+      // The same definition under another path (a copy of a shipped file) is that task.
+      if (other.info.fingerprint == e.info.fingerprint && !other.info.fingerprint.empty()) {
+        files_[canonical] = it->second;
+        return other;
+      }
+      throw InputError(fmt::format(
+          "{}: name: '{}' is already the task {}; give this one another name", path, e.info.name,
+          other.info.file.empty() ? "compiled into domain-infer" : "of " + other.info.file));
+    }
+    add(std::move(e));
+    files_[canonical] = &entries_.back();
+    return entries_.back();
+  }
+
+  std::mutex mutex_;
+  std::deque<Entry> entries_;
+  std::map<std::string, const Entry*, std::less<>> names_;
+  std::map<std::string, const Entry*> files_;  // canonical path -> entry
+  std::vector<TaskInfo> paper_;
+};
 
 }  // namespace
 
-const std::vector<TaskInfo>& task_list() {
-  static const std::vector<TaskInfo> list = [] {
-    std::vector<TaskInfo> out;
-    for (const Entry& e : entries())
-      out.push_back(e.info);
-    return out;
-  }();
-  return list;
+bool is_task_file_reference(std::string_view task) {
+  return task.find('/') != std::string_view::npos ||
+         (task.size() > 5 && task.substr(task.size() - 5) == ".json");
 }
 
-const TaskInfo& find_task(std::string_view name) {
-  return find_entry(name).info;
+const std::vector<TaskInfo>& task_list() {
+  return Registry::get().paper();
+}
+
+std::vector<TaskInfo> shipped_tasks() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(data_path("tasks"), ec)) {
+    const std::filesystem::path p = entry.path();
+    if (p.extension() == ".json")
+      names.push_back(p.stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::vector<TaskInfo> out;
+  for (const std::string& name : names) {
+    const Entry& e = Registry::get().resolve(name);
+    if (!e.info.paper)
+      out.push_back(e.info);
+  }
+  return out;
+}
+
+const TaskInfo& find_task(std::string_view task) {
+  return Registry::get().resolve(task).info;
+}
+
+const TaskInfo* known_task(std::string_view name) {
+  try {
+    const Entry* e = Registry::get().by_name(name);
+    return e ? &e->info : nullptr;
+  } catch (const InputError&) {
+    return nullptr;  // a broken shipped file of that name: the label stays a label
+  }
 }
 
 TampProblem generate(std::string_view task, int objects, std::uint64_t seed) {
-  const Entry& e = find_entry(task);
-  if (objects < e.info.min_objects || objects > e.info.max_objects) {
-    throw InputError(fmt::format("task '{}' takes {} to {} objects, not {}", task,
-                                 e.info.min_objects, e.info.max_objects, objects));
+  const Entry& e = Registry::get().resolve(task);
+  TampProblem p;
+  if (e.definition) {
+    p = generate_from_definition(*e.definition, objects, seed);
+  } else {
+    if (objects < e.info.min_objects || objects > e.info.max_objects) {
+      throw InputError(fmt::format("task '{}' takes {} to {} objects, not {}", e.info.name,
+                                   e.info.min_objects, e.info.max_objects, objects));
+    }
+    Builder b(e.info.name, objects, seed);
+    p = e.generate(b, objects);
   }
-  Builder b(task, objects, seed);
-  TampProblem p = e.generate(b, objects);
-  p.rules = task_rules(e.info.name);
+  for (const std::string& rule : e.rules)
+    p.rules.push_back(named_rule(rule));
   return p;
 }
 
@@ -519,43 +461,43 @@ int default_validation_objects(std::string_view task) {
 }
 
 std::vector<tamp::TaskRule> task_rules(std::string_view task) {
-  const Entry& e = find_entry(task);
-  return e.rules ? e.rules() : std::vector<tamp::TaskRule>{};
-}
-
-void check_task(std::string_view task, const std::string& file) {
-  if (task.empty())
-    return;
-  try {
-    (void)find_entry(task);
-  } catch (const InputError& e) {
-    throw InputError(SourceLocation{file, 0, 0}, std::string("task: ") + e.what());
-  }
+  std::vector<tamp::TaskRule> out;
+  for (const std::string& rule : Registry::get().resolve(task).rules)
+    out.push_back(named_rule(rule));
+  return out;
 }
 
 TampProblem load_problem(const std::string& path) {
   TampProblem p = tamp::load_problem_file(path);
-  check_task(p.task, path);
   if (!p.task.empty())
-    p.rules = task_rules(p.task);
+    if (const TaskInfo* known = known_task(p.task))
+      p.rules = task_rules(known->name);
   world::Robot::panda().check_configuration(p.scene.robot.joints, p.scene.robot.gripper,
                                             path + ": scene.robot");
   return p;
 }
 
 std::string oracle_domain_path(std::string_view task) {
-  return data_path(fmt::format("domains/{}.pddl", find_task(task).name));
+  const TaskInfo& info = find_task(task);
+  if (info.reference_domain.empty()) {
+    throw InputError(fmt::format(
+        "task '{}' has no reference domain (its task file gives no \"reference_domain\"): give "
+        "a domain file",
+        info.name));
+  }
+  return info.reference_domain;
 }
 
 const pddl::Domain& oracle_domain(std::string_view task) {
+  const std::string path = oracle_domain_path(task);
   static std::mutex mutex;
   static std::map<std::string, pddl::Domain, std::less<>> cache;
   const std::lock_guard lock(mutex);
-  const auto it = cache.find(task);
+  const auto it = cache.find(path);
   if (it != cache.end())
     return it->second;
-  pddl::Domain d = pddl::load_domain(oracle_domain_path(task));
-  return cache.emplace(std::string(task), std::move(d)).first->second;
+  pddl::Domain d = pddl::load_domain(path);
+  return cache.emplace(path, std::move(d)).first->second;
 }
 
 }  // namespace di::tasks

@@ -16,6 +16,7 @@
 #include "inference/scores.h"
 #include "tamp/problem_io.h"
 #include "tamp/signature.h"
+#include "tasks/task_file.h"
 #include "world/scene_io.h"
 
 namespace di {
@@ -33,6 +34,8 @@ const std::map<std::string, Loader>& loaders() {
        [](const Json& j, const std::string& s) {
          (void)inference::parse_scores(j, tamp::standard_signature(), s);
        }},
+      {"task",
+       [](const Json& j, const std::string& s) { (void)tasks::task_definition_from_json(j, s); }},
   };
   return m;
 }
@@ -55,7 +58,7 @@ TEST(LoaderRegressions, EveryKeptInputLoadsOrIsAnInputErrorNamingTheFile) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 4);
+  EXPECT_GE(checked, 5);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 di_add_test(tasks_test
-  SOURCES tasks_test.cpp
+  SOURCES tasks_test.cpp task_file_test.cpp
   LIBS di_tasks)
 # The oracle on the problems beyond the paper's sizes, up to each task's limit (about a minute in
 # Release; too slow for the sanitizer run, hence "slow").

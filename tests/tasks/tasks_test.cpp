@@ -115,9 +115,17 @@ constexpr int kSceneSeeds = 1;
 constexpr int kSceneSeeds = 3;
 #endif
 
+// The paper's twelve and the shipped task files.
+std::vector<TaskInfo> every_task() {
+  std::vector<TaskInfo> out = task_list();
+  for (const TaskInfo& t : shipped_tasks())
+    out.push_back(t);
+  return out;
+}
+
 TEST(Tasks, ScenesAreValidAtEveryObjectCount) {
   const world::Robot robot = world::Robot::panda();
-  for (const TaskInfo& t : task_list()) {
+  for (const TaskInfo& t : every_task()) {
     for (int n = t.min_objects; n <= t.max_objects; ++n) {
       for (int seed = 0; seed < kSceneSeeds; ++seed) {
         const std::string id = t.name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed);
@@ -135,7 +143,7 @@ TEST(Tasks, ScenesAreValidAtEveryObjectCount) {
 }
 
 TEST(Tasks, OracleDomainsUseTheVocabulary) {
-  for (const TaskInfo& t : task_list()) {
+  for (const TaskInfo& t : every_task()) {
     EXPECT_NO_THROW(
         tamp::check_domain(tamp::Vocabulary::standard().signature(), oracle_domain(t.name)))
         << t.name;
@@ -143,7 +151,7 @@ TEST(Tasks, OracleDomainsUseTheVocabulary) {
 }
 
 TEST(Tasks, GeneratorsAreDeterministicAndGoalsStartFalse) {
-  for (const TaskInfo& t : task_list()) {
+  for (const TaskInfo& t : every_task()) {
     const tamp::TampProblem a = generate(t.name, 4, 7);
     const tamp::TampProblem b = generate(t.name, 4, 7);
     ASSERT_EQ(a.scene.bodies.size(), b.scene.bodies.size());
@@ -200,7 +208,9 @@ TEST(Tasks, LoadedHanoiProblemGetsItsRule) {
   std::filesystem::remove(path);
 }
 
-TEST(Tasks, LoadedProblemsOfNoTaskHaveNoRulesAndUnknownTasksAreRefused) {
+// A task's name in a file is a label: a problem of no task or of a task nobody knows loads, with
+// no rules.
+TEST(Tasks, LoadedProblemsOfNoTaskOrAnUnknownOneHaveNoRules) {
   const std::string path = temp_path("task.json");
   Json j = tamp::problem_to_json(generate("hanoi", 2, 0));
   j.erase("task");
@@ -210,14 +220,9 @@ TEST(Tasks, LoadedProblemsOfNoTaskHaveNoRulesAndUnknownTasksAreRefused) {
   EXPECT_EQ(own.task, "");
   j["task"] = "juggling";
   write_file_atomically(path, j.dump());
-  try {
-    load_problem(path);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": task: unknown task 'juggling' (known: stacking"),
-              std::string::npos)
-        << e.what();
-  }
+  const tamp::TampProblem juggling = load_problem(path);
+  EXPECT_EQ(juggling.task, "juggling");
+  EXPECT_TRUE(juggling.rules.empty());
   std::filesystem::remove(path);
 }
 
@@ -264,11 +269,48 @@ INSTANTIATE_TEST_SUITE_P(AllTasks, OracleGrid, ::testing::ValuesIn(task_names())
                            return s;
                          });
 
+// Each shipped task file's problems are solved by its reference domain at every count the file
+// allows (one seed per count, two in Release), with plans the validator accepts.
+class ShippedTaskGrid : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedTaskGrid, TheReferenceDomainSolvesEveryCount) {
+  const TaskInfo& info = find_task(GetParam());
+  const tamp::TampSolver solver(tamp::Vocabulary::standard());
+  for (int n = info.min_objects; n <= info.max_objects; ++n) {
+#if defined(__SANITIZE_ADDRESS__)
+    const int seeds = n <= info.paper_max_objects ? 1 : 0;  // the same paths, under the sanitizers
+#else
+    const int seeds = 2;
+#endif
+    for (int seed = 0; seed < seeds; ++seed) {
+      const ProblemOutcome o =
+          run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(seed), 30.0);
+      EXPECT_TRUE(o.success && o.valid_plan)
+          << info.name << " n=" << n << " seed=" << seed << ": " << o.reason;
+    }
+  }
+}
+
+std::vector<std::string> shipped_task_names() {
+  std::vector<std::string> out;
+  for (const TaskInfo& t : shipped_tasks())
+    out.push_back(t.name);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(TaskFiles, ShippedTaskGrid, ::testing::ValuesIn(shipped_task_names()),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           for (char& c : s)
+                             c = c == '-' ? '_' : c;
+                           return s;
+                         });
+
 // The symbolic problem of every task as standard PDDL (what `generate --pddl` writes): the domain
 // and problem texts parse with our parser, our planner's plan for them validates, and executing
 // that plan with the skills (what `solve --plan` does) solves the TAMP problem.
 TEST(Tasks, EveryTaskAsPlainPddlPlansValidatesAndExecutes) {
-  for (const TaskInfo& t : task_list()) {
+  for (const TaskInfo& t : every_task()) {
     const tamp::TampProblem problem = generate(t.name, 3, 1);
     const pddl::Domain& oracle = oracle_domain(t.name);
     pddl::Problem symbolic;
