@@ -7,7 +7,6 @@
 #include "demo/demonstration.h"
 #include "tamp/problem_io.h"
 #include "tamp/vocabulary.h"
-#include "tasks/tasks.h"
 
 namespace di::cli {
 
@@ -29,7 +28,6 @@ std::string join(const std::vector<std::string>& v) {
 
 int run_abstract(const std::string& path, bool json) {
   const demo::Demonstration d = demo::load_demonstration(path);
-  tasks::check_task(d.task, path);
   const demo::LogicalTrajectory t = demo::logical_trajectory(tamp::Vocabulary::standard(), d);
   if (json) {
     Json steps = Json::array();

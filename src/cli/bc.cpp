@@ -159,7 +159,10 @@ void add_bc_command(CLI::App& app, int& exit_code) {
   CLI::App* train = bc->add_subcommand(
       "train", "Train a policy of one task on the oracle solves of a dataset@1 file");
   auto train_flags = std::make_shared<FlagSet>(*train);
-  train->add_option("--task", t->task, "Task name (see `domain-infer tasks`)")->required();
+  train
+      ->add_option("--task", t->task,
+                   "Task: a name (see `domain-infer tasks`) or a task file (task@1)")
+      ->required();
   train_flags->choice("--features", t->features, {"logical", "continuous", "hybrid"},
                       "State features: logical, continuous or hybrid");
   train->add_option("--dataset", t->dataset,

@@ -307,7 +307,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "tasks", "Oracle TAMP solves of the task grid: success rate, median time and motion queries");
   auto tasks_checked = std::make_shared<FlagSet>(*tasks_cmd);
   tasks_cmd->add_flag("--json", tasks_flags->json, "Print one JSON object {\"tasks\": [...]}");
-  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task")->default_str("all");
+  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task (a name or a task file)")
+      ->default_str("all");
   tasks_checked->count("--min-objects", tasks_flags->min_objects, 1, 1000, "Smallest object count");
   tasks_checked->count("--max-objects", tasks_flags->max_objects, 1, 1000, "Largest object count");
   tasks_checked->count("--problems", tasks_flags->problems, 1, 100000,
@@ -324,7 +325,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "inference", "Domain search per task and method: motion-planner queries, fresh success");
   auto inference_checked = std::make_shared<FlagSet>(*inference_cmd);
   inference_cmd->add_flag("--json", inference_flags->json, "Print one JSON object");
-  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks")
+  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks (names or task files)")
       ->default_str("the basic ones");
   inference_cmd->add_option("--method", inference_flags->methods, "Methods")
       ->default_str("ours contraction");
@@ -356,7 +357,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   estimator_cmd->add_option("--model", estimator_flags->options.model_path,
                             "Model file (default: data/models/relevance.pt)");
   estimator_cmd->add_option("--task", estimator_flags->options.tasks,
-                            "Tasks (default: all twelve)");
+                            "Tasks: names or task files (default: all twelve)");
   estimator_checked->count("--per-count", estimator_flags->options.per_count, 1, 1000,
                            "Fresh problems per task and object count");
   estimator_checked->seed("--seed", estimator_flags->options.seed,
@@ -374,7 +375,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "the largest size and at twice the demonstration's");
   auto gen_checked = std::make_shared<FlagSet>(*gen_cmd);
   gen_cmd->add_flag("--json", gen->json, "Print one JSON object");
-  gen_cmd->add_option("--task", gen->options.tasks, "Tasks (default: all twelve)");
+  gen_cmd->add_option("--task", gen->options.tasks,
+                      "Tasks: names or task files (default: all twelve)");
   gen_cmd->add_option("--demo-seeds", gen->options.demo_seeds,
                       "Seeds of the demonstrations, one run each (default: 0 1 2 3 4)");
   gen_checked->count("--demo-objects", gen->options.demo_objects, 1, 1000,
@@ -400,7 +402,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "bc", "The shipped behaviour-cloning policies closed-loop on fresh problems of 2-9 objects");
   auto bc_checked = std::make_shared<FlagSet>(*bc_cmd);
   bc_cmd->add_flag("--json", bc->json, "Print one JSON object");
-  bc_cmd->add_option("--task", bc->options.tasks, "Tasks (default: the nine basic ones)");
+  bc_cmd->add_option("--task", bc->options.tasks,
+                     "Tasks: names or task files (default: the nine basic ones)");
   bc_cmd->add_option("--features", bc->options.features,
                      "Feature kinds (default: logical continuous hybrid)");
   bc_checked->count("--problems", bc->options.problems, 1, 1000, "Problems per object count");

@@ -15,12 +15,13 @@ struct TracksBenchFlags {
   bool json = false;
   std::string scores;  // one scores@1 file for every task (with --task T)
   experiments::TrackBenchOptions options;
-  bool no_infer = false, no_sweep = false, no_timing = false;
+  bool no_infer = false, no_sweep = false, no_timing = false, no_gripper = false;
 };
 
 int run_tracks_bench(TracksBenchFlags& f) {
   experiments::TrackBenchOptions& o = f.options;
   o.infer = !f.no_infer;
+  o.gripper = !f.no_gripper;
   o.sweep = !f.no_sweep;
   o.timing = !f.no_timing;
   if (!f.scores.empty()) {
@@ -75,7 +76,7 @@ void add_tracks_bench(CLI::App& bench, int& exit_code) {
   CLI::App* cmd = bench.add_subcommand(
       "tracks", "Pose tracks with noise and drops: segmentation, inferred domains, import time");
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->add_option("--task", o.tasks, "Tasks (default: the basic ones)");
+  cmd->add_option("--task", o.tasks, "Tasks: names or task files (default: the basic ones)");
   auto flags = std::make_shared<FlagSet>(*cmd);
   flags->count("--seeds", o.seeds, 1, 1000, "Demonstrations per task");
   flags->count("--objects", o.objects, 1, 1000, "Objects per demonstration");
@@ -90,6 +91,9 @@ void add_tracks_bench(CLI::App& bench, int& exit_code) {
   flags->count("--timing-frames", o.timing_frames, 2, 1000000, "Frames of the timed track");
   flags->count("--timing-objects", o.timing_objects, 4, 10, "Objects of the timed track");
   cmd->add_flag("--no-infer", f->no_infer, "Skip the domain comparison");
+  cmd->add_flag("--no-gripper", f->no_gripper,
+                "Tracks without a gripper log (a human demonstration): holding from the objects' "
+                "motion alone");
   cmd->add_flag("--no-sweep", f->no_sweep, "Skip the noise sweep");
   cmd->add_flag("--no-timing", f->no_timing, "Skip the long-track timing");
   cmd->callback([f, flags, &exit_code] {

@@ -128,8 +128,8 @@ void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<Name
 
 CLI::Option* add_generator_options(CLI::App& cmd, FlagSet& flags, GeneratorFlags& generator,
                                    const std::string& seed_help) {
-  CLI::Option* task =
-      cmd.add_option("--task", generator.task, "Task name (see `domain-infer tasks`)");
+  CLI::Option* task = cmd.add_option(
+      "--task", generator.task, "Task: a name (see `domain-infer tasks`) or a task file (task@1)");
   flags.count("--objects", generator.objects, 1, 1000,
               "Number of task objects (within the task's range, see `domain-infer tasks`)");
   flags.seed("--seed", generator.seed, seed_help);

@@ -119,6 +119,7 @@ void add_dataset_command(CLI::App& app, int& exit_code);
 void add_train_command(CLI::App& app, int& exit_code);
 void add_predict_command(CLI::App& app, int& exit_code);
 void add_import_track_command(CLI::App& app, int& exit_code);
+void add_import_problem_command(CLI::App& app, int& exit_code);
 void add_export_track_command(CLI::App& app, int& exit_code);
 void add_bc_command(CLI::App& app, int& exit_code);
 void add_evaluate_command(CLI::App& app, int& exit_code);

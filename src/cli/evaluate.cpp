@@ -149,12 +149,10 @@ int run_evaluate(const EvaluateFlags& f, experiments::MpiChannel* channel) {
       throw InputError(fmt::format("{} exists: give --resume to go on with it, or another --out",
                                    out.results()));
     experiments::ResultsFile previous = experiments::read_results(out.results());
-    if (previous.protocol != results.protocol)
-      throw InputError(fmt::format(
-          "{}: made with another protocol, so its rows cannot be resumed (its protocol: {}; this "
-          "run's: {})",
-          out.results(), previous.protocol.dump(), results.protocol.dump()));
+    const Json protocol =
+        experiments::resumed_protocol(previous.protocol, results.protocol, out.results());
     results = std::move(previous);
+    results.protocol = protocol;
   }
   std::map<std::string, Json> rows;  // by cell key
   for (Json& r : results.rows) {
@@ -306,7 +304,9 @@ void add_evaluate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--experiments", f->experiments,
                   "Experiments, comma-separated (default: fig4,fig5,fig6,table1,scale)")
       ->delimiter(',');
-  cmd->add_option("--tasks", f->tasks, "Only these tasks (default: each experiment's own)")
+  cmd->add_option("--tasks", f->tasks,
+                  "Only these tasks (default: each experiment's own): names or task files "
+                  "(task@1); a task that is not the paper's takes Table I's protocol")
       ->delimiter(',');
   cmd->add_option("--out", f->out, "Folder of the results, figures and report")
       ->capture_default_str();

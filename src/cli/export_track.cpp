@@ -15,11 +15,15 @@ struct ExportFlags {
   std::string demo, output;
   demo::TrackExportOptions options;
   bool no_joints = false;
+  bool no_gripper = false;
   bool json = false;
 };
 
 int run_export(ExportFlags& f) {
+  if (f.no_gripper && f.no_joints)
+    throw InputError("--no-gripper writes no gripper.csv at all: --no-joints says nothing more");
   f.options.joints = !f.no_joints;
+  f.options.gripper = !f.no_gripper;
   const demo::Demonstration d = demo::load_demonstration(f.demo);
   const demo::TrackInputs t = demo::export_track(d, f.options);
   demo::write_track(t, f.output);
@@ -62,6 +66,9 @@ void add_export_track_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--camera-in-objects", f->options.camera_in_objects,
                 "Camera pose in objects.json (camera_in_base), not in scene_camera.json");
   cmd->add_flag("--no-joints", f->no_joints, "gripper.csv without the arm's joints");
+  cmd->add_flag("--no-gripper", f->no_gripper,
+                "No gripper.csv (a human demonstration seen by a camera): the importer decides "
+                "holding from the objects' motion alone");
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->callback(
       [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_export(*f); }); });

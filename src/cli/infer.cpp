@@ -68,20 +68,20 @@ std::vector<tamp::TampProblem> validation_problems(const InferFlags& flags) {
   }
   const tasks::TaskInfo& task = tasks::find_task(flags.task);
   const int objects =
-      flags.validation_objects.value_or(tasks::default_validation_objects(task.name));
+      flags.validation_objects.value_or(tasks::default_validation_objects(flags.task));
   if (objects < task.min_objects || objects > task.max_objects) {
     throw InputError(fmt::format("--validation-objects {}: task '{}' takes {} to {} objects",
                                  objects, task.name, task.min_objects, task.max_objects));
   }
-  return tasks::generate_many(task.name, objects, flags.validation, flags.validation_seed);
+  return tasks::generate_many(flags.task, objects, flags.validation, flags.validation_seed);
 }
 
-// The task Q_v is about: --task, or the one task its files name ("" when they name none or
-// several).
+// The task Q_v is about: --task's name (a task file's path resolves to the name in it), or the one
+// task its files name ("" when they name none or several).
 std::string validation_task(const InferFlags& flags,
                             const std::vector<tamp::TampProblem>& problems) {
   if (!flags.task.empty())
-    return flags.task;
+    return tasks::find_task(flags.task).name;
   std::string task;
   for (const tamp::TampProblem& p : problems) {
     if (p.task.empty() || (!task.empty() && p.task != task))
@@ -91,10 +91,10 @@ std::string validation_task(const InferFlags& flags,
   return task;
 }
 
-// Every demonstration names a known task (or none) and, unless --allow-other-task, Q_v's task.
+// Unless --allow-other-task, every demonstration that names a task names Q_v's (a task's name is
+// a label: any name will do).
 demo::Demonstration load_demo(const std::string& path, const std::string& task, bool other_tasks) {
   demo::Demonstration d = demo::load_demonstration(path);
-  tasks::check_task(d.task, path);
   if (!other_tasks && !task.empty() && !d.task.empty() && d.task != task) {
     throw InputError(SourceLocation{path, 0, 0},
                      fmt::format("task: a demonstration of '{}', but the validation problems are "
@@ -272,7 +272,8 @@ void add_infer_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<FlagSet>(*cmd);
   cmd->add_option("--demo", f->demos, "Demonstration file (demonstration@1); repeatable")
       ->required();
-  cmd->add_option("--task", f->task, "Task whose generator makes the validation problems");
+  cmd->add_option("--task", f->task,
+                  "Task whose generator makes the validation problems: a name or a task file");
   const std::vector<CLI::Option*> generator = {
       flags->count("--validation", f->validation, 1, 1000, "Number of validation problems"),
       flags->count("--validation-objects", f->validation_objects, 1, 1000,

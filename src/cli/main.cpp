@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   di::cli::add_bc_command(app, exit_code);
   di::cli::add_predict_command(app, exit_code);
   di::cli::add_import_track_command(app, exit_code);
+  di::cli::add_import_problem_command(app, exit_code);
   di::cli::add_export_track_command(app, exit_code);
   di::cli::add_evaluate_command(app, exit_code);
 

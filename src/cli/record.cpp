@@ -1,10 +1,14 @@
-// domain-infer record --task T --objects N --seed S -o demo.json: solve a generated problem with
-// the oracle domain and write the execution as a demonstration@1 file.
+// domain-infer record (--task T [--objects N] [--seed S] | --problem F) [--domain D] [--plan P]
+// -o demo.json: execute a problem (generated, or a tamp-problem@1 file of any task) solved with a
+// domain (the task's reference domain, or a PDDL file), or a given plan step by step with the
+// skills (the stand-in for teleoperation), and write the execution as a demonstration@1 file.
 #include <fmt/core.h>
 
 #include "cli/command.h"
 #include "core/json.h"
 #include "demo/demonstration.h"
+#include "pddl/parser.h"
+#include "tamp/signature.h"
 #include "tamp/solver.h"
 #include "tasks/tasks.h"
 
@@ -13,24 +17,63 @@ namespace di::cli {
 namespace {
 
 struct RecordFlags {
-  GeneratorFlags problem;
+  ProblemFlags named;
+  std::string domain;  // a PDDL file; empty: the task's reference domain
+  std::string plan;    // a plan to execute instead of planning
   std::string output;
   int frames_per_action = 8;
   double time_limit = 30;
   bool json = false;
 };
 
+// The domain the problem is solved with, or the plan read against: --domain, else the problem's
+// task's reference domain, else (for a given plan only) the vocabulary's actions unconstrained.
+pddl::Domain domain_for(const RecordFlags& f, const tamp::TampProblem& problem) {
+  if (!f.domain.empty()) {
+    pddl::DomainSource source;
+    pddl::Domain d = pddl::load_domain(f.domain, &source);
+    tamp::check_domain(tamp::Vocabulary::standard().signature(), d, &source);
+    return d;
+  }
+  const tasks::TaskInfo* task = tasks::known_task(problem.task);
+  if (task && !task->reference_domain.empty())
+    return tasks::oracle_domain(task->name);
+  if (!f.plan.empty())
+    return tamp::unconstrained_domain(tamp::Vocabulary::standard().signature());
+  throw InputError(fmt::format(
+      "{} has no reference domain to solve it with: give --domain D, or --plan P to execute",
+      problem.task.empty() ? "the problem names no task, so it"
+                           : fmt::format("task '{}'", problem.task)));
+}
+
 int run_record(const RecordFlags& f) {
-  check_outputs({{"-o", f.output}}, {}, f.json);
-  const tamp::TampProblem problem =
-      tasks::generate(f.problem.task, f.problem.objects, f.problem.seed);
+  f.named.check();
+  std::vector<NamedPath> inputs;
+  for (const auto& [flag, path] : {std::pair{"--problem", f.named.problem},
+                                   std::pair{"--domain", f.domain}, std::pair{"--plan", f.plan}}) {
+    if (!path.empty())
+      inputs.push_back({flag, path});
+  }
+  check_outputs({{"-o", f.output}}, inputs, f.json);
+  const tamp::TampProblem problem = f.named.load();
+  const pddl::Domain domain = domain_for(f, problem);
   tamp::SolveOptions options;
-  options.seed = f.problem.seed;
+  options.seed = f.named.generated.seed;
   options.time_limit = f.time_limit;
   options.keep_trajectory = true;
-  const tamp::SolveResult r = tamp::solve(tasks::oracle_domain(f.problem.task), problem, options);
+  tamp::SolveResult r;
+  if (!f.plan.empty()) {
+    pddl::Problem planning;
+    std::string why;
+    (void)tamp::build_planning_problem(tamp::Vocabulary::standard(), domain, problem, problem.scene,
+                                       planning, why);
+    r = tamp::execute(domain, problem, pddl::load_plan(f.plan, domain, planning), options);
+  } else {
+    r = tamp::solve(domain, problem, options);
+  }
   if (!r.success) {
-    fmt::print(stderr, "record: the oracle solve of {} failed: {}\n", problem.name, r.reason);
+    fmt::print(stderr, "record: the {} of {} failed: {}\n",
+               f.plan.empty() ? "solve" : "execution of the plan", problem.name, r.reason);
     return r.limit_hit ? kExitLimit : kExitNegative;
   }
   const demo::Demonstration d =
@@ -39,6 +82,7 @@ int run_record(const RecordFlags& f) {
   if (f.json) {
     fmt::print("{}\n", Json{{"output", f.output},
                             {"problem", problem.name},
+                            {"task", problem.task},
                             {"frames", d.frames.size()},
                             {"actions", d.actions.size()},
                             {"motion_queries", r.motion_queries}}
@@ -55,17 +99,30 @@ int run_record(const RecordFlags& f) {
 void add_record_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<RecordFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "record", "Solve a generated problem with the oracle domain and write a demonstration");
+      "record",
+      "Execute a problem (solved with a domain, or a given plan) and write a demonstration");
   auto flags = std::make_shared<FlagSet>(*cmd);
-  add_generator_options(*cmd, *flags, f->problem)->required();
+  add_generator_options(*cmd, *flags, f->named.generated,
+                        "Problem seed (also seeds the skills' sampling; with --problem only that)");
+  cmd->add_option("--problem", f->named.problem,
+                  "tamp-problem@1 file to record, of any task, instead of --task/--objects");
+  cmd->add_option("--domain", f->domain,
+                  "PDDL domain to solve the problem with (default: the task's reference domain)");
+  cmd->add_option("--plan", f->plan,
+                  "Execute this plan (one (action arg ...) per line) step by step with the skills "
+                  "instead of planning, as a teleoperated demonstration would; the first refused "
+                  "step fails the recording");
   cmd->add_option("-o,--output", f->output,
-                  "demonstration@1 JSON file to write, only when the solve succeeds (- for stdout)")
+                  "demonstration@1 JSON file to write, only when the execution succeeds (- for "
+                  "stdout)")
       ->required();
   flags->count("--frames-per-action", f->frames_per_action, 2, 1000, "Frames sampled per action");
   flags->seconds("--time-limit", f->time_limit, "Seconds for the solve");
   cmd->add_flag("--json", f->json, "Print one JSON object");
-  cmd->callback(
-      [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_record(*f); }); });
+  cmd->callback([f, flags, cmd, &exit_code] {
+    f->named.objects_given = cmd->count("--objects") > 0;
+    exit_code = guarded(*flags, [&] { return run_record(*f); });
+  });
 }
 
 }  // namespace di::cli

@@ -222,7 +222,8 @@ TrackInputs export_track(const Demonstration& d, const TrackExportOptions& o) {
       s.joints = frames[k]->joints;
     gripper.push_back(s);
   }
-  t.gripper = std::move(gripper);
+  if (o.gripper)
+    t.gripper = std::move(gripper);
   if (o.with_actions) {
     t.actions = d.actions;
     for (ActionSegment& a : *t.actions) {

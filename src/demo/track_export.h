@@ -28,6 +28,9 @@ struct TrackExportOptions {
   bool with_actions = false;       // also actions.json, the demonstration's segments
   bool camera_in_objects = false;  // the camera pose in objects.json, not scene_camera.json
   bool joints = true;              // gripper.csv with the arm's joints
+  // gripper.csv at all: without it the track is what a camera sees of a human demonstration,
+  // and the importer decides holding from the objects' motion alone.
+  bool gripper = true;
   // Seconds of still frames before the first frame and after the last one, as a camera that
   // starts before the robot moves and stops after it comes to rest (the segments shift with it).
   double pad_s = 0.0;

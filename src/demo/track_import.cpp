@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "demo/support.h"
 #include "world/robot.h"
 
 namespace di::demo {
@@ -50,21 +51,6 @@ struct Context {
 
 // --- 1. world poses -----------------------------------------------------------------------
 
-// The world-from-camera pose of a frame.
-Pose camera_in_world(const Context& c, int id) {
-  const auto it = c.in.cameras.find(id);
-  if (it == c.in.cameras.end())
-    fail(c.in.cameras_source, fmt::format("no camera for frame {}", id));
-  if (it->second.world_to_camera)
-    return it->second.world_to_camera->inverse();
-  if (!c.in.objects.camera_in_base) {
-    fail(c.in.cameras_source,
-         fmt::format("frame {} has no cam_R_w2c / cam_t_w2c, and {} gives no camera_in_base", id,
-                     c.in.objects_source));
-  }
-  return c.in.objects.setting.robot.base * *c.in.objects.camera_in_base;
-}
-
 // Detections of each movable object's model per frame: det[m_first][frame] = poses, where
 // m_first is the first movable index of the obj_id.
 struct Detections {
@@ -83,7 +69,7 @@ Detections world_detections(Context& c) {
   for (const auto& [id, list] : d.instances)
     d.by_frame[id].assign(static_cast<std::size_t>(c.frames), {});
   for (const bop::GtFrame& f : c.in.poses) {
-    const Pose cam = camera_in_world(c, f.id);
+    const Pose cam = camera_in_world(c.in, f.id);
     const int k = f.id - c.first_id;
     for (const bop::Detection& det : f.detections) {
       ++c.report.detections;
@@ -246,52 +232,12 @@ std::vector<Track> associate(Context& c, int obj_id, const std::vector<int>& ids
                      m, obj_id, fmt::join(names, ", ")));
   }
   const std::vector<Pose>& start = by_frame[static_cast<std::size_t>(k0)];
-  std::vector<std::size_t> order(m);  // order[t] = detection of instance t at k0
-  std::iota(order.begin(), order.end(), 0);
-  bool hinted = true;
+  std::vector<Eigen::Vector3d> hints;
   for (int i : ids)
-    hinted = hinted && c.object(i).at.has_value();
-  if (hinted) {
-    // The assignment of smallest total distance to the "at" positions (greedy beyond 7).
-    auto cost = [&](const std::vector<std::size_t>& o) {
-      double sum = 0;
-      for (std::size_t t = 0; t < m; ++t)
-        sum += (start[o[t]].translation() - *c.object(ids[t]).at).norm();
-      return sum;
-    };
-    if (m <= 7) {
-      std::vector<std::size_t> best = order;
-      double best_cost = cost(order);
-      while (std::next_permutation(order.begin(), order.end())) {
-        if (const double x = cost(order); x < best_cost) {
-          best_cost = x;
-          best = order;
-        }
-      }
-      order = best;
-    } else {
-      std::vector<char> used(m, 0);
-      for (std::size_t t = 0; t < m; ++t) {
-        std::size_t pick = 0;
-        double best = 1e18;
-        for (std::size_t j = 0; j < m; ++j) {
-          const double x = (start[j].translation() - *c.object(ids[t]).at).norm();
-          if (!used[j] && x < best) {
-            best = x;
-            pick = j;
-          }
-        }
-        used[pick] = 1;
-        order[t] = pick;
-      }
-    }
-  } else {
-    // In the order of x, then y, then z at that frame.
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      const Eigen::Vector3d pa = start[a].translation(), pb = start[b].translation();
-      return std::tie(pa.x(), pa.y(), pa.z()) < std::tie(pb.x(), pb.y(), pb.z());
-    });
-  }
+    if (c.object(i).at)
+      hints.push_back(*c.object(i).at);
+  const std::vector<std::size_t> order =
+      assign_instances(start, hints.size() == m ? &hints : nullptr);
   std::vector<TrackState> init(m);
   for (std::size_t t = 0; t < m; ++t) {
     tracks[t][static_cast<std::size_t>(k0)] = start[order[t]];
@@ -400,14 +346,93 @@ std::vector<Pose> fill_gaps(Context& c, int m, const Track& track) {
 
 // --- 5. holding -----------------------------------------------------------------------------
 
+// Without a gripper log: held[k] from the objects' motion alone. An object is held while it is
+// off every support: from when the mean of 3 frames of its bottom's height above the surface
+// under it exceeds `lifted` until it is within `set_down` again, provided it moves more than
+// `lift` meanwhile (a tracker's bias alone does not lift it).
+std::vector<int> holds_from_motion(Context& c, const std::vector<std::vector<Pose>>& poses,
+                                   std::vector<std::string>& problems) {
+  const int n = c.frames;
+  const int count = static_cast<int>(c.movable.size());
+  std::vector<int> held(static_cast<std::size_t>(n), -1);
+  // The gap of every object at every frame, in the scene of that frame's poses.
+  world::Scene s = c.in.objects.setting;
+  s.bodies.clear();
+  for (int m = 0; m < count; ++m) {
+    world::Body b;
+    b.name = c.object(m).object.name;
+    b.kind = *world::body_kind_from_string(c.object(m).object.shape);
+    b.extents = c.object(m).object.size;
+    s.bodies.push_back(std::move(b));
+  }
+  std::vector<std::vector<double>> gap(static_cast<std::size_t>(count),
+                                       std::vector<double>(static_cast<std::size_t>(n)));
+  for (int k = 0; k < n; ++k) {
+    for (int m = 0; m < count; ++m)
+      s.bodies[static_cast<std::size_t>(m)].pose =
+          poses[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)];
+    for (int m = 0; m < count; ++m)
+      gap[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)] = support_gap(s, m);
+  }
+  const auto mean_gap = [&](int m, int k) {
+    double sum = 0;
+    int used = 0;
+    for (int t = std::max(0, k - 1); t <= std::min(n - 1, k + 1); ++t, ++used)
+      sum += gap[static_cast<std::size_t>(m)][static_cast<std::size_t>(t)];
+    return sum / used;
+  };
+  const auto pos = [&](int m, int k) {
+    return poses[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)].translation();
+  };
+  // Runs off the support, per object.
+  struct Run {
+    int object, first, end;  // [first, end)
+  };
+  std::vector<Run> runs;
+  for (int m = 0; m < count; ++m) {
+    for (int k = 0; k < n;) {
+      if (mean_gap(m, k) <= c.options.lifted) {
+        ++k;
+        continue;
+      }
+      int end = k;
+      while (end < n && mean_gap(m, end) > c.options.set_down)
+        ++end;
+      double moved = 0;
+      const Eigen::Vector3d before = pos(m, std::max(0, k - 1));
+      for (int t = k; t < end; ++t)
+        moved = std::max(moved, (pos(m, t) - before).norm());
+      if (moved > c.options.lift)
+        runs.push_back({m, k, end});
+      k = end;
+    }
+  }
+  std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
+    if (i > 0 && runs[i - 1].end > r.first) {
+      problems.push_back(fmt::format(
+          "frames {}-{}: {} and {} are both off their supports; which one the hand holds is "
+          "ambiguous",
+          c.im_id(r.first), c.im_id(std::min(r.end, runs[i - 1].end) - 1),
+          c.object(runs[i - 1].object).object.name, c.object(r.object).object.name));
+      continue;
+    }
+    for (int t = r.first; t < r.end; ++t)
+      held[static_cast<std::size_t>(t)] = r.object;
+    ++c.report.grasps;
+  }
+  return held;
+}
+
 // held[k]: the movable index the hand holds at frame k, or -1.
 std::vector<int> holds(Context& c, const std::vector<std::vector<Pose>>& poses,
                        const std::vector<std::vector<char>>& observed,
                        std::vector<std::string>& problems) {
   const int n = c.frames;
-  std::vector<int> held(static_cast<std::size_t>(n), -1);
   if (!c.in.gripper)
-    return held;
+    return holds_from_motion(c, poses, problems);
+  std::vector<int> held(static_cast<std::size_t>(n), -1);
   const int count = static_cast<int>(c.movable.size());
   auto size = [&](int m) { return c.object(m).object.size; };
   auto pos = [&](int m, int k) {
@@ -686,11 +711,6 @@ TrackImportResult import_track(const tamp::Vocabulary& vocabulary, const TrackIn
     c.report.labelled = true;
     add_labelled_actions(c, d);
   } else {
-    if (!in.gripper) {
-      throw InputError(
-          "automatic segmentation needs the gripper log (--gripper); or give the labelled "
-          "actions (--actions)");
-    }
     const StateSequence states = logical_states(vocabulary, d, robot, segmentation_predicates());
     c.report.segmentation = segment_demonstration(vocabulary.signature(), d, states);
     for (std::string& p : hold_problems)
@@ -698,6 +718,68 @@ TrackImportResult import_track(const tamp::Vocabulary& vocabulary, const TrackIn
     d.actions = c.report.segmentation.actions();
   }
   return {std::move(d), std::move(c.report)};
+}
+
+Pose camera_in_world(const TrackInputs& in, int id) {
+  const auto it = in.cameras.find(id);
+  if (it == in.cameras.end())
+    fail(in.cameras_source, fmt::format("no camera for frame {}", id));
+  if (it->second.world_to_camera)
+    return it->second.world_to_camera->inverse();
+  if (!in.objects.camera_in_base) {
+    fail(in.cameras_source,
+         fmt::format("frame {} has no cam_R_w2c / cam_t_w2c, and {} gives no camera_in_base", id,
+                     in.objects_source));
+  }
+  return in.objects.setting.robot.base * *in.objects.camera_in_base;
+}
+
+std::vector<std::size_t> assign_instances(const std::vector<Pose>& start,
+                                          const std::vector<Eigen::Vector3d>* hints) {
+  const std::size_t m = start.size();
+  std::vector<std::size_t> order(m);  // order[t] = detection of instance t
+  std::iota(order.begin(), order.end(), 0);
+  if (hints) {
+    // The assignment of smallest total distance to the hinted positions (greedy beyond 7).
+    auto cost = [&](const std::vector<std::size_t>& o) {
+      double sum = 0;
+      for (std::size_t t = 0; t < m; ++t)
+        sum += (start[o[t]].translation() - (*hints)[t]).norm();
+      return sum;
+    };
+    if (m <= 7) {
+      std::vector<std::size_t> best = order;
+      double best_cost = cost(order);
+      while (std::next_permutation(order.begin(), order.end())) {
+        if (const double x = cost(order); x < best_cost) {
+          best_cost = x;
+          best = order;
+        }
+      }
+      return best;
+    }
+    std::vector<char> used(m, 0);
+    for (std::size_t t = 0; t < m; ++t) {
+      std::size_t pick = 0;
+      double best = 1e18;
+      for (std::size_t j = 0; j < m; ++j) {
+        const double x = (start[j].translation() - (*hints)[t]).norm();
+        if (!used[j] && x < best) {
+          best = x;
+          pick = j;
+        }
+      }
+      used[pick] = 1;
+      order[t] = pick;
+    }
+    return order;
+  }
+  // In the order of x, then y, then z.
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Eigen::Vector3d pa = start[a].translation(), pb = start[b].translation();
+    return std::tie(pa.x(), pa.y(), pa.z()) < std::tie(pb.x(), pb.y(), pb.z());
+  });
+  return order;
 }
 
 TrackInputs read_track_inputs(const std::string& poses, const std::string& camera,

@@ -14,7 +14,11 @@
 //      (with hysteresis: it closes at the width band and opens at the band plus gripper_margin)
 //      while that object is lifted with the hand (the mean of 3 frames moves more than `lift`
 //      from where it was);
-//      with joints in the gripper log it must also be at the tool centre point.
+//      with joints in the gripper log it must also be at the tool centre point. Without a gripper
+//      log (a human demonstration seen by a camera), from the objects' motion alone: a run of
+//      frames in which an object is off its support (its bottom `lifted` above the surface under
+//      it, until it is back within `set_down`) and moves more than `lift`; two objects off their
+//      supports at once are ambiguous.
 //      Then each gap is filled again by what the object did: at rest it stays where it was seen
 //      last (or first) in that rest, in the hand it moves with the hand (with joints).
 //   5. Smoothing: each object's pose is averaged over a window centred on the frame, at most
@@ -51,6 +55,10 @@ struct TrackImportOptions {
   double lift = 0.03;             // m: a held object moves at least this far with the hand
   double gripper_margin = 0.002;  // m: hysteresis of the gripper's closed-on-object band
   double tcp_distance = 0.05;     // m: a held object's centre is this close to the tcp (joints)
+  // Without a gripper log: an object is held from when its bottom is `lifted` above the surface
+  // under it (means of 3 frames) until it is back within `set_down` of one.
+  double lifted = 0.02;
+  double set_down = 0.01;
   tamp::Slack hysteresis{0.0015, 0.035, 0.05};  // classifier margins (1.5 mm, 2 degrees, 5 %)
 };
 
@@ -103,5 +111,16 @@ TrackInputs read_track_inputs(const std::string& poses, const std::string& camer
                               const std::string& actions);
 
 Json to_json(const TrackImportReport& report);
+
+// The world-from-camera pose of frame `im_id`: scene_camera.json's cam_R_w2c / cam_t_w2c, else
+// objects.json's camera_in_base after the setting's robot base. Throws InputError naming the file
+// and the frame when there is neither.
+world::Pose camera_in_world(const TrackInputs& inputs, int im_id);
+
+// Which detection each of several identical instances is: order[t] is the index into `poses` of
+// instance t. With `hints` (one position per instance, world), the assignment of smallest total
+// distance (exact up to 7 instances, greedy beyond); without, in the order of x, then y, then z.
+std::vector<std::size_t> assign_instances(const std::vector<world::Pose>& poses,
+                                          const std::vector<Eigen::Vector3d>* hints);
 
 }  // namespace di::demo

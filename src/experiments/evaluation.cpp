@@ -35,11 +35,27 @@ bool contains(const std::vector<std::string>& list, const std::string& x) {
   return std::find(list.begin(), list.end(), x) != list.end();
 }
 
-std::vector<const tasks::TaskInfo*> tasks_of(const EvaluationOptions& o, const std::string& kind) {
+// The paper's tasks of `kind` ("" every one) that the options ask for, in the paper's order; with
+// `other_tasks`, then the tasks asked for that are not the paper's (task files), which take the
+// Table I protocol.
+std::vector<const tasks::TaskInfo*> tasks_of(const EvaluationOptions& o, const std::string& kind,
+                                             bool other_tasks = false) {
   std::vector<const tasks::TaskInfo*> out;
+  std::vector<const tasks::TaskInfo*> asked;
+  for (const std::string& t : o.tasks)
+    asked.push_back(&tasks::find_task(t));
+  const auto is_asked = [&](const tasks::TaskInfo& t) {
+    return o.tasks.empty() ||
+           std::any_of(asked.begin(), asked.end(),
+                       [&](const tasks::TaskInfo* a) { return a->name == t.name; });
+  };
   for (const tasks::TaskInfo& t : tasks::task_list())
-    if ((kind.empty() || t.kind == kind) && (o.tasks.empty() || contains(o.tasks, t.name)))
+    if ((kind.empty() || t.kind == kind) && is_asked(t))
       out.push_back(&t);
+  if (other_tasks)
+    for (const tasks::TaskInfo* t : asked)
+      if (!t->paper && std::find(out.begin(), out.end(), t) == out.end())
+        out.push_back(t);
   return out;
 }
 
@@ -77,7 +93,7 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
   const auto wanted = [&](const char* e) { return contains(experiments, e); };
   CellList list;
   const auto basic = tasks_of(o, "basic");
-  const auto composed = tasks_of(o, "composed");
+  const auto composed = tasks_of(o, "composed", true);
   const auto every = tasks_of(o, "");
   // Algorithm 1's searches first: every `ours` solve waits for one.
   std::map<std::string, int> ours;  // "task/q" -> cell
@@ -190,8 +206,14 @@ void EvaluationOptions::check() const {
     if (!contains(experiment_names(), e))
       throw InputError(
           fmt::format("unknown experiment '{}' (known: fig4, fig5, fig6, table1, scale)", e));
-  for (const std::string& t : tasks)
-    (void)tasks::find_task(t);
+  for (const std::string& t : tasks) {
+    const tasks::TaskInfo& info = tasks::find_task(t);
+    if (!info.paper && info.reference_domain.empty())
+      throw InputError(fmt::format(
+          "task '{}' has no reference domain: evaluate records its demonstration with it (give "
+          "the task file a \"reference_domain\")",
+          info.name));
+  }
   if (problems_per_count < 1 || problems_per_count > kMaxProblemsPerCount)
     throw InputError(fmt::format("problems per count must be 1 to {}, not {}", kMaxProblemsPerCount,
                                  problems_per_count));
@@ -225,25 +247,63 @@ Json EvaluationOptions::protocol_json() const {
                       : *std::max_element(validation_sizes.begin(), validation_sizes.end()));
   for (int i = 0; i < largest; ++i)
     validation_seeds.push_back(seed + kValidationSeedOffset + static_cast<std::uint64_t>(i));
-  return {{"problems_per_count", problems_per_count},
-          {"objects", {min_objects, max_objects}},
-          {"scale_objects", scale_objects},
-          {"validation", validation},
-          {"validation_sizes", validation_sizes},
-          {"rib_seeds", rib_seeds},
-          {"fig5_demonstrations", fig5_demonstrations},
-          {"time_limit", time_limit},
-          {"seed", seed},
-          {"scale_bc", "bc-" + scale_bc},
-          {"model", model_path.empty() ? "shipped" : model_path},
-          {"policies", policy_dir.empty() ? "shipped" : policy_dir},
-          {"seeds",
-           {{"test_problems", {seed, seed + static_cast<std::uint64_t>(problems_per_count) - 1}},
-            {"demonstrations",
-             {seed + kDemoSeedOffset,
-              seed + kDemoSeedOffset + static_cast<std::uint64_t>(fig5_demonstrations) - 1}},
-            {"demonstration_objects", kDemoObjects},
-            {"validation", validation_seeds}}}};
+  Json protocol = {
+      {"problems_per_count", problems_per_count},
+      {"objects", {min_objects, max_objects}},
+      {"scale_objects", scale_objects},
+      {"validation", validation},
+      {"validation_sizes", validation_sizes},
+      {"rib_seeds", rib_seeds},
+      {"fig5_demonstrations", fig5_demonstrations},
+      {"time_limit", time_limit},
+      {"seed", seed},
+      {"scale_bc", "bc-" + scale_bc},
+      {"model", model_path.empty() ? "shipped" : model_path},
+      {"policies", policy_dir.empty() ? "shipped" : policy_dir},
+      {"seeds",
+       {{"test_problems", {seed, seed + static_cast<std::uint64_t>(problems_per_count) - 1}},
+        {"demonstrations",
+         {seed + kDemoSeedOffset,
+          seed + kDemoSeedOffset + static_cast<std::uint64_t>(fig5_demonstrations) - 1}},
+        {"demonstration_objects", kDemoObjects},
+        {"validation", validation_seeds}}}};
+  // The task files' definitions, which the rows of their tasks depend on.
+  Json files = Json::object();
+  for (const std::string& t : tasks) {
+    const tasks::TaskInfo& info = tasks::find_task(t);
+    if (!info.paper)
+      files[info.name] = info.fingerprint;
+  }
+  if (!files.empty())
+    protocol["task_files"] = files;
+  return protocol;
+}
+
+Json resumed_protocol(const Json& previous, const Json& current, const std::string& file) {
+  const auto without_files = [](Json p) {
+    p.erase("task_files");
+    return p;
+  };
+  if (without_files(previous) != without_files(current))
+    throw InputError(fmt::format(
+        "{}: made with another protocol, so its rows cannot be resumed (its protocol: {}; this "
+        "run's: {})",
+        file, previous.dump(), current.dump()));
+  Json merged = previous;
+  if (current.contains("task_files")) {
+    for (const auto& [name, fingerprint] : current["task_files"].items()) {
+      const Json* before = previous.contains("task_files") && previous["task_files"].contains(name)
+                               ? &previous["task_files"][name]
+                               : nullptr;
+      if (before && *before != fingerprint)
+        throw InputError(fmt::format(
+            "{}: its rows of task '{}' come from another definition of the task (task file "
+            "digest {}, now {}), so they cannot be resumed",
+            file, name, before->dump(), fingerprint.dump()));
+      merged["task_files"][name] = fingerprint;
+    }
+  }
+  return merged;
 }
 
 struct Evaluation::Resources {

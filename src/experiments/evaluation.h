@@ -38,9 +38,11 @@ const std::vector<std::string>& experiment_names();  // fig4, fig5, fig6, table1
 
 struct EvaluationOptions {
   std::vector<std::string> experiments;  // empty: all of experiment_names()
-  std::vector<std::string> tasks;        // empty: each experiment's own tasks; else only these
-  int problems_per_count = 10;           // 1–500
-  int min_objects = 2;                   // fig4 and fig6 (table1 from 3 at least)
+  // Empty: each experiment's own tasks; else only these (task references, tasks.h: tasks that are
+  // not the paper's, task files, take the Table I protocol).
+  std::vector<std::string> tasks;
+  int problems_per_count = 10;  // 1–500
+  int min_objects = 2;          // fig4 and fig6 (table1 from 3 at least)
   int max_objects = 9;
   std::vector<int> scale_objects{10, 12, 15, 20};
   std::vector<int> validation_sizes{1, 2, 3, 4, 5};  // fig6
@@ -62,6 +64,12 @@ struct EvaluationOptions {
   // resumed run may add some).
   Json protocol_json() const;
 };
+
+// The protocol a resumed run goes on with: `previous` (read from `file`), which must be
+// `current`'s, except that a resumed run may add task files (protocol "task_files": name ->
+// digest of the definition); a task file defined differently from the run that made the rows is
+// refused. Throws InputError saying which.
+Json resumed_protocol(const Json& previous, const Json& current, const std::string& file);
 
 struct EvaluationCell {
   std::string key;         // unique: "fig4/stacking/ours/n5/i3", "search/stacking/rib/q3/d3/s2"

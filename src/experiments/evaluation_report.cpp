@@ -59,7 +59,8 @@ Tally sum_matching(const std::map<Key, Tally>& tallies, Match match) {
   return total;
 }
 
-// Task names of the rows of `experiment`, in the paper's order.
+// Task names of the rows of `experiment`, in the paper's order, then the others (task files) by
+// name.
 std::vector<std::string> tasks_in(const std::vector<Json>& rows, const std::string& experiment) {
   std::set<std::string> present;
   for (const Json& r : rows)
@@ -67,8 +68,9 @@ std::vector<std::string> tasks_in(const std::vector<Json>& rows, const std::stri
       present.insert(r["task"].get<std::string>());
   std::vector<std::string> out;
   for (const tasks::TaskInfo& t : tasks::task_list())
-    if (present.count(t.name))
+    if (present.erase(t.name))
       out.push_back(t.name);
+  out.insert(out.end(), present.begin(), present.end());
   return out;
 }
 
@@ -540,11 +542,15 @@ std::string evaluation_report_html(const ResultsFile& results,
                           task, n, rate, published, rate - published));
       }
       cells.push_back(std::move(ours));
-      cells.push_back(std::move(paper));
+      // A task the paper does not have (a task file) has no published row.
+      if (std::any_of(paper_table1().begin(), paper_table1().end(),
+                      [&](const PaperTable1Row& p) { return p.task == task; }))
+        cells.push_back(std::move(paper));
     }
     body += "<h2>Table I — composed tasks</h2>" + figure("table1") +
             "<p>Success (%) of the domain Algorithm 1 infers from one demonstration, next to the "
-            "paper's Table I.</p>" +
+            "paper's Table I (tasks the paper does not have, from task files, have no paper "
+            "row).</p>" +
             table(head, cells);
   }
 

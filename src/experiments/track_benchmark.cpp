@@ -87,8 +87,9 @@ struct Imported {
 
 // Export with noise, through the file texts, import.
 Imported through_track(const Demonstration& d, double mm, double deg, double drop, double pad,
-                       double fps, std::uint64_t seed) {
+                       double fps, bool gripper, std::uint64_t seed) {
   demo::TrackExportOptions e;
+  e.gripper = gripper;
   e.fps = fps;
   e.noise_mm = mm;
   e.noise_deg = deg;
@@ -193,7 +194,7 @@ TrackBenchResult run_track_benchmark(const TrackBenchOptions& options) {
       const LogicalTrajectory clean =
           demo::logical_trajectory(solver.vocabulary(), d, solver.robot());
       const Imported imp = through_track(d, options.noise_mm, options.noise_deg, options.drop,
-                                         options.pad_s, options.fps, 100 + seed);
+                                         options.pad_s, options.fps, options.gripper, 100 + seed);
       const Demonstration& got = imp.result.demonstration;
       TrackCase c;
       c.task = info.name;
@@ -236,7 +237,7 @@ TrackBenchResult run_track_benchmark(const TrackBenchOptions& options) {
         for (std::size_t s = 0; s < demos.size(); ++s) {
           const Demonstration& d = demos[s];
           const Imported imp = through_track(d, p.noise_mm, p.noise_deg, options.drop,
-                                             options.pad_s, options.fps, 200 + s);
+                                             options.pad_s, options.fps, options.gripper, 200 + s);
           const Demonstration& got = imp.result.demonstration;
           const bool exact = imp.result.report.segmentation.ok() &&
                              sequence_difference(d.actions, got.actions).empty();

@@ -33,6 +33,9 @@ struct TrackBenchOptions {
   double drop = 0.05;
   double pad_s = 1.0;  // still video before and after the demonstration
   double fps = 30.0;   // the track's frame rate (recordings have 10 frames per second)
+  // A gripper log with the track; without one (a human demonstration), holding is decided from
+  // the objects' motion alone.
+  bool gripper = true;
   bool infer = true;   // compare the inferred domains
   int validation = 3;  // |Q_v|: 3, 4, 5 objects
   ScoresFor scores;

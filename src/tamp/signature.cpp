@@ -73,6 +73,26 @@ const std::vector<ActionDeclaration>& standard_actions() {
   return actions;
 }
 
+pddl::Domain unconstrained_domain(const Signature& signature) {
+  pddl::Domain d = signature.types;
+  d.name = "unconstrained";
+  const auto parameters = [&](const ElementSignature& e) {
+    std::vector<pddl::Parameter> out;
+    for (std::size_t i = 0; i < e.parameter_types.size(); ++i)
+      out.push_back({"?x" + std::to_string(i + 1), {*d.find_type(e.parameter_types[i])}});
+    return out;
+  };
+  for (const ElementSignature& p : signature.predicates)
+    d.predicates.push_back({p.name, parameters(p)});
+  for (const ElementSignature& a : signature.actions) {
+    pddl::Action action;
+    action.name = a.name;
+    action.parameters = parameters(a);
+    d.actions.push_back(std::move(action));
+  }
+  return d;
+}
+
 const Signature& standard_signature() {
   static const Signature sig = make_standard_signature();
   return sig;

@@ -65,4 +65,10 @@ const std::vector<ActionDeclaration>& standard_actions();
 // so loaders of files over the vocabulary need nothing else.
 const Signature& standard_signature();
 
+// A domain over the signature that constrains nothing: its types, every predicate of P, and every
+// action of A with its typed parameters and no precondition or effect. A plan of A's actions can
+// be read against it when no domain says more; executing it, the skills alone decide whether a
+// step can be done.
+pddl::Domain unconstrained_domain(const Signature& signature);
+
 }  // namespace di::tamp

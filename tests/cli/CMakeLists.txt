@@ -3,6 +3,10 @@ di_add_test(cli_test SOURCES cli_test.cpp hardening_test.cpp bc_cli_test.cpp LIB
 add_dependencies(cli_test domain-infer)
 di_add_test(track_cli_test SOURCES track_cli_test.cpp LIBS di_core)
 add_dependencies(track_cli_test domain-infer)
+# A new task from a task file, end to end: generate, record, infer (from --task FILE and from
+# import-problem's validation problems), solve at 9 objects.
+di_add_test(task_cli_test SOURCES task_cli_test.cpp LIBS di_core)
+add_dependencies(task_cli_test domain-infer)
 # The exception -> exit status mapping alone: its one source compiled in (the executable has no
 # library to link).
 di_add_test(exit_status_test SOURCES exit_status_test.cpp ${DI_SOURCE_DIR}/src/cli/exit_status.cpp
