@@ -38,6 +38,15 @@ std::vector<NamedAtom> goal_difference(const tamp::Vocabulary& v, const world::S
   for (const NamedAtom& a : after)
     if (!before.contains(a))
       out.push_back(a);
+  // An item stacked on one in a place is in it through its support: the goal says that it is on
+  // that one (a stack does not put it in the place).
+  LogicalState stacked = v.abstract(goal, objects, {});
+  std::erase_if(stacked, [&](const NamedAtom& a) {
+    return a.predicate == "on" && std::find(out.begin(), out.end(), a) == out.end();
+  });
+  std::erase_if(out, [&](const NamedAtom& a) {
+    return a.predicate == "in" && in_through_support(stacked, a.args[0], a.args[1]);
+  });
   if (out.empty()) {
     fail(where,
          fmt::format("the goal configuration holds no atom{} that the initial one does not, so "
@@ -56,25 +65,6 @@ tamp::TampProblem checked(const tamp::TampProblem& p, const std::string& where) 
     return tamp::problem_from_json(tamp::problem_to_json(p), where);
   } catch (const InputError& e) {
     throw InputError(fmt::format("the imported problem is not valid: {}", e.what()));
-  }
-}
-
-// Every body set down upright on the surface under it when it is within `settle` of it, lowest
-// first, so that a body on another one rests on where that one was set down.
-void settle(world::Scene& s, double within) {
-  std::vector<std::size_t> order(s.bodies.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-    order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return world::bottom_z(s.bodies[a]) < world::bottom_z(s.bodies[b]);
-  });
-  for (const std::size_t i : order) {
-    world::Body& b = s.bodies[i];
-    const Eigen::Vector3d c = b.pose.translation();
-    b.pose = world::make_pose(c.x(), c.y(), c.z(), world::yaw_of(b.pose));
-    const double gap = support_gap(s, static_cast<int>(i));
-    if (std::abs(gap) <= within)
-      b.pose.translation().z() -= gap;
   }
 }
 
@@ -227,6 +217,15 @@ tamp::TampProblem import_problem(const tamp::Vocabulary& vocabulary, const world
     if (!sig.types.find_type(type))
       throw InputError(
           fmt::format("--type {}={}: '{}' is not a type of the vocabulary", name, type, type));
+    // A body is picked and placed (an item), a fixture is where things go (a place).
+    const bool body = initial.find_body(name) >= 0;
+    const char* kind = body ? "item" : "place";
+    if (!sig.is_a(type, kind)) {
+      throw InputError(
+          fmt::format("--type {}={}: '{}' is a {} of the scene, so its type must be "
+                      "a kind of {}",
+                      name, type, name, body ? "body" : "fixture", kind));
+    }
   }
   const auto type_of = [&](const std::string& name, const std::string& by_kind,
                            const char* kind_text) {

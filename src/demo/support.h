@@ -3,6 +3,10 @@
 // under an object is.
 #pragma once
 
+#include <string>
+#include <vector>
+
+#include "demo/logical.h"
 #include "world/scene.h"
 
 namespace di::demo {
@@ -15,5 +19,17 @@ double support_below(const world::Scene& scene, int index);
 
 // How far the bottom of body `index` is above that surface (negative: below it).
 double support_gap(const world::Scene& scene, int index);
+
+// Body i set down upright (its yaw kept) on the surface under it when it is within `within[i]`
+// of it (a negative limit leaves it as it is), lowest first, so that a body on another rests on
+// where that one was set down. A perceived pose is noisy; a body at rest lies on something.
+void settle(world::Scene& scene, const std::vector<double>& within);
+// The same with one limit for every body the hand does not hold.
+void settle(world::Scene& scene, double within);
+
+// Whether item x is in place p through what it rests on: `state` has (on x y) and (in y p) for
+// some y (a pile on cook-and-plate's plate is in it all the way up). Such an x was stacked on y,
+// not put in p.
+bool in_through_support(const LogicalState& state, const std::string& x, const std::string& p);
 
 }  // namespace di::demo

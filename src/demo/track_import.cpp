@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -351,6 +352,7 @@ std::vector<Pose> fill_gaps(Context& c, int m, const Track& track) {
 // under it exceeds `lifted` until it is within `set_down` again, provided it moves more than
 // `lift` meanwhile (a tracker's bias alone does not lift it).
 std::vector<int> holds_from_motion(Context& c, const std::vector<std::vector<Pose>>& poses,
+                                   const std::vector<std::vector<char>>& observed,
                                    std::vector<std::string>& problems) {
   const int n = c.frames;
   const int count = static_cast<int>(c.movable.size());
@@ -384,6 +386,48 @@ std::vector<int> holds_from_motion(Context& c, const std::vector<std::vector<Pos
   const auto pos = [&](int m, int k) {
     return poses[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)].translation();
   };
+  // A run still off the support at the last frame: the track may end right after the release,
+  // with too few frames of rest for the mean. There the object's height is taken frame by frame
+  // above the others where they came to rest (each averaged over the final frames it stays within
+  // 2 cm of its last pose in, at most rest_window), so that only its own noise counts, against
+  // `lifted`: the run ends at the first of the final frames in each of which it is seen that near
+  // a support or not seen, the last of them seen. Where it is not seen after the release at all,
+  // nothing says it was let go: it stays held to the end.
+  const auto released_at_end = [&](int m, int first) {
+    const auto& seen = observed[static_cast<std::size_t>(m)];
+    int last_seen = n - 1;
+    while (last_seen > first && !seen[static_cast<std::size_t>(last_seen)])
+      --last_seen;
+    world::Scene rest = s;
+    for (int o = 0; o < count; ++o) {
+      if (o == m)
+        continue;
+      const Eigen::Vector3d final_position = pos(o, n - 1);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      int used = 0;
+      for (int t = n - 1; t >= std::max(0, n - 1 - c.options.rest_window) &&
+                          (pos(o, t) - final_position).norm() <= 0.02;
+           --t, ++used)
+        sum += pos(o, t);
+      rest.bodies[static_cast<std::size_t>(o)].pose =
+          poses[static_cast<std::size_t>(o)][static_cast<std::size_t>(n - 1)];
+      rest.bodies[static_cast<std::size_t>(o)].pose.translation() = sum / used;
+    }
+    const auto near_support = [&](int t) {
+      rest.bodies[static_cast<std::size_t>(m)].pose =
+          poses[static_cast<std::size_t>(m)][static_cast<std::size_t>(t)];
+      return support_gap(rest, m) <= c.options.lifted;
+    };
+      for (int t = std::max(first, n - 4); t < n; ++t)
+        fprintf(stderr, "m%d t%d seen%d gap%.4f\n", m, t, seen[t],
+                (rest.bodies[m].pose = poses[m][t], support_gap(rest, m)));
+    if (last_seen <= first || !near_support(last_seen))
+      return n;
+    int t = last_seen;
+    while (t - 1 > first && (!seen[static_cast<std::size_t>(t - 1)] || near_support(t - 1)))
+      --t;
+    return t;
+  };
   // Runs off the support, per object.
   struct Run {
     int object, first, end;  // [first, end)
@@ -398,13 +442,16 @@ std::vector<int> holds_from_motion(Context& c, const std::vector<std::vector<Pos
       int end = k;
       while (end < n && mean_gap(m, end) > c.options.set_down)
         ++end;
+      const bool open_at_end = end == n;
+      if (open_at_end)
+        end = released_at_end(m, k);
       double moved = 0;
       const Eigen::Vector3d before = pos(m, std::max(0, k - 1));
       for (int t = k; t < end; ++t)
         moved = std::max(moved, (pos(m, t) - before).norm());
       if (moved > c.options.lift)
         runs.push_back({m, k, end});
-      k = end;
+      k = open_at_end ? n : end;  // after a release at the end, at rest to the last frame
     }
   }
   std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.first < b.first; });
@@ -431,7 +478,7 @@ std::vector<int> holds(Context& c, const std::vector<std::vector<Pose>>& poses,
                        std::vector<std::string>& problems) {
   const int n = c.frames;
   if (!c.in.gripper)
-    return holds_from_motion(c, poses, problems);
+    return holds_from_motion(c, poses, observed, problems);
   std::vector<int> held(static_cast<std::size_t>(n), -1);
   const int count = static_cast<int>(c.movable.size());
   auto size = [&](int m) { return c.object(m).object.size; };
@@ -609,6 +656,56 @@ std::vector<Pose> smoothed(const Context& c, int m, const std::vector<Pose>& raw
   return out;
 }
 
+// Every frame's objects at rest set down on the surfaces under them (support.h): within `settle`
+// of one, or from any height when the object is not seen once in that rest (a track that ends
+// right after a release whose last frames lost its detection): it was let go where it was last
+// seen in the hand, and a put-down ends with a straight descent.
+void settle_at_rest(const Context& c, const std::vector<int>& held,
+                    const std::vector<std::vector<char>>& observed,
+                    std::vector<std::vector<Pose>>& poses) {
+  const int n = c.frames;
+  const std::size_t count = poses.size();
+  std::vector<std::vector<double>> within(count, std::vector<double>(static_cast<std::size_t>(n)));
+  for (std::size_t m = 0; m < count; ++m) {
+    auto in_hand = [&](int k) { return held[static_cast<std::size_t>(k)] == static_cast<int>(m); };
+    for (int a = 0; a < n;) {
+      int b = a;
+      while (b + 1 < n && in_hand(b + 1) == in_hand(a))
+        ++b;
+      bool seen = false;
+      for (int t = a; t <= b; ++t)
+        seen = seen || observed[m][static_cast<std::size_t>(t)] != 0;
+      const double limit =
+          in_hand(a) ? -1.0 : (seen ? c.options.settle : std::numeric_limits<double>::infinity());
+      for (int t = a; t <= b; ++t)
+        within[m][static_cast<std::size_t>(t)] = limit;
+      a = b + 1;
+    }
+  }
+  world::Scene s = c.in.objects.setting;
+  s.bodies.clear();
+  for (std::size_t m = 0; m < count; ++m) {
+    world::Body b;
+    b.kind = *world::body_kind_from_string(c.object(static_cast<int>(m)).object.shape);
+    b.extents = c.object(static_cast<int>(m)).object.size;
+    s.bodies.push_back(std::move(b));
+  }
+  std::vector<double> limits(count);
+  for (int k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    s.robot.attached.reset();
+    if (held[i] >= 0)
+      s.robot.attached = world::Attachment{held[i], Pose::Identity()};
+    for (std::size_t m = 0; m < count; ++m) {
+      s.bodies[m].pose = poses[m][i];
+      limits[m] = within[m][i];
+    }
+    settle(s, limits);
+    for (std::size_t m = 0; m < count; ++m)
+      poses[m][i] = s.bodies[m].pose;
+  }
+}
+
 // --- 7. actions -----------------------------------------------------------------------------
 
 void add_labelled_actions(const Context& c, Demonstration& d) {
@@ -689,6 +786,7 @@ TrackImportResult import_track(const tamp::Vocabulary& vocabulary, const TrackIn
   std::vector<std::vector<Pose>> poses(c.movable.size());
   for (std::size_t m = 0; m < c.movable.size(); ++m)
     poses[m] = smoothed(c, static_cast<int>(m), raw[m], held);
+  settle_at_rest(c, held, observed, poses);
   d.frames.resize(static_cast<std::size_t>(c.frames));
   for (int k = 0; k < c.frames; ++k) {
     const auto i = static_cast<std::size_t>(k);

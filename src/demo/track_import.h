@@ -18,14 +18,18 @@
 //      log (a human demonstration seen by a camera), from the objects' motion alone: a run of
 //      frames in which an object is off its support (its bottom `lifted` above the surface under
 //      it, until it is back within `set_down`) and moves more than `lift`; two objects off their
-//      supports at once are ambiguous.
+//      supports at once are ambiguous. A track may end right after the release: there the object
+//      is let go at the first of the final frames in which it is seen within `lifted` of a
+//      support (the others where they came to rest); not seen after it, it stays held.
 //      Then each gap is filled again by what the object did: at rest it stays where it was seen
 //      last (or first) in that rest, in the hand it moves with the hand (with joints).
 //   5. Smoothing: each object's pose is averaged over a window centred on the frame, at most
 //      rest_window frames to a side while the object is not held, never across its own grasp or
-//      release. A held object is averaged in the tool centre point frame over the rest window
-//      (it does not move in the hand) when the gripper log has joints, else in the world over
-//      smooth_window frames.
+//      release; then every object at rest within `settle` of the surface under it is set down
+//      upright on it, and one not seen once in its rest (lost right after a release) is set down
+//      straight below where it was last seen. A held object is averaged in the tool centre point
+//      frame over the rest window (it does not move in the hand) when the gripper log has joints,
+//      else in the world over smooth_window frames.
 //   6. The demonstration: smoothed poses, properties, gripper, joints (zero without a joint log),
 //      what the hand holds in every frame, and the hysteresis margins of the classifiers.
 //   7. Segments: from actions.json when given, else by automatic segmentation
@@ -59,6 +63,10 @@ struct TrackImportOptions {
   // under it (means of 3 frames) until it is back within `set_down` of one.
   double lifted = 0.02;
   double set_down = 0.01;
+  // An object at rest within this of the surface under it is set down upright on it after
+  // smoothing (demo/support.h settle): how high it is then does not depend on how many frames of
+  // the rest the averaging had (a track that ends right after a release has one or two).
+  double settle = 0.02;
   tamp::Slack hysteresis{0.0015, 0.035, 0.05};  // classifier margins (1.5 mm, 2 degrees, 5 %)
 };
 

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "demo/support.h"
 #include "tamp/vocabulary.h"
 
 namespace di::demo {
@@ -267,6 +268,16 @@ std::vector<ActionSegment> label(const tamp::Signature& signature, const Demonst
       }
       if (a.args.size() == best_arity && std::find(best.begin(), best.end(), a) == best.end())
         best.push_back(std::move(a));
+    }
+  }
+  // A body released onto another that is in a place is in it through its support: stacked.
+  if (kind == EventKind::kRelease) {
+    const bool stacked = std::any_of(best.begin(), best.end(),
+                                     [](const ActionSegment& a) { return a.action == "stack"; });
+    if (stacked) {
+      std::erase_if(best, [&](const ActionSegment& a) {
+        return a.action == "put-in" && in_through_support(post, a.args[0], a.args[1]);
+      });
     }
   }
   return best;
