@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "cli/bench_limits.h"
 #include "cli/bench_motion.h"
 #include "cli/bench_tasks.h"
 #include "cli/bench_tracks.h"
@@ -278,13 +279,12 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* planner_cmd = bench->add_subcommand(
       "planner", "Median in-process parse + ground + search time on generated and IPC problems");
   auto planner_flags = std::make_shared<FlagSet>(*planner_cmd);
-  planner_cmd->add_flag("--json", flags->json, "Print one JSON object {\"cases\": [...]}");
+  planner_flags->json(flags->json)->description("Print one JSON object {\"cases\": [...]}");
   planner_cmd->add_flag("--limits", flags->limits,
                         "Instead: how closely time limits of 0.1, 1, 3 and 6 s hold on blocksworld "
                         "with 200 and 400 blocks (target: within 10 % + 50 ms)");
-  planner_cmd
-      ->add_option("--ipc", flags->ipc_dir,
-                   "Directory of IPC domains (DOMAIN/domain.pddl + problems)")
+  planner_flags
+      ->input("--ipc", flags->ipc_dir, "Directory of IPC domains (DOMAIN/domain.pddl + problems)")
       ->capture_default_str();
   planner_cmd->add_option("--filter", flags->filter, "Only cases whose name contains this");
   planner_flags->seconds("--time-limit", flags->time_limit, "Seconds per planner call");
@@ -307,7 +307,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "tasks", "Oracle TAMP solves of the task grid: success rate, median time and motion queries");
   auto tasks_checked = std::make_shared<FlagSet>(*tasks_cmd);
   tasks_cmd->add_flag("--json", tasks_flags->json, "Print one JSON object {\"tasks\": [...]}");
-  tasks_cmd->add_option("--task", tasks_flags->task, "Only this task (a name or a task file)")
+  tasks_checked->input("--task", tasks_flags->task, "Only this task (a name or a task file)")
       ->default_str("all");
   tasks_checked->count("--min-objects", tasks_flags->min_objects, 1, 1000, "Smallest object count");
   tasks_checked->count("--max-objects", tasks_flags->max_objects, 1, 1000, "Largest object count");
@@ -325,7 +325,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "inference", "Domain search per task and method: motion-planner queries, fresh success");
   auto inference_checked = std::make_shared<FlagSet>(*inference_cmd);
   inference_cmd->add_flag("--json", inference_flags->json, "Print one JSON object");
-  inference_cmd->add_option("--task", inference_flags->tasks, "Tasks (names or task files)")
+  inference_checked->inputs("--task", inference_flags->tasks, "Tasks (names or task files)")
       ->default_str("the basic ones");
   inference_cmd->add_option("--method", inference_flags->methods, "Methods")
       ->default_str("ours contraction");
@@ -353,10 +353,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "Relevance estimators on fresh problems: omega_top = oracle per task, precision and recall, "
       "dataset, training and prediction times");
   auto estimator_checked = std::make_shared<FlagSet>(*estimator_cmd);
-  estimator_cmd->add_flag("--json", estimator_flags->json, "Print one JSON object");
-  estimator_cmd->add_option("--model", estimator_flags->options.model_path,
-                            "Model file (default: data/models/relevance.pt)");
-  estimator_cmd->add_option("--task", estimator_flags->options.tasks,
+  estimator_checked->json(estimator_flags->json);
+  estimator_checked->input("--model", estimator_flags->options.model_path,
+                           "Model file (default: data/models/relevance.pt)");
+  estimator_checked->inputs("--task", estimator_flags->options.tasks,
                             "Tasks: names or task files (default: all twelve)");
   estimator_checked->count("--per-count", estimator_flags->options.per_count, 1, 1000,
                            "Fresh problems per task and object count");
@@ -374,8 +374,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "Per task and demonstration seed: Algorithm 1 with the default Q_v, then fresh problems at "
       "the largest size and at twice the demonstration's");
   auto gen_checked = std::make_shared<FlagSet>(*gen_cmd);
-  gen_cmd->add_flag("--json", gen->json, "Print one JSON object");
-  gen_cmd->add_option("--task", gen->options.tasks,
+  gen_checked->json(gen->json);
+  gen_checked->inputs("--task", gen->options.tasks,
                       "Tasks: names or task files (default: all twelve)");
   gen_cmd->add_option("--demo-seeds", gen->options.demo_seeds,
                       "Seeds of the demonstrations, one run each (default: 0 1 2 3 4)");
@@ -396,13 +396,14 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     exit_code = guarded(*gen_checked, [&] { return run_generalisation_bench(*gen); });
   });
   add_tracks_bench(*bench, exit_code);
+  add_limits_bench(*bench, exit_code);
 
   auto bc = std::make_shared<BcBenchFlags>();
   CLI::App* bc_cmd = bench->add_subcommand(
       "bc", "The shipped behaviour-cloning policies closed-loop on fresh problems of 2-9 objects");
   auto bc_checked = std::make_shared<FlagSet>(*bc_cmd);
-  bc_cmd->add_flag("--json", bc->json, "Print one JSON object");
-  bc_cmd->add_option("--task", bc->options.tasks,
+  bc_checked->json(bc->json);
+  bc_checked->inputs("--task", bc->options.tasks,
                      "Tasks: names or task files (default: the nine basic ones)");
   bc_cmd->add_option("--features", bc->options.features,
                      "Feature kinds (default: logical continuous hybrid)");
@@ -413,8 +414,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   bc_checked->count("--tries", bc->options.tries_per_step, 1, 1000,
                     "Ground actions tried per step");
   bc_checked->seconds("--time-limit", bc->options.time_limit, "Seconds per problem");
-  bc_cmd->add_option("--policies", bc->options.policy_dir,
-                     "Folder of <task>-<features>.pt policies (default: data/models/bc)");
+  bc_checked->input("--policies", bc->options.policy_dir,
+                    "Folder of <task>-<features>.pt policies (default: data/models/bc)");
   bc_checked->count("--threads", bc->options.threads, 0, 1024, "Threads (0: all cores)");
   bc_cmd->callback([bc, bc_checked, &exit_code] {
     exit_code = guarded(*bc_checked, [&] { return run_bc_bench(*bc); });

@@ -65,15 +65,6 @@ std::map<std::string, std::string> parse_types(const std::vector<std::string>& l
 int run_import_problem(const ImportProblemFlags& f) {
   const bool track = from_track(f);
   const std::map<std::string, std::string> types = parse_types(f.types);
-  std::vector<NamedPath> inputs;
-  for (const auto& [flag, path] :
-       {std::pair{"--poses", f.poses}, std::pair{"--camera", f.camera},
-        std::pair{"--objects", f.objects}, std::pair{"--initial-scene", f.initial_scene},
-        std::pair{"--goal-scene", f.goal_scene}}) {
-    if (!path.empty())
-      inputs.push_back({flag, path});
-  }
-  check_outputs({{"-o", f.output}}, inputs, f.json);
   demo::ProblemImportOptions options;
   options.task = f.task;
   options.goal_predicates = f.goal_predicates;
@@ -116,15 +107,15 @@ void add_import_problem_command(CLI::App& app, int& exit_code) {
       "A tamp-problem@1 from a perceived initial and goal configuration (two frames of a pose "
       "track, or two scenes): the goal is what holds in the goal configuration and not before");
   auto flags = std::make_shared<FlagSet>(*cmd);
-  cmd->add_option("--poses", f->poses, "BOP scene_gt.json: object poses per frame");
-  cmd->add_option("--camera", f->camera, "BOP scene_camera.json: the camera per frame");
-  cmd->add_option("--objects", f->objects, "objects.json (track-objects@1): obj_id -> objects");
+  flags->input("--poses", f->poses, "BOP scene_gt.json: object poses per frame");
+  flags->input("--camera", f->camera, "BOP scene_camera.json: the camera per frame");
+  flags->input("--objects", f->objects, "objects.json (track-objects@1): obj_id -> objects");
   flags->count("--initial-frame", f->initial_frame, 0, 1000000000,
                "im_id of the frame that shows the initial configuration", "none");
   flags->count("--goal-frame", f->goal_frame, 0, 1000000000,
                "im_id of the frame that shows the goal configuration", "none");
-  cmd->add_option("--initial-scene", f->initial_scene, "scene@1 of the initial configuration");
-  cmd->add_option("--goal-scene", f->goal_scene, "scene@1 of the goal configuration");
+  flags->input("--initial-scene", f->initial_scene, "scene@1 of the initial configuration");
+  flags->input("--goal-scene", f->goal_scene, "scene@1 of the goal configuration");
   cmd->add_option("--type", f->types,
                   "NAME=TYPE: an object's vocabulary type, with two scenes (default: by its kind: "
                   "box block, cylinder food, disc disc, a fixture its kind); repeatable");
@@ -133,9 +124,9 @@ void add_import_problem_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_option("--task", f->task, "The problem's task label (default: objects.json's task)");
   cmd->add_option("--name", f->name, "The problem's name (default: the output file's name)");
-  cmd->add_option("-o,--output", f->output, "tamp-problem@1 JSON file to write (- for stdout)")
+  flags->output("-o,--output", f->output, "tamp-problem@1 JSON file to write (- for stdout)")
       ->required();
-  cmd->add_flag("--json", f->json, "Print one JSON object");
+  flags->json(f->json);
   cmd->callback([f, flags, &exit_code] {
     exit_code = guarded(*flags, [&] { return run_import_problem(*f); });
   });

@@ -48,13 +48,6 @@ pddl::Domain domain_for(const RecordFlags& f, const tamp::TampProblem& problem) 
 
 int run_record(const RecordFlags& f) {
   f.named.check();
-  std::vector<NamedPath> inputs;
-  for (const auto& [flag, path] : {std::pair{"--problem", f.named.problem},
-                                   std::pair{"--domain", f.domain}, std::pair{"--plan", f.plan}}) {
-    if (!path.empty())
-      inputs.push_back({flag, path});
-  }
-  check_outputs({{"-o", f.output}}, inputs, f.json);
   const tamp::TampProblem problem = f.named.load();
   const pddl::Domain domain = domain_for(f, problem);
   tamp::SolveOptions options;
@@ -104,21 +97,22 @@ void add_record_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<FlagSet>(*cmd);
   add_generator_options(*cmd, *flags, f->named.generated,
                         "Problem seed (also seeds the skills' sampling; with --problem only that)");
-  cmd->add_option("--problem", f->named.problem,
-                  "tamp-problem@1 file to record, of any task, instead of --task/--objects");
-  cmd->add_option("--domain", f->domain,
-                  "PDDL domain to solve the problem with (default: the task's reference domain)");
-  cmd->add_option("--plan", f->plan,
-                  "Execute this plan (one (action arg ...) per line) step by step with the skills "
-                  "instead of planning, as a teleoperated demonstration would; the first refused "
-                  "step fails the recording");
-  cmd->add_option("-o,--output", f->output,
-                  "demonstration@1 JSON file to write, only when the execution succeeds (- for "
-                  "stdout)")
+  flags->input("--problem", f->named.problem,
+               "tamp-problem@1 file to record, of any task, instead of --task/--objects");
+  flags->input("--domain", f->domain,
+               "PDDL domain to solve the problem with (default: the task's reference domain)");
+  flags->input("--plan", f->plan,
+               "Execute this plan (one (action arg ...) per line) step by step with the skills "
+               "instead of planning, as a teleoperated demonstration would; the first refused "
+               "step fails the recording");
+  flags
+      ->output("-o,--output", f->output,
+               "demonstration@1 JSON file to write, only when the execution succeeds (- for "
+               "stdout)")
       ->required();
   flags->count("--frames-per-action", f->frames_per_action, 2, 1000, "Frames sampled per action");
   flags->seconds("--time-limit", f->time_limit, "Seconds for the solve");
-  cmd->add_flag("--json", f->json, "Print one JSON object");
+  flags->json(f->json);
   cmd->callback([f, flags, cmd, &exit_code] {
     f->named.objects_given = cmd->count("--objects") > 0;
     exit_code = guarded(*flags, [&] { return run_record(*f); });
