@@ -129,7 +129,8 @@ TEST(Cli, TasksListsTheRangesAndTheLimits) {
   const Outcome r = run("tasks --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const di::Json j = di::parse_json(r.out, "stdout");
-  ASSERT_EQ(j["tasks"].size(), 12u);
+  // The twelve, then the task files of data/tasks/ that are not the paper's (issue 21).
+  ASSERT_GE(j["tasks"].size(), 17u);
   for (const di::Json& t : j["tasks"]) {
     EXPECT_EQ(t["paper_max_objects"], 9) << t.dump();
     EXPECT_EQ(t["limit_reason"].get<std::string>().empty(), t["max_objects"].get<int>() >= 20)

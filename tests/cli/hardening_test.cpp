@@ -313,9 +313,12 @@ TEST(Hardening, ADemonstrationsTaskIsChecked) {
   di::Json d = di::read_json_file(shipped("demos/stacking-n3-s0.json"));
   d["task"] = "juggling";
   di::write_json_file(dir / "juggling.json", d);
-  expect_usage_error("abstract " + (dir / "juggling.json"), "task: unknown task 'juggling'");
+  // A task name is a label (issue 21): a demonstration of a task nobody knows loads, but it is
+  // not taken for another task's validation problems without --allow-other-task.
+  EXPECT_EQ(run("abstract " + (dir / "juggling.json")).status, 0);
   expect_usage_error(infer_with(dir / "juggling.json", "--task stacking"),
-                     "task: unknown task 'juggling'");
+                     "task: a demonstration of 'juggling', but the validation problems are of "
+                     "'stacking' (give --allow-other-task");
   const std::string hanoi = shipped("demos/hanoi-n3-s0.json");
   expect_usage_error(infer_with(hanoi, "--task stacking"), "give --allow-other-task");
   const Outcome intended =

@@ -103,10 +103,18 @@ TEST_F(TrackCli, BadInputExitsTwoNamingFileAndFrame) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("scene_gt.json:1:8: invalid JSON"), std::string::npos) << r.err;
 
-  // Without the gripper log and without labels there is nothing to segment with.
-  r = run(import_args("noisy", "out.json", false));
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("automatic segmentation needs the gripper log"), std::string::npos) << r.err;
+  // Without the gripper log and without labels, holding is read from the objects' motion alone
+  // (issue 21): the same track imports, the same actions.
+  r = run(import_args("noisy", "no-gripper.json", false) + " --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto labels = [](const di::Json& demo) {
+    std::string out;
+    for (const di::Json& a : demo["actions"])
+      out += a["name"].get<std::string>() + " " + a["args"].dump() + "; ";
+    return out;
+  };
+  EXPECT_EQ(labels(di::read_json_file(in_dir("no-gripper.json"))),
+            labels(di::read_json_file(in_dir("demo.json"))));
 
   // A missing file.
   r = run("import-track --poses " + in_dir("nothing.json") + " --camera x --objects y -o z");
