@@ -426,9 +426,9 @@ std::vector<int> holds_from_motion(Context& c, const std::vector<std::vector<Pos
           poses[static_cast<std::size_t>(m)][static_cast<std::size_t>(t)];
       return support_gap(rest, m) <= c.options.lifted;
     };
-      for (int t = std::max(first, n - 4); t < n; ++t)
-        fprintf(stderr, "m%d t%d seen%d gap%.4f\n", m, t, seen[t],
-                (rest.bodies[m].pose = poses[m][t], support_gap(rest, m)));
+    for (int t = std::max(first, n - 4); t < n; ++t)
+      fprintf(stderr, "m%d t%d seen%d gap%.4f\n", m, t, seen[t],
+              (rest.bodies[m].pose = poses[m][t], support_gap(rest, m)));
     if (last_seen <= first || !near_support(last_seen))
       return n;
     int t = last_seen;
@@ -810,7 +810,8 @@ TrackImportResult import_track(const tamp::Vocabulary& vocabulary, const TrackIn
       f.properties.push_back(std::move(props));
     }
     f.gripper = c.width[i];
-    f.joints = c.joints[i].value_or(world::JointVector::Zero());
+    // Without a joint log the arm is unknown: the robot's home, which every reader accepts.
+    f.joints = c.joints[i].value_or(c.robot.home());
     f.held = held[i];
   }
   if (in.actions) {

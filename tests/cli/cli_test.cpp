@@ -226,7 +226,8 @@ TEST(Cli, SolveTakesTheTaskOrAProblemFileNotBoth) {
   EXPECT_EQ(own.status, 0) << own.err;
   j["task"] = "juggling";
   di::write_file_atomically(path, j.dump());
-  expect_usage_error("solve --problem " + path, path + ": task: unknown task 'juggling'");
+  // A task is a label (issue 21): only the oracle domain needs it resolved.
+  expect_usage_error("solve --problem " + path, "unknown task 'juggling'");
   di::write_file_atomically(path, "{\"format\": ");
   expect_usage_error("solve --problem " + path, path + ":1:12: invalid JSON");
   std::filesystem::remove(path);

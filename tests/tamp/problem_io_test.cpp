@@ -255,8 +255,8 @@ TEST(ProblemFile, AValueOfAnyKindAnywhereIsAnInputError) {
 }
 
 // tasks::load_problem checks the start configuration against the Panda's joint limits at load,
-// naming the joint and its limits; the task's name against the tasks.
-TEST(ProblemFile, StartOutsideTheJointLimitsOrAnUnknownTaskIsRefusedAtLoad) {
+// naming the joint and its limits; the task's name is a label.
+TEST(ProblemFile, StartOutsideTheJointLimitsIsRefusedAndAnyTaskNameLoads) {
   const std::string path = temp_path("limits.json");
   Json j = problem_to_json(tasks::generate("stacking", 2, 0));
   j["scene"]["robot"]["joints"][5] = -1.0;  // panda_joint6 is within [-0.0175, 3.7525]
@@ -270,16 +270,11 @@ TEST(ProblemFile, StartOutsideTheJointLimitsOrAnUnknownTaskIsRefusedAtLoad) {
               std::string::npos)
         << e.what();
   }
+  // A task's name is a label (issue 21): a problem of a task nobody compiled loads.
   j = problem_to_json(tasks::generate("stacking", 2, 0));
   j["task"] = "juggling";
   write_json_file(path, j);
-  try {
-    tasks::load_problem(path);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where().file, path);
-    EXPECT_NE(e.detail().find("task: unknown task 'juggling'"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(tasks::load_problem(path).task, "juggling");
   std::filesystem::remove(path);
 }
 
