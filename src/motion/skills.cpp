@@ -510,11 +510,17 @@ SkillResult place_on(const Scene& scene, std::string_view support, SkillContext&
   return place_at(scene, targets, c, fmt::format("on {}", support), KeepGraspable::kPreferred);
 }
 
+namespace {
+// Half the widest footprint of a body over its yaws: how far its centre keeps from a wall.
+double container_footprint_half(const Body& body) {
+  return body.kind == Body::Kind::Box ? body.extents.head<2>().norm() / 2 : body.radius();
+}
+}  // namespace
+
 std::optional<ContainerRoom> container_room(const SkillContext& c, const world::Fixture& fx,
                                             const Body& body) {
   const world::PlacementRegion region = world::placement_region(fx);
-  const double half =
-      body.kind == Body::Kind::Box ? body.extents.head<2>().norm() / 2 : body.radius();
+  const double half = container_footprint_half(body);
   ContainerRoom out;
   out.floor = region.floor;
   out.room = region.half_extents - Eigen::Vector2d(half, half);
@@ -560,15 +566,45 @@ SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext&
   const Eigen::Vector2d room = slot->room;
   const double drop = slot->drop;
   const double yaw = world::yaw_of(fx.pose);
-  std::vector<Placement> targets;
+  const auto target = [&](const Eigen::Vector2d& local, int k) -> Placement {
+    const Eigen::Vector3d at = fx.pose * Eigen::Vector3d(local.x(), local.y(), slot->floor);
+    return {resting_pose(held, at.x(), at.y(), at.z(), yaw + (k % 2) * kPi / 2), drop};
+  };
+  std::vector<Placement> sampled;
   for (int k = 0; k < c.options().placement_candidates; ++k) {
     const Eigen::Vector2d local = k == 0 ? Eigen::Vector2d::Zero()
                                          : Eigen::Vector2d(c.rng().uniform(-room.x(), room.x()),
                                                            c.rng().uniform(-room.y(), room.y()));
-    const Eigen::Vector3d at = fx.pose * Eigen::Vector3d(local.x(), local.y(), slot->floor);
-    targets.push_back({resting_pose(held, at.x(), at.y(), at.z(), yaw + (k % 2) * kPi / 2), drop});
+    sampled.push_back(target(local, k));
   }
-  return place_at(scene, targets, c, fmt::format("in {}", fixture), KeepGraspable::kPreferred);
+  const std::string where = fmt::format("in {}", fixture);
+  SkillResult first = place_at(scene, sampled, c, where, KeepGraspable::kPreferred);
+  if (first.ok()) {
+    return first;
+  }
+  // Random spots miss the last holes of a crowded container (20 items on a stove): before saying
+  // it is full, every spot of a grid over the room, a quarter of the body's width apart, nearest
+  // the centre first. No random numbers are drawn, so a placement that sampling finds is
+  // unchanged.
+  const double step = std::max(0.005, container_footprint_half(held) / 2);
+  const int nx = static_cast<int>(std::floor(room.x() / step));
+  const int ny = static_cast<int>(std::floor(room.y() / step));
+  std::vector<Eigen::Vector2d> spots;
+  for (int i = -nx; i <= nx; ++i) {
+    for (int j = -ny; j <= ny; ++j) {
+      spots.emplace_back(i * step, j * step);
+    }
+  }
+  std::stable_sort(spots.begin(), spots.end(),
+                   [](const auto& a, const auto& o) { return a.squaredNorm() < o.squaredNorm(); });
+  std::vector<Placement> grid;
+  for (std::size_t k = 0; k < spots.size(); ++k) {
+    grid.push_back(target(spots[k], static_cast<int>(k)));
+  }
+  SkillResult exhaustive = place_at(scene, grid, c, where, KeepGraspable::kPreferred);
+  exhaustive.queries += first.queries;
+  exhaustive.milliseconds += first.milliseconds;
+  return exhaustive;
 }
 
 SkillResult retreat(const Scene& scene, SkillContext& c) {

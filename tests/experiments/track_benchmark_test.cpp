@@ -27,14 +27,19 @@ TEST(TrackBenchmark, SweepFindsWhereATaskBreaksAndTimesALongTrack) {
   o.tasks = {"stacking"};
   o.seeds = 2;
   o.infer = false;
-  o.sweep_step_mm = 20;  // 0 and 20 mm
+  // 0 and 40 mm: clean tracks import as recorded; at 40 mm of position noise (4 cm, most of a
+  // block's height) the stacking tracks no longer give the recorded logical trajectory (objects at
+  // rest are set down on the surface under them within 2 cm, so 20 mm is not enough to break it).
+  o.sweep_step_mm = 40;
+  o.sweep_max_mm = 40;
   o.timing_frames = 2000;
   const TrackBenchResult r = run_track_benchmark(o);
   ASSERT_EQ(r.sweeps.size(), 1u);
   ASSERT_EQ(r.sweeps[0].points.size(), 2u);
   EXPECT_EQ(r.sweeps[0].points[0].passed, 2);  // no noise
   ASSERT_TRUE(r.sweeps[0].breaks_at_mm.has_value());
-  EXPECT_EQ(*r.sweeps[0].breaks_at_mm, 20.0);
+  EXPECT_EQ(*r.sweeps[0].breaks_at_mm, 40.0);
+  EXPECT_LT(r.sweeps[0].points[1].passed, 2);
   ASSERT_TRUE(r.timing.has_value());
   EXPECT_EQ(r.timing->frames, 2000);
   EXPECT_EQ(r.timing->objects, 10);

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "test_util.h"
 #include "world/render.h"
@@ -129,6 +133,60 @@ TEST_F(SkillsTest, PlaceInAFixtureAndGoHome) {
   EXPECT_NEAR(world::tcp_world(up.scene, robot, up.scene.robot.joints).translation().z() -
                   world::tcp_world(home.scene, robot, robot.home()).translation().z(),
               0.08, 1e-4);
+}
+
+// A crowded container whose one free spot random sampling misses (here it samples the centre
+// only): the grid over the room finds it; with no free spot the container is reported full.
+struct CrowdedZone {
+  world::Robot robot = world::Robot::panda();
+  MotionPlanner planner;
+  Rng rng{5};
+  SkillOptions options = [] {
+    SkillOptions o;
+    o.placement_candidates = 1;
+    return o;
+  }();
+  SkillContext context{robot, planner, rng, options};
+  Scene scene = world::make_empty_scene(robot.home());
+
+  // Cubes on a 9 cm lattice over a 30 cm zone in front of the robot, but for `hole` (if any).
+  explicit CrowdedZone(std::optional<std::pair<int, int>> hole) {
+    scene.fixtures.push_back(
+        {"zone", world::Fixture::Kind::Zone, {0.3, 0.3, 0.0}, make_pose(0.5, 0.0, 0), {}});
+    for (int i = -1; i <= 1; ++i) {
+      for (int j = -1; j <= 1; ++j) {
+        if (hole != std::make_pair(i, j)) {
+          scene.bodies.push_back(
+              cube(fmt::format("c{}{}", i + 1, j + 1), 0.5 + 0.09 * i, 0.09 * j));
+        }
+      }
+    }
+    scene.bodies.push_back(cube("held", 0.45, -0.3));
+  }
+};
+
+TEST(PlaceIn, FindsTheLastFreeSpotOfACrowdedContainer) {
+  for (const auto& hole : {std::make_pair(1, 1), std::make_pair(-1, 0), std::make_pair(0, -1)}) {
+    CrowdedZone z(hole);
+    const SkillResult held = pick(z.scene, "held", z.context);
+    ASSERT_TRUE(held.ok()) << held.reason;
+    const SkillResult r = place_in(held.scene, "zone", z.context);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    const Eigen::Vector3d p = r.scene.bodies.back().pose.translation();
+    EXPECT_NEAR(p.x(), 0.5 + 0.09 * hole.first, 0.035) << hole.first << "," << hole.second;
+    EXPECT_NEAR(p.y(), 0.09 * hole.second, 0.035) << hole.first << "," << hole.second;
+    EXPECT_GT(r.queries, 0);
+    testing::revalidate(held.scene, r.trajectory, z.robot);
+  }
+}
+
+TEST(PlaceIn, AFullContainerIsReportedOccupied) {
+  CrowdedZone z(std::nullopt);
+  const SkillResult held = pick(z.scene, "held", z.context);
+  ASSERT_TRUE(held.ok()) << held.reason;
+  const SkillResult r = place_in(held.scene, "zone", z.context);
+  EXPECT_EQ(r.failure, Failure::TargetOccupied) << r.reason;
+  EXPECT_NE(r.reason.find("occupied by c"), std::string::npos) << r.reason;
 }
 
 TEST_F(SkillsTest, SameSeedSameTrajectory) {
