@@ -11,6 +11,8 @@
 #include "core/files.h"
 #include "core/json.h"
 #include "core/timer.h"
+#include "pddl/parser.h"
+#include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 
 namespace di::cli {
@@ -178,6 +180,17 @@ tamp::TampProblem ProblemFlags::load() const {
   if (!problem.empty())
     return tasks::load_problem(problem);
   return tasks::generate(generated.task, generated.objects, generated.seed);
+}
+
+tamp::SolveResult solve_or_execute(const pddl::Domain& domain, const tamp::TampProblem& problem,
+                                   const std::string& plan, const tamp::SolveOptions& options) {
+  if (plan.empty())
+    return tamp::solve(domain, problem, options);
+  pddl::Problem planning;
+  std::string why;
+  (void)tamp::build_planning_problem(tamp::Vocabulary::standard(), domain, problem, problem.scene,
+                                     planning, why);
+  return tamp::execute(domain, problem, pddl::load_plan(plan, domain, planning), options);
 }
 
 Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,

@@ -73,6 +73,11 @@ struct ProblemFlags {
   tamp::TampProblem load() const;  // after check()
 };
 
+// Executes the plan file `plan` (a PDDL plan over `domain`) when one is given, else TAMP-solves
+// the problem: what `solve --plan` and `record --plan` do.
+tamp::SolveResult solve_or_execute(const pddl::Domain& domain, const tamp::TampProblem& problem,
+                                   const std::string& plan, const tamp::SolveOptions& options);
+
 // The JSON of `solve --json` (and of `bc solve --json`, which adds its own fields).
 Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
                        const std::string& render = "");

@@ -54,16 +54,7 @@ int run_record(const RecordFlags& f) {
   options.seed = f.named.generated.seed;
   options.time_limit = f.time_limit;
   options.keep_trajectory = true;
-  tamp::SolveResult r;
-  if (!f.plan.empty()) {
-    pddl::Problem planning;
-    std::string why;
-    (void)tamp::build_planning_problem(tamp::Vocabulary::standard(), domain, problem, problem.scene,
-                                       planning, why);
-    r = tamp::execute(domain, problem, pddl::load_plan(f.plan, domain, planning), options);
-  } else {
-    r = tamp::solve(domain, problem, options);
-  }
+  const tamp::SolveResult r = solve_or_execute(domain, problem, f.plan, options);
   if (!r.success) {
     fmt::print(stderr, "record: the {} of {} failed: {}\n",
                f.plan.empty() ? "solve" : "execution of the plan", problem.name, r.reason);

@@ -73,16 +73,7 @@ int run_solve(const SolveFlags& f) {
   options.time_limit = f.time_limit;
   options.seed = f.named.generated.seed;
   options.keep_trajectory = !f.render.empty();
-  tamp::SolveResult r;
-  if (!f.plan.empty()) {
-    pddl::Problem planning;
-    std::string why;
-    (void)tamp::build_planning_problem(tamp::Vocabulary::standard(), domain, problem, problem.scene,
-                                       planning, why);
-    r = tamp::execute(domain, problem, pddl::load_plan(f.plan, domain, planning), options);
-  } else {
-    r = tamp::solve(domain, problem, options);
-  }
+  const tamp::SolveResult r = solve_or_execute(domain, problem, f.plan, options);
   if (!f.render.empty())
     render_execution(problem, r, f.render);
   if (f.json) {

@@ -27,6 +27,14 @@ inline std::string temp_path(const std::string& name) {
       .string();
 }
 
+// A folder of the build tree for one test program's files, `name`-<pid>, created.
+inline std::filesystem::path test_folder(const std::string& name) {
+  const std::filesystem::path d =
+      std::filesystem::path(DI_BINARY_DIR) / (name + "-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 // Runs domain-infer with `args` (shell words), capturing stdout, stderr and the exit status.
 inline Outcome run(const std::string& args) {
   std::string err_file = temp_path("stderr");

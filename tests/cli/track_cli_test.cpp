@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli_support.h"
 #include "core/files.h"
 #include "core/json.h"
 
@@ -13,31 +14,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using di::cli_test::Outcome;
+using di::cli_test::run;
 
 fs::path work_dir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::path(DI_BINARY_DIR) / ("track-cli-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = di::cli_test::test_folder("track-cli");
   return dir;
-}
-
-// domain-infer with `args`, stdout and stderr kept in files of the work folder.
-Outcome run(const std::string& args) {
-  const fs::path out = work_dir() / "stdout", err = work_dir() / "stderr";
-  const std::string cmd = std::string(DI_BINARY_DIR) + "/domain-infer " + args + " >" +
-                          out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
-  r.out = di::read_file(out.string());
-  r.err = di::read_file(err.string());
-  return r;
 }
 
 std::string in_dir(const std::string& name) {
