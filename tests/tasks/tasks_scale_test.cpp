@@ -21,6 +21,12 @@
 namespace di::tasks {
 namespace {
 
+// The oracle's outcome is decided by the solver's budgets (iterations per motion query, the task
+// planner's expansions), never by the clock: the time limit only guards against a hang, far above
+// what a solve takes under the sanitizers on a loaded machine (with 30 s, Hanoi's 9-disc problems
+// hit the limit under ASan while other builds ran, after 493-542 of their 511 moves).
+constexpr double kHangGuardSeconds = 600.0;
+
 class ScaleGrid : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ScaleGrid, OracleSolvesTheLargerProblems) {
@@ -32,8 +38,8 @@ TEST_P(ScaleGrid, OracleSolvesTheLargerProblems) {
   const tamp::TampSolver solver(tamp::Vocabulary::standard());
   for (const int n : counts) {
     for (int seed = 0; seed < 2; ++seed) {
-      const ProblemOutcome o =
-          run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(seed), 30.0);
+      const ProblemOutcome o = run_oracle_problem(
+          solver, info.name, n, static_cast<std::uint64_t>(seed), kHangGuardSeconds);
       EXPECT_TRUE(o.success && o.valid_plan)
           << info.name << " n=" << n << " seed=" << seed << ": " << o.reason;
     }

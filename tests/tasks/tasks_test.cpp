@@ -28,6 +28,12 @@
 namespace di::tasks {
 namespace {
 
+// The oracle's outcome is decided by the solver's budgets (iterations per motion query, the task
+// planner's expansions), never by the clock: the time limit only guards against a hang, far above
+// what a solve takes under the sanitizers on a loaded machine (with 30 s, Hanoi's 9-disc problems
+// hit the limit under ASan while other builds ran, after 493-542 of their 511 moves).
+constexpr double kHangGuardSeconds = 600.0;
+
 TEST(Tasks, TwelveTasksNineBasicThreeComposed) {
   ASSERT_EQ(task_list().size(), 12u);
   int basic = 0;
@@ -244,8 +250,8 @@ TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
   // The paper's range; tasks_scale_test solves the larger problems.
   for (int n = info.min_objects; n <= info.paper_max_objects; ++n) {
     for (int seed = 0; seed < kSeedsPerCount; ++seed) {
-      const ProblemOutcome o =
-          run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(seed), 30.0);
+      const ProblemOutcome o = run_oracle_problem(
+          solver, info.name, n, static_cast<std::uint64_t>(seed), kHangGuardSeconds);
       const std::string id =
           info.name + " n=" + std::to_string(n) + " seed=" + std::to_string(seed);
       EXPECT_TRUE(o.success && o.valid_plan) << id << ": " << o.reason;
@@ -283,8 +289,8 @@ TEST_P(ShippedTaskGrid, TheReferenceDomainSolvesEveryCount) {
     const int seeds = 2;
 #endif
     for (int seed = 0; seed < seeds; ++seed) {
-      const ProblemOutcome o =
-          run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(seed), 30.0);
+      const ProblemOutcome o = run_oracle_problem(
+          solver, info.name, n, static_cast<std::uint64_t>(seed), kHangGuardSeconds);
       EXPECT_TRUE(o.success && o.valid_plan)
           << info.name << " n=" << n << " seed=" << seed << ": " << o.reason;
     }
