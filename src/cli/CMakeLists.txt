@@ -3,7 +3,7 @@
 add_library(di_cli STATIC command.cpp exit_status.cpp flags.cpp plan.cpp validate.cpp bench.cpp render.cpp bench_motion.cpp infer.cpp
   tasks.cpp vocabulary.cpp solve.cpp bench_tasks.cpp record.cpp abstract.cpp
   generate.cpp dataset.cpp train.cpp predict.cpp
-  import_track.cpp export_track.cpp bench_tracks.cpp bench_limits.cpp bc.cpp evaluate.cpp
+  import_track.cpp import_problem.cpp export_track.cpp bench_tracks.cpp bench_limits.cpp bc.cpp evaluate.cpp
   infer_traces.cpp bench_amlgym.cpp)
 target_compile_definitions(di_cli PRIVATE DI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(di_cli PUBLIC di_experiments_mpi di_experiments di_learning di_inference di_demo di_tasks di_tamp di_motion di_world di_planner di_pddl di_core CLI11::CLI11)

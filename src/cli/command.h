@@ -73,6 +73,11 @@ struct ProblemFlags {
   tamp::TampProblem load() const;  // after check()
 };
 
+// Executes the plan file `plan` (a PDDL plan over `domain`) when one is given, else TAMP-solves
+// the problem: what `solve --plan` and `record --plan` do.
+tamp::SolveResult solve_or_execute(const pddl::Domain& domain, const tamp::TampProblem& problem,
+                                   const std::string& plan, const tamp::SolveOptions& options);
+
 // The JSON of `solve --json` (and of `bc solve --json`, which adds its own fields).
 Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
                        const std::string& render = "");
@@ -110,6 +115,7 @@ void add_dataset_command(CLI::App& app, int& exit_code);
 void add_train_command(CLI::App& app, int& exit_code);
 void add_predict_command(CLI::App& app, int& exit_code);
 void add_import_track_command(CLI::App& app, int& exit_code);
+void add_import_problem_command(CLI::App& app, int& exit_code);
 void add_export_track_command(CLI::App& app, int& exit_code);
 void add_bc_command(CLI::App& app, int& exit_code);
 void add_evaluate_command(CLI::App& app, int& exit_code);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli_support.h"
 #include "core/files.h"
 #include "core/json.h"
 
@@ -13,31 +14,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using di::cli_test::Outcome;
+using di::cli_test::run;
 
 fs::path work_dir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::path(DI_BINARY_DIR) / ("track-cli-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = di::cli_test::test_folder("track-cli");
   return dir;
-}
-
-// domain-infer with `args`, stdout and stderr kept in files of the work folder.
-Outcome run(const std::string& args) {
-  const fs::path out = work_dir() / "stdout", err = work_dir() / "stderr";
-  const std::string cmd = std::string(DI_BINARY_DIR) + "/domain-infer " + args + " >" +
-                          out.string() + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
-  r.out = di::read_file(out.string());
-  r.err = di::read_file(err.string());
-  return r;
 }
 
 std::string in_dir(const std::string& name) {
@@ -103,10 +85,18 @@ TEST_F(TrackCli, BadInputExitsTwoNamingFileAndFrame) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("scene_gt.json:1:8: invalid JSON"), std::string::npos) << r.err;
 
-  // Without the gripper log and without labels there is nothing to segment with.
-  r = run(import_args("noisy", "out.json", false));
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("automatic segmentation needs the gripper log"), std::string::npos) << r.err;
+  // Without the gripper log and without labels, holding is read from the objects' motion alone
+  // (issue 21): the same track imports, the same actions.
+  r = run(import_args("noisy", "no-gripper.json", false) + " --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto labels = [](const di::Json& demo) {
+    std::string out;
+    for (const di::Json& a : demo["actions"])
+      out += a["name"].get<std::string>() + " " + a["args"].dump() + "; ";
+    return out;
+  };
+  EXPECT_EQ(labels(di::read_json_file(in_dir("no-gripper.json"))),
+            labels(di::read_json_file(in_dir("demo.json"))));
 
   // A missing file.
   r = run("import-track --poses " + in_dir("nothing.json") + " --camera x --objects y -o z");
