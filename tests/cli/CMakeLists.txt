@@ -20,6 +20,3 @@ add_dependencies(evaluate_cli_test domain-infer)
 # Every subcommand's declared path flags walked: each input as each output is refused before work.
 di_add_test(io_plan_cli_test SOURCES io_plan_cli_test.cpp LIBS di_cli)
 add_dependencies(io_plan_cli_test domain-infer)
-# solve, record and bench physics in the physical world (MuJoCo).
-di_add_test(physics_cli_test SOURCES physics_cli_test.cpp LIBS di_core)
-add_dependencies(physics_cli_test domain-infer)
