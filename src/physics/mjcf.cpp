@@ -21,10 +21,8 @@ constexpr int kRobot = 1, kTable = kTableBit, kFloor = kFloorBit, kSupport = 8, 
 constexpr int kRobotMeets = kSupport | kWall;
 // Cylinders (food, discs, the pen) stand on supports, on the table and on each other through pads
 // (cylinder_pads): MuJoCo 2.2.2 collides a cylinder with a box or another cylinder by MPR, one
-// contact point per pair, on which a cylinder standing on a flat face rocks and a pile of them
-// falls apart (checked here: a pile of four food items, with and without multi-point MPR), and
-// with a plane through a triangle of three points on its rim, from which a food item standing
-// alone on the table toppled after ten seconds (the pads meet the table too). The cylinder itself
+// contact point per pair, on which a cylinder standing on a flat face rocks, and with a plane
+// through a triangle of three points on its rim (the pads meet the table too). The cylinder itself
 // meets the robot, the walls and the table (lying on its side, it rolls).
 constexpr int kCylinderMeets = kRobot | kTable | kWall;
 constexpr int kPadMeets = kTable | kSupport | kWall | kPad;
@@ -171,10 +169,9 @@ std::string scene_mjcf(const world::Robot& robot, const world::Scene& scene,
       num(o.timestep), num(o.impratio), o.solver_iterations, num(o.solver_tolerance),
       o.noslip_iterations);
   const int bodies = static_cast<int>(scene.bodies.size());
-  // Room for the contacts and constraint rows (three or four per contact) of a scene, three to
-  // four times what piles of nine make (65 contacts, 198 rows), and a stack for the solver to
-  // match. MuJoCo 2.2.2's defaults for a 9-body scene are a 280 MB stack and 86 MB of arrays (some
-  // of them rows squared), which mj_makeData clears: 0.9 s per world.
+  // Room for the contacts and constraint rows (three or four per contact) of a scene with margin,
+  // and a stack for the solver to match, instead of MuJoCo 2.2.2's defaults, which are far larger
+  // (and which mj_makeData clears for every world). A full buffer is an error (PhysicsWorld).
   const int njmax = 300 + 60 * bodies;
   x += fmt::format("  <size nconmax=\"{}\" njmax=\"{}\" nstack=\"{}\"/>\n", 100 + 20 * bodies,
                    njmax, 50000 + 400 * njmax);

@@ -33,8 +33,8 @@ inline constexpr int kTableBit = 2, kFloorBit = 4;
 
 // The pads of a cylinder (food, a disc, the pen): two thin boxes in its frame, at its bottom and
 // its top, each the square inscribed in its circle, through which it stands on supports and on
-// other bodies, and they on it. (Two squares turned by 45 degrees, an octagon, support better but
-// make four times the contacts of a pile, and the step of Hanoi's nine discs 4.6 times slower.)
+// other bodies, and they on it. (Two squares turned by 45 degrees, an octagon, support better at
+// more contacts per pair.)
 std::vector<world::PlacedShape> cylinder_pads(const world::Body& body);
 inline constexpr double kPadThickness = 0.002;  // metres
 

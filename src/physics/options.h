@@ -20,8 +20,8 @@ struct PhysicsOptions {
   double contact_timeconst = 0.01;
   // solimp's impedance of a contact at rest (MuJoCo's default is 0.9, rising to 0.95 with depth;
   // here to 1 - (1 - this) / 10): the closer to 1, the less a contact gives, in depth and in
-  // friction. At 0.9 a block held in the fingers crept down them at 4 mm/s and a pile of food
-  // leaned until it fell at six items; at 0.99 neither.
+  // friction (at MuJoCo's default a held block creeps down the fingers: issue 26's WIP session
+  // saw it; not re-measured since).
   double contact_impedance = 0.99;
   // Materials: a body's "friction" and "mass" properties when it has them, else these.
   double body_friction = 0.7;
@@ -34,8 +34,8 @@ struct PhysicsOptions {
   // PD correction of this natural frequency (Hz), critically damped, within the joints' efforts.
   double tracking_frequency = 15.0;
   // Fractions of the Panda's joint velocity and acceleration limits the trajectories use: with
-  // the hand empty, and carrying a body (at full speed a food item carried sideways turned out of
-  // the fingers, one in four piles of nine fell; at half speed none did).
+  // the hand empty, and carrying a body (slower, so that a carried item does not turn out of the
+  // fingers).
   double velocity_scale = 1.0;
   double acceleration_scale = 1.0;
   double carry_velocity_scale = 0.5;
