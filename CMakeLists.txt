@@ -14,6 +14,16 @@ option(DI_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(DI_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
 option(DI_TESTS "Build the test suite" ON)
 option(DI_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+# The Python module needs an interpreter built without the sanitizers' run-time, so the sanitized
+# build leaves it out.
+if(DI_SANITIZE)
+  set(_di_python_default OFF)
+else()
+  set(_di_python_default ON)
+endif()
+option(DI_PYTHON "Build the Python module domain_infer (pybind11)" ${_di_python_default})
+set(DI_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+    "Python the module is built for and its tests run with (Debian's, which has python3-numpy and python3-pytest)")
 
 add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -33,6 +43,16 @@ if(DI_SANITIZE)
 endif()
 
 set(DI_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Where `cmake --install` puts things (relative to the prefix; the FULL_ ones are compiled in as
+# the fall-backs of core/data_dir.h and learning/backend.h).
+include(GNUInstallDirs)
+set(DI_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/domain-infer)
+set(DI_INSTALL_LIBDIR ${CMAKE_INSTALL_LIBDIR}/domain-infer)
+set(DI_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/domain-infer/data)
+set(DI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/DomainInfer)
+set(DI_INSTALL_FULL_LIBDIR ${CMAKE_INSTALL_PREFIX}/${DI_INSTALL_LIBDIR})
+set(DI_INSTALL_FULL_DATADIR ${CMAKE_INSTALL_PREFIX}/${DI_INSTALL_DATADIR})
 # Shared benchmark data lives beside the checkout for developers; users do not have it.
 get_filename_component(DI_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
 
@@ -64,6 +84,13 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 find_package(TBB REQUIRED)
 find_package(Torch REQUIRED)
+if(DI_PYTHON)
+  # pybind11 with CMake's FindPython, on Debian's interpreter (see DI_PYTHON_EXECUTABLE).
+  set(Python_EXECUTABLE ${DI_PYTHON_EXECUTABLE})
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/pddl)
@@ -77,6 +104,11 @@ add_subdirectory(src/inference)
 add_subdirectory(src/learning)
 add_subdirectory(src/experiments)
 add_subdirectory(src/cli)
+if(DI_PYTHON)
+  add_subdirectory(src/python)
+endif()
+
+include(cmake/install.cmake)
 
 if(DI_TESTS)
   enable_testing()

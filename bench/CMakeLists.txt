@@ -11,3 +11,8 @@ add_executable(learning_micro_bench learning_bench.cpp)
 target_link_libraries(learning_micro_bench PRIVATE di_learning di_learning_nn di_tasks
                       benchmark::benchmark)
 set_target_properties(learning_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The C++ side of bench/python_overhead.py (the Python module's cost over the same calls).
+add_executable(api_micro_bench api_bench.cpp)
+target_link_libraries(api_micro_bench PRIVATE di_learning di_tasks benchmark::benchmark)
+set_target_properties(api_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

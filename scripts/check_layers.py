@@ -17,6 +17,7 @@ The table below is the one place the rule lives; it quotes the "uses" column of 
   | learning    | tamp, tasks, demo, inference (Scores, DomainSet), libtorch |
   | experiments | all above, MPI                                             |
   | cli         | all                                                        |
+  | python      | all                                                        |
 
 A layer may use what the layers it uses may use (tamp uses pddl, so it may include core/), so the
 allowed set is the transitive closure of that column. Third-party libraries are kept where DESIGN.md
@@ -48,6 +49,8 @@ USES = {
                     "inference", "learning"],
     "cli": ["core", "pddl", "planner", "world", "motion", "tamp", "tasks", "demo", "inference",
             "learning", "experiments"],
+    "python": ["core", "pddl", "planner", "world", "motion", "tamp", "tasks", "demo", "inference",
+               "learning", "experiments", "cli"],
 }
 
 # Third-party headers (by the first component of their include path) and the one layer that may

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev liburdfdom-dev libconsole-bridge-dev liborocos-kdl-dev libfcl-dev libompl-dev libtorch-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libtbb-dev libcairo2-dev libfontconfig-dev
   librapidcheck-dev libopenmpi-dev openmpi-bin chromium fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -29,8 +29,12 @@ add_test(NAME layer_check_self_test
          COMMAND ${Python3_EXECUTABLE} ${DI_SOURCE_DIR}/scripts/check_layers.py --self-test)
 set_tests_properties(layer_check layer_check_self_test PROPERTIES LABELS unit)
 
-foreach(layer core pddl planner world motion tamp tasks demo inference learning experiments cli)
+foreach(layer core pddl planner world motion tamp tasks demo inference learning experiments cli
+              python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND (TARGET di_${layer} OR layer STREQUAL "cli"))
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# The installed package (cmake --install) and a project built against it.
+add_subdirectory(install)

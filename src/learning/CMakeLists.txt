@@ -7,7 +7,8 @@ add_library(di_learning STATIC scene_graph.cpp graph_batch.cpp dataset.cpp datas
 target_link_libraries(di_learning PUBLIC di_inference di_tasks di_demo di_tamp di_core
                                   PRIVATE TBB::tbb ${CMAKE_DL_LIBS})
 target_compile_definitions(di_learning PRIVATE
-                           DI_LEARNING_BACKEND="$<TARGET_FILE:di_learning_torch>")
+                           DI_LEARNING_BACKEND="$<TARGET_FILE:di_learning_torch>"
+                           DI_INSTALLED_LEARNING_BACKEND="${DI_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:di_learning_torch>")
 
 # The libtorch code, as objects for the module and for the tests and benchmarks that reach into it.
 add_library(di_learning_nn OBJECT nn.cpp graph_batch.cpp)

@@ -6,12 +6,18 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
 #ifndef DI_LEARNING_BACKEND
 #define DI_LEARNING_BACKEND "libdi_learning_torch.so"
+#endif
+// Where `cmake --install` puts the module under the prefix configured at build time: the module is
+// $DI_LEARNING_BACKEND, else the build's while it is there, else the installed one.
+#ifndef DI_INSTALLED_LEARNING_BACKEND
+#define DI_INSTALLED_LEARNING_BACKEND DI_LEARNING_BACKEND
 #endif
 
 namespace di::learning::backend {
@@ -20,7 +26,11 @@ namespace {
 
 const Backend* load_module() {
   const char* env = std::getenv("DI_LEARNING_BACKEND");
-  const std::string path = env != nullptr && *env != '\0' ? env : DI_LEARNING_BACKEND;
+  // The build's module while it is there, else the installed one.
+  const std::string path = env != nullptr && *env != '\0' ? env
+                           : std::filesystem::exists(DI_LEARNING_BACKEND)
+                               ? DI_LEARNING_BACKEND
+                               : DI_INSTALLED_LEARNING_BACKEND;
   // Kept loaded for the life of the process: libtorch does not support being unloaded.
   void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (module == nullptr)

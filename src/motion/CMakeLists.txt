@@ -1,6 +1,7 @@
 # Motion planning (OMPL, kept private to this layer) and the skills built on it.
 add_library(di_motion STATIC planner.cpp skills.cpp grasp.cpp benchmark.cpp)
-target_include_directories(di_motion PUBLIC ${DI_SOURCE_DIR}/src)
+target_include_directories(di_motion PUBLIC $<BUILD_INTERFACE:${DI_SOURCE_DIR}/src>
+                                          $<INSTALL_INTERFACE:${DI_INSTALL_INCLUDEDIR}>)
 # Debian's omplConfig.cmake lists the Boost development symlinks (libboost_serialization.so, ...)
 # in OMPL_LIBRARIES, which only the -dev packages install; libompl.so carries its own run-time
 # dependencies on Boost, so link it alone.

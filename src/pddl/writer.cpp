@@ -70,6 +70,12 @@ void append_atom(std::string& out, const Domain& domain, const Action& action, c
 
 }  // namespace
 
+std::string to_string(const Domain& domain, const Action& action, const Atom& atom) {
+  std::string out;
+  append_atom(out, domain, action, atom);
+  return out;
+}
+
 std::string write_domain(const Domain& domain) {
   std::string out;
   out.reserve(1024);

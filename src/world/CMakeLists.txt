@@ -1,7 +1,8 @@
 # The robot world: scene, robot kinematics (urdfdom + KDL), collision (FCL), pictures (cairo).
 # FCL, KDL, urdfdom and cairo stay private: no public header of this layer includes them.
 add_library(di_world STATIC robot.cpp gripper.cpp scene.cpp scene_io.cpp collision.cpp render.cpp)
-target_include_directories(di_world PUBLIC ${DI_SOURCE_DIR}/src)
+target_include_directories(di_world PUBLIC $<BUILD_INTERFACE:${DI_SOURCE_DIR}/src>
+                                          $<INSTALL_INTERFACE:${DI_INSTALL_INCLUDEDIR}>)
 target_link_libraries(di_world PUBLIC di_core Eigen3::Eigen
                                PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${orocos_kdl_LIBRARIES} fcl
                                        PkgConfig::CAIRO PkgConfig::FONTCONFIG)

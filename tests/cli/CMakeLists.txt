@@ -5,10 +5,8 @@ di_add_test(cli_test SOURCES cli_test.cpp hardening_test.cpp reliability_test.cp
 add_dependencies(cli_test domain-infer)
 di_add_test(track_cli_test SOURCES track_cli_test.cpp LIBS di_core)
 add_dependencies(track_cli_test domain-infer)
-# The exception -> exit status mapping alone: its one source compiled in (the executable has no
-# library to link).
-di_add_test(exit_status_test SOURCES exit_status_test.cpp ${DI_SOURCE_DIR}/src/cli/exit_status.cpp
-            LIBS di_core)
+# The exception -> exit status mapping alone (its own small library).
+di_add_test(exit_status_test SOURCES exit_status_test.cpp LIBS di_cli_errors)
 # evaluate end to end: files that agree, the report in headless Chromium, the same rows with 1 and 2
 # threads and under mpirun -np 2, --resume after a kill, a corrupt results.json refused.
 di_add_test(evaluate_cli_test SOURCES evaluate_cli_test.cpp LIBS di_experiments di_core PkgConfig::CAIRO)

@@ -1,0 +1,151 @@
+#include "python/errors.h"
+
+#include <Python.h>
+#include <pythread.h>
+
+#include <exception>
+
+#include "cli/exit_status.h"
+#include "core/timer.h"
+
+namespace di::python {
+
+namespace {
+
+// The classes live as long as the process: never released, so that no destructor runs after the
+// interpreter has gone.
+PyObject* g_error = nullptr;
+PyObject* g_input_error = nullptr;
+PyObject* g_limit_error = nullptr;
+PyObject* g_not_solved = nullptr;
+PyObject* g_internal_error = nullptr;
+unsigned long g_main_thread = 0;
+
+PyObject* add_class(py::module_& m, const char* name, py::tuple bases, const char* doc) {
+  const std::string qualified = std::string("domain_infer.") + name;
+  PyObject* cls = PyErr_NewExceptionWithDoc(qualified.c_str(), doc, bases.ptr(), nullptr);
+  if (cls == nullptr)
+    throw py::error_already_set();
+  m.add_object(name, py::handle(cls));
+  return cls;
+}
+
+// File names and messages may hold bytes that are not UTF-8: replaced, never another exception.
+py::object text(const std::string& s) {
+  PyObject* u = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace");
+  if (u == nullptr)
+    throw py::error_already_set();
+  return py::reinterpret_steal<py::object>(u);
+}
+
+py::object text_or_none(const std::string& s) {
+  return s.empty() ? py::object(py::none()) : text(s);
+}
+
+py::object positive_or_none(int v) {
+  return v > 0 ? py::object(py::int_(v)) : py::object(py::none());
+}
+
+PyObject* class_for(int exit_status) {
+  switch (exit_status) {
+    case cli::kExitBadInput:
+      return g_input_error;
+    case cli::kExitLimit:
+      return g_limit_error;
+    case cli::kExitNegative:
+      return g_not_solved;
+    default:
+      return g_internal_error;
+  }
+}
+
+// The CLI's "error: " line without its prefix (cli/command.cpp: report_error); tests/python
+// checks that the two agree on every bad input of the loaders' corpora.
+std::string located_message(const cli::ErrorReport& r) {
+  return r.where.file.empty() ? r.what : r.where.to_string() + ": " + r.what;
+}
+
+void raise(const cli::ErrorReport& r) {
+  PyObject* cls = class_for(r.exit_status);
+  const py::object message = text(located_message(r));
+  py::object e = py::reinterpret_borrow<py::object>(cls)(message);
+  e.attr("message") = message;
+  e.attr("what") = text(r.what);
+  e.attr("file") = text_or_none(r.where.file);
+  e.attr("line") = positive_or_none(r.where.line);
+  e.attr("column") = positive_or_none(r.where.column);
+  e.attr("field") = text_or_none(r.field);
+  e.attr("exit_status") = r.exit_status;
+  PyErr_SetObject(cls, e.ptr());
+}
+
+void translate(std::exception_ptr p) {
+  if (!p)
+    return;
+  try {
+    std::rethrow_exception(p);
+  } catch (const py::error_already_set&) {
+    throw;  // a Python exception already: pybind11 restores it
+  } catch (const py::builtin_exception&) {
+    throw;  // pybind11's own (TypeError, IndexError, ...)
+  } catch (const NotSolved& e) {
+    cli::ErrorReport r;
+    r.exit_status = cli::kExitNegative;
+    r.what = r.message = e.what();
+    raise(r);
+  } catch (...) {
+    raise(cli::describe_exception(std::current_exception()));
+  }
+}
+
+extern "C" void interrupt_work(int signal) {
+  di::request_interruption(signal);
+}
+
+}  // namespace
+
+void register_errors(py::module_& m) {
+  g_main_thread =
+      py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+  g_error = add_class(m, "Error", py::make_tuple(py::handle(PyExc_Exception)),
+                      "An error of domain-infer: str(e) is the CLI's message after 'error: '; "
+                      "attributes message, what, file, line, column, field, exit_status.");
+  g_input_error =
+      add_class(m, "InputError", py::make_tuple(py::handle(g_error), py::handle(PyExc_ValueError)),
+                "Bad input: a malformed file or text, an unknown name, a bad argument (exit 2).");
+  g_limit_error = add_class(m, "LimitError", py::make_tuple(py::handle(g_error)),
+                            "A limit hit: size, memory, time (exit 3).");
+  g_not_solved = add_class(m, "NotSolvedError", py::make_tuple(py::handle(g_error)),
+                           "A negative answer where a result was needed (exit 1).");
+  g_internal_error = add_class(m, "InternalError",
+                               py::make_tuple(py::handle(g_error), py::handle(PyExc_RuntimeError)),
+                               "A bug in domain-infer (exit 4).");
+  py::register_exception_translator(&translate);
+}
+
+InterruptionScope::InterruptionScope() {
+  if (PyThread_get_thread_ident() != g_main_thread)
+    return;
+  struct sigaction ours {};
+  ours.sa_handler = &interrupt_work;
+  sigemptyset(&ours.sa_mask);
+  installed_ = ::sigaction(SIGINT, &ours, &previous_) == 0;
+}
+
+InterruptionScope::~InterruptionScope() {
+  if (!installed_)
+    return;
+  ::sigaction(SIGINT, &previous_, nullptr);
+  // A call that ended on an exception keeps no pending interruption for the next one.
+  di::g_interruption_signal.store(0, std::memory_order_relaxed);
+}
+
+void InterruptionScope::raise_if_interrupted() {
+  if (!installed_ || di::interruption_signal() == 0)
+    return;
+  di::g_interruption_signal.store(0, std::memory_order_relaxed);
+  PyErr_SetNone(PyExc_KeyboardInterrupt);
+  throw py::error_already_set();
+}
+
+}  // namespace di::python
