@@ -11,6 +11,8 @@
 #include "core/files.h"
 #include "core/json.h"
 #include "core/timer.h"
+#include "pddl/parser.h"
+#include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 
 namespace di::cli {
@@ -128,7 +130,8 @@ int guarded(const FlagSet& flags, const std::function<int()>& body) {
 CLI::Option* add_generator_options(CLI::App& cmd, FlagSet& flags, GeneratorFlags& generator,
                                    const std::string& seed_help) {
   (void)cmd;
-  CLI::Option* task = flags.input("--task", generator.task, "Task name (see `domain-infer tasks`)");
+  CLI::Option* task = flags.input(
+      "--task", generator.task, "Task: a name (see `domain-infer tasks`) or a task file (task@1)");
   flags.count("--objects", generator.objects, 1, 1000,
               "Number of task objects (within the task's range, see `domain-infer tasks`)");
   flags.seed("--seed", generator.seed, seed_help);
@@ -179,6 +182,17 @@ tamp::TampProblem ProblemFlags::load() const {
   return tasks::generate(generated.task, generated.objects, generated.seed);
 }
 
+tamp::SolveResult solve_or_execute(const pddl::Domain& domain, const tamp::TampProblem& problem,
+                                   const std::string& plan, const tamp::SolveOptions& options) {
+  if (plan.empty())
+    return tamp::solve(domain, problem, options);
+  pddl::Problem planning;
+  std::string why;
+  (void)tamp::build_planning_problem(tamp::Vocabulary::standard(), domain, problem, problem.scene,
+                                     planning, why);
+  return tamp::execute(domain, problem, pddl::load_plan(plan, domain, planning), options);
+}
+
 Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
                        const std::string& render) {
   return {{"solved", r.success},
@@ -212,6 +226,7 @@ void add_all_commands(CLI::App& app, int& exit_code) {
   add_bc_command(app, exit_code);
   add_predict_command(app, exit_code);
   add_import_track_command(app, exit_code);
+  add_import_problem_command(app, exit_code);
   add_export_track_command(app, exit_code);
   add_evaluate_command(app, exit_code);
 }

@@ -80,19 +80,29 @@ double seconds(double v, const char* name) {
   return v;
 }
 
+py::dict task_view(const tasks::TaskInfo& t) {
+  py::dict d;
+  d["name"] = t.name;
+  d["kind"] = t.kind;
+  d["min_objects"] = t.min_objects;
+  d["max_objects"] = t.max_objects;
+  d["paper_max_objects"] = t.paper_max_objects;
+  d["limit_reason"] = t.limit_reason;
+  d["description"] = t.description;
+  d["paper"] = t.paper;
+  d["file"] = t.file.empty() ? py::object(py::none()) : py::object(py::str(t.file));
+  d["reference_domain"] =
+      t.reference_domain.empty() ? py::object(py::none()) : py::object(py::str(t.reference_domain));
+  return d;
+}
+
+// The paper's twelve, then the shipped task files, as `domain-infer tasks --json` lists them.
 py::list tasks_list() {
   py::list out;
-  for (const tasks::TaskInfo& t : tasks::task_list()) {
-    py::dict d;
-    d["name"] = t.name;
-    d["kind"] = t.kind;
-    d["min_objects"] = t.min_objects;
-    d["max_objects"] = t.max_objects;
-    d["paper_max_objects"] = t.paper_max_objects;
-    d["description"] = t.description;
-    d["limit_reason"] = t.limit_reason;
-    out.append(d);
-  }
+  for (const tasks::TaskInfo& t : tasks::task_list())
+    out.append(task_view(t));
+  for (const tasks::TaskInfo& t : tasks::shipped_tasks())
+    out.append(task_view(t));
   return out;
 }
 
@@ -221,14 +231,19 @@ demo::Demonstration record(const std::string& task, int objects, std::uint64_t s
   seconds(time_limit, "time_limit");
   return long_call([&] {
     const tamp::TampProblem problem = tasks::generate(task, objects, seed);
+    // As `domain-infer record --task T` (cli/record.cpp): solved with the task's reference domain.
+    const tasks::TaskInfo* info = tasks::known_task(problem.task);
+    if (info == nullptr || info->reference_domain.empty())
+      throw InputError(
+          fmt::format("task '{}' has no reference domain to solve it with", problem.task));
     tamp::SolveOptions options;
     options.seed = seed;
     options.time_limit = time_limit;
     options.keep_trajectory = true;
-    const tamp::SolveResult r = tamp::solve(tasks::oracle_domain(task), problem, options);
+    const tamp::SolveResult r = tamp::solve(tasks::oracle_domain(info->name), problem, options);
     if (!r.success) {
       const std::string why =
-          fmt::format("record: the oracle solve of {} failed: {}", problem.name, r.reason);
+          fmt::format("record: the solve of {} failed: {}", problem.name, r.reason);
       if (r.limit_hit)
         throw LimitError(why);
       throw NotSolved(why);

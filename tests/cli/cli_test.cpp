@@ -129,7 +129,8 @@ TEST(Cli, TasksListsTheRangesAndTheLimits) {
   const Outcome r = run("tasks --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const di::Json j = di::parse_json(r.out, "stdout");
-  ASSERT_EQ(j["tasks"].size(), 12u);
+  // The twelve, then the task files of data/tasks/ that are not the paper's (issue 21).
+  ASSERT_GE(j["tasks"].size(), 17u);
   for (const di::Json& t : j["tasks"]) {
     EXPECT_EQ(t["paper_max_objects"], 9) << t.dump();
     EXPECT_EQ(t["limit_reason"].get<std::string>().empty(), t["max_objects"].get<int>() >= 20)
@@ -225,7 +226,8 @@ TEST(Cli, SolveTakesTheTaskOrAProblemFileNotBoth) {
   EXPECT_EQ(own.status, 0) << own.err;
   j["task"] = "juggling";
   di::write_file_atomically(path, j.dump());
-  expect_usage_error("solve --problem " + path, path + ": task: unknown task 'juggling'");
+  // A task is a label (issue 21): only the oracle domain needs it resolved.
+  expect_usage_error("solve --problem " + path, "unknown task 'juggling'");
   di::write_file_atomically(path, "{\"format\": ");
   expect_usage_error("solve --problem " + path, path + ":1:12: invalid JSON");
   std::filesystem::remove(path);

@@ -145,12 +145,12 @@ def test_errors_carry_fields():
 
 
 def test_limits():
-    # No result to return: record's oracle solve stopped by its time limit is a LimitError with
-    # the CLI's words (exit 3).
+    # No result to return: record's solve stopped by its time limit is a LimitError with the CLI's
+    # words (exit 3).
     with pytest.raises(di.LimitError) as caught:
         di.record("stacking", 3, seed=0, time_limit=1e-6)
     assert caught.value.exit_status == 3
-    assert str(caught.value).startswith("record: the oracle solve of stacking-n3-s0 failed")
+    assert str(caught.value).startswith("record: the solve of stacking-n3-s0 failed")
     # A search stopped by a budget is a result that says which limit stopped it.
     r = di.infer([STACKING_DEMO], validation=1, time_limit=1e-6,
                  scores=di.predict(demos=[STACKING_DEMO]))

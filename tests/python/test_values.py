@@ -102,8 +102,7 @@ def test_tasks_match_the_cli(cli):
     ours = di.tasks()
     assert [t["name"] for t in ours] == [t["name"] for t in listed]
     for a, b in zip(ours, listed):
-        for key in ("kind", "min_objects", "max_objects", "paper_max_objects", "limit_reason"):
-            assert a[key] == b[key], key
+        assert a == b
 
 
 def test_generate_is_the_cli_generator(cli, tmp_path):
