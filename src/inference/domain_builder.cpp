@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "tamp/arguments.h"
+#include "tamp/execution.h"
 
 namespace di::inference {
 
@@ -133,13 +134,6 @@ pddl::Atom to_pddl(const LiftedAtom& atom, const std::vector<int>& predicate_ids
   return out;
 }
 
-std::string lifted_text(const tamp::Signature& signature, const LiftedAtom& atom) {
-  std::string out = "(" + signature.predicates[static_cast<std::size_t>(atom.predicate)].name;
-  for (int p : atom.params)
-    out += fmt::format(" ?x{}", p + 1);
-  return out + ")";
-}
-
 }  // namespace
 
 std::string to_string(const FreeParameter& free) {
@@ -248,7 +242,30 @@ bool DomainBuilder::adds(int action, int predicate) const {
   return false;
 }
 
-BuiltDomain DomainBuilder::build(const DomainSet& set) const {
+bool DomainBuilder::deletes(const PreconditionAtom& atom) const {
+  const ActionModel& m = models_.at(static_cast<std::size_t>(atom.action));
+  return std::binary_search(m.pre.begin(), m.pre.end(), atom.atom) &&
+         !std::binary_search(m.post.begin(), m.post.end(), atom.atom);
+}
+
+std::vector<DemonstratedStep> DomainBuilder::provenance(const PreconditionAtom& atom) const {
+  const std::string& name = signature_.actions.at(static_cast<std::size_t>(atom.action)).name;
+  std::vector<DemonstratedStep> out;
+  for (std::size_t t = 0; t < trajectories_.size(); ++t) {
+    const std::vector<demo::LogicalStep>& steps = trajectories_[t].steps;
+    for (std::size_t s = 0; s < steps.size(); ++s) {
+      if (steps[s].action != name)
+        continue;
+      out.push_back({static_cast<int>(t), static_cast<int>(s),
+                     tamp::step_text(steps[s].action, steps[s].args),
+                     atom_text(ground(signature_, atom.atom, steps[s].args))});
+    }
+  }
+  return out;
+}
+
+BuiltDomain DomainBuilder::build(const DomainSet& set,
+                                 std::span<const PreconditionAtom> dropped) const {
   BuiltDomain out;
   pddl::Domain& d = out.domain;
   d.name = options_.domain_name;
@@ -279,8 +296,12 @@ BuiltDomain DomainBuilder::build(const DomainSet& set) const {
     action.parameters = parameters_of(signature_, sig);
     auto pre = restrict_to_set(m.pre);
     auto post = restrict_to_set(m.post);
-    for (const LiftedAtom& l : pre)
-      action.precondition.push_back(pddl::Literal{to_pddl(l, predicate_ids), true});
+    for (const LiftedAtom& l : pre) {
+      const bool left_out =
+          std::find(dropped.begin(), dropped.end(), PreconditionAtom{a, l}) != dropped.end();
+      if (!left_out)
+        action.precondition.push_back(pddl::Literal{to_pddl(l, predicate_ids), true});
+    }
     for (const LiftedAtom& l : difference(post, pre))
       action.add_effects.push_back(to_pddl(l, predicate_ids));
     for (const LiftedAtom& l : difference(pre, post))
@@ -289,7 +310,7 @@ BuiltDomain DomainBuilder::build(const DomainSet& set) const {
       FreeParameter free{sig.name, k, {}};
       for (const LiftedAtom& l : m.pre)
         if (std::find(l.params.begin(), l.params.end(), k) != l.params.end())
-          free.bound_in_demonstrations.push_back(lifted_text(signature_, l));
+          free.bound_in_demonstrations.push_back(to_string(signature_, l));
       out.free_parameters.push_back(std::move(free));
     }
     d.actions.push_back(std::move(action));

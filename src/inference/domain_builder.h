@@ -30,6 +30,7 @@
 
 #include "demo/logical.h"
 #include "inference/domain_set.h"
+#include "inference/lifted_atom.h"
 #include "pddl/model.h"
 #include "tamp/signature.h"
 
@@ -65,12 +66,14 @@ struct BuiltDomain {
 // demonstrations)".
 std::string to_string(const FreeParameter& free);
 
-// A lifted atom over an action's parameters: predicate index into the Signature, parameter indices.
-struct LiftedAtom {
-  int predicate = 0;
-  std::vector<int> params;
-  auto operator<=>(const LiftedAtom&) const = default;
-  bool operator==(const LiftedAtom&) const = default;
+// A demonstrated step a precondition atom came from: the instance of the action and the atom's
+// grounding there (which held in its pre-image).
+struct DemonstratedStep {
+  int trajectory = 0;  // 0-based, in the builder's order
+  int step = 0;        // 0-based, within the trajectory
+  std::string action;  // "(unstack b1 b0)"
+  std::string atom;    // "(on-table b0)"
+  bool operator==(const DemonstratedStep&) const = default;
 };
 
 class DomainBuilder {
@@ -80,7 +83,10 @@ class DomainBuilder {
   DomainBuilder(tamp::Signature signature, std::vector<demo::LogicalTrajectory> trajectories,
                 BuildOptions options = {}, const std::string& source = "demonstration");
 
-  BuiltDomain build(const DomainSet& set) const;
+  // The domain of ω. `dropped` lists precondition atoms to leave out of their actions'
+  // preconditions (the precondition refinement, search.h); an action's effects stay those of its
+  // whole intersected precondition, so dropping an atom the action keeps true adds no effect.
+  BuiltDomain build(const DomainSet& set, std::span<const PreconditionAtom> dropped = {}) const;
 
   const tamp::Signature& signature() const { return signature_; }
   const std::vector<demo::LogicalTrajectory>& trajectories() const { return trajectories_; }
@@ -93,6 +99,12 @@ class DomainBuilder {
   // an atom of its post-image over P that its precondition lacks (restriction to ω keeps or drops
   // it with the predicate). False for an action without demonstrations.
   bool adds(int action, int predicate) const;
+  // Whether the atom is in the action's precondition and not in its post-image: the action makes
+  // it false in every demonstrated instance (a delete effect, not a coincidence).
+  bool deletes(const PreconditionAtom& atom) const;
+  // The demonstrated instances of the atom's action, each with the atom's grounding there, in
+  // trajectory and step order. For an atom of the precondition, it held in every one of them.
+  std::vector<DemonstratedStep> provenance(const PreconditionAtom& atom) const;
 
  private:
   struct ActionModel {

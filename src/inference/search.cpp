@@ -33,6 +33,7 @@ class Run {
   }
 
   const DomainBuilder& builder() const { return builder_; }
+  Tester& tester() { return tester_; }
   const tamp::Signature& signature() const { return builder_.signature(); }
   int problem_count() const { return tester_.problem_count(); }
   std::vector<std::string> goal_predicates() const { return tester_.goal_predicates(); }
@@ -40,14 +41,18 @@ class Run {
   // plan(D, Q_v) for `set`; throws BudgetExhausted, before testing, when a budget is used up.
   TestOutcome test(const DomainSet& set, const std::string& stage, const std::string& change,
                    const TestOptions& test_options = {}) {
+    return test(set, dropped, stage, change, test_options);
+  }
+  TestOutcome test(const DomainSet& set, const std::vector<PreconditionAtom>& dropped,
+                   const std::string& stage, const std::string& change,
+                   const TestOptions& test_options = {}) {
     const Budget& b = options_.budget;
     if (b.max_tests >= 0 && result.tests >= b.max_tests)
       throw BudgetExhausted{"max tests"};
     if (b.max_motion_queries >= 0 && result.motion_queries >= b.max_motion_queries)
       throw BudgetExhausted{"max motion queries"};
-    if (deadline_.expired())
-      throw BudgetExhausted{"time limit"};
-    BuiltDomain built = builder_.build(set);
+    check_time();
+    BuiltDomain built = builder_.build(set, dropped);
     TestOptions with_deadline = test_options;
     with_deadline.deadline = deadline_;
     TestOutcome o = tester_.test(set, built.domain, with_deadline);
@@ -58,13 +63,19 @@ class Run {
     result.repeated_plans += o.repeated_plans;
     if (o.limit_hit && !o.solved)
       ++result.limited_tests;
-    result.trace.push_back(TraceEntry{stage, change, set, o, result.motion_queries,
+    result.trace.push_back(TraceEntry{stage, change, set, dropped, o, result.motion_queries,
                                       result.planner_calls, clock_.seconds()});
     if (options_.on_test)
       options_.on_test(result.trace.back());
     if (o.timed_out)
       throw BudgetExhausted{"time limit"};  // this test's answer is unknown: its costs still count
     return o;
+  }
+
+  // Throws BudgetExhausted once the wall-time budget has passed.
+  void check_time() const {
+    if (deadline_.expired())
+      throw BudgetExhausted{"time limit"};
   }
 
   std::string plus(Element e) const { return "+" + describe(signature(), e); }
@@ -87,7 +98,12 @@ class Run {
     result.domain_set = current;
     result.solved = current_solved;
     result.size = current.size();
-    BuiltDomain built = builder_.build(current);
+    if (refiner)
+      result.refinement = refiner->report();
+    if (!current_solved)
+      dropped.clear();  // a failed search's domain is the one the demonstrations give
+    BuiltDomain built = builder_.build(current, dropped);
+    result.preconditions = precondition_records(builder_, current, result.refinement);
     result.domain = std::move(built.domain);
     result.unbuilt_actions = std::move(built.unbuilt_actions);
     result.free_parameters = std::move(built.free_parameters);
@@ -98,6 +114,9 @@ class Run {
   SearchResult result;
   DomainSet current;  // the best domain set so far
   bool current_solved = false;
+  // Precondition atoms left out of every domain tested (the refinement's, once it has found them).
+  std::vector<PreconditionAtom> dropped;
+  std::optional<Refiner> refiner;  // kOurs with refinement
 
  private:
   const DomainBuilder& builder_;
@@ -107,7 +126,7 @@ class Run {
   Stopwatch clock_;
 };
 
-void run_ours(Run& run, const Scores& scores) {
+void run_ours(Run& run, const Scores& scores, const RefineOptions& refine) {
   const tamp::Signature& sig = run.signature();
   DomainSet d = top_domain_set(sig, scores);
   const GoalSupport support = goal_support(run.builder(), scores, d, run.goal_predicates());
@@ -120,18 +139,40 @@ void run_ours(Run& run, const Scores& scores) {
   for (Element e : support.predicates)
     removable.erase(e);
   std::vector<Element> element_list = by_descending_score(sig, scores, removable.elements());
+  std::optional<Refiner>& refiner = run.refiner;
+  if (refine.enabled) {
+    refiner.emplace(
+        run.builder(), run.tester(), refine,
+        [&run](const DomainSet& set, const std::vector<PreconditionAtom>& dropped,
+               const std::string& change) { return run.test(set, dropped, "refine", change); },
+        [&run] { run.check_time(); });
+  }
+  // Refinement at d; on success its dropped atoms hold for the rest of the search.
+  const auto refined = [&](const DomainSet& set) {
+    std::optional<std::vector<PreconditionAtom>> found = refiner->refine(set);
+    if (found)
+      run.dropped = std::move(*found);
+    return found.has_value();
+  };
   run.current = d;
-  bool solved = run.test(d, "initial", "").solved;
+  TestOutcome outcome = run.test(d, "initial", "");
   std::size_t next = 0;
-  while (!solved) {
+  while (!outcome.solved) {
+    if (refiner && refiner->should_refine(d, outcome) && refined(d))
+      break;
     if (next == priority.size()) {
+      // Algorithm 1 has failed: a last attempt on the fullest domain before giving up.
+      if (refiner && !refiner->tried(d) && refined(d))
+        break;
       run.result.failure = "the priority list ran out: no domain set tried solves Q_v";
+      if (refiner && refiner->report().ran)
+        run.result.failure += "; precondition refinement: " + refiner->report().failure;
       return;
     }
     Element e = priority[next++];
     d.insert(e);
     run.current = d;
-    solved = run.test(d, "expand", run.plus(e)).solved;
+    outcome = run.test(d, "expand", run.plus(e));
     element_list.push_back(e);
   }
   run.contract(d, element_list);
@@ -309,7 +350,7 @@ SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& 
   try {
     switch (options.method) {
       case Method::kOurs:
-        run_ours(run, *scores);
+        run_ours(run, *scores, options.refine);
         break;
       case Method::kRib:
         run_rib(run, rng, options.rib_inclusion);
@@ -362,12 +403,31 @@ Json to_json(const tamp::Signature& signature, const SearchResult& result) {
     e["change"] = t.change;
     e["predicates"] = predicate_names(signature, t.set);
     e["actions"] = action_names(signature, t.set);
+    e["dropped_preconditions"] = Json::array();
+    for (const PreconditionAtom& a : t.dropped)
+      e["dropped_preconditions"].push_back(to_string(signature, a));
     e["motion_queries_total"] = t.motion_queries_total;
     e["planner_calls_total"] = t.planner_calls_total;
     e["time_s"] = t.time_s;
     trace.push_back(std::move(e));
   }
   j["trace"] = std::move(trace);
+  j["refinement"] = to_json(signature, result.refinement);
+  Json preconditions = Json::array();
+  for (const PreconditionRecord& r : result.preconditions) {
+    Json steps = Json::array();
+    for (const DemonstratedStep& d : r.steps)
+      steps.push_back({{"demonstration", d.trajectory + 1},
+                       {"step", d.step + 1},
+                       {"action", d.action},
+                       {"atom", d.atom}});
+    preconditions.push_back({{"action", element_name(signature, Element::action(r.atom.action))},
+                             {"atom", to_string(signature, r.atom.atom)},
+                             {"kept", r.kept},
+                             {"reason", r.reason},
+                             {"steps", std::move(steps)}});
+  }
+  j["preconditions"] = std::move(preconditions);
   return j;
 }
 

@@ -17,6 +17,10 @@
 //     already hold needs an action that adds its predicate. So D starts with the goal predicates
 //     and, for each one no action of D adds, the best-scored demonstrated action that adds it
 //     (its lifted post-image over P minus its precondition, domain_builder.h).
+//     Precondition refinement (beyond the paper; inference/refinement.h): where Algorithm 1 is
+//     bound to fail because a validation problem has no task plan that any domain of the
+//     expansion could give it, the precondition atoms that block it are found and left out; with
+//     options.refine.enabled = false the search is Algorithm 1 exactly.
 //   kRib (random initial, blind): ω = each element of P ∪ A independently with probability
 //     `rib_inclusion` (seeded); while not solved, add a uniformly random element outside ω; then
 //     contract over ω's elements in a random (seeded) order. Scores are not used.
@@ -47,6 +51,7 @@
 #include "core/json.h"
 #include "inference/domain_builder.h"
 #include "inference/domain_set.h"
+#include "inference/refinement.h"
 #include "inference/scores.h"
 #include "inference/tester.h"
 
@@ -72,6 +77,8 @@ struct SearchOptions {
   Budget budget;
   double rib_inclusion = 0.5;
   int plateau_moves = -1;
+  // kOurs only; the baselines are the paper's.
+  RefineOptions refine;
   // Called after every test with its trace entry (progress for a user; may be empty).
   std::function<void(const TraceEntry&)> on_test;
 };
@@ -80,6 +87,7 @@ struct TraceEntry {
   std::string stage;                      // "initial", "expand", "contract", "climb"
   std::string change;                     // "+predicate on", "-action pick", "" for an initial test
   DomainSet set;                          // the domain set tested
+  std::vector<PreconditionAtom> dropped;  // precondition atoms left out of its domain (refinement)
   TestOutcome outcome;                    // of this test
   std::int64_t motion_queries_total = 0;  // so far, this test included
   std::int64_t planner_calls_total = 0;
@@ -118,6 +126,11 @@ struct SearchResult {
   std::int64_t limited_tests = 0;
   std::string failure;  // why the search failed, if it did
   std::vector<TraceEntry> trace;
+  // What the precondition refinement did (kOurs); `domain` leaves out refinement.dropped.
+  RefinementReport refinement;
+  // Every precondition atom of `domain`'s actions, kept or dropped, with the demonstrated steps it
+  // came from and why.
+  std::vector<PreconditionRecord> preconditions;
 };
 
 // `scores` is required by kOurs and ignored by the blind baselines (nullptr allowed there).
@@ -130,9 +143,15 @@ SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& 
 //  [{"action", "parameter": "?x2", "bound_in_demonstrations": ["(on ?x1 ?x2)", …]}, …],
 //  "motion_queries", "memoized_motion_queries", "planner_calls", "repeated_plans", "tests",
 //  "time_s", "budget_exhausted", "budget_reason", "limited_tests", "failure", "trace": [{"stage",
-//  "change", "predicates", "actions", "solved", "problems_solved", "problems_tried",
-//  "motion_queries", "planner_calls", "repeated_plans", "failure", "timed_out", "limit_hit",
-//  "motion_queries_total", "planner_calls_total", "time_s"}, …]}
+//  "change", "predicates", "actions", "dropped_preconditions", "solved", "problems_solved",
+//  "problems_tried", "motion_queries", "planner_calls", "repeated_plans", "failure", "timed_out",
+//  "limit_hit", "failed_problem", "no_plan", "refused_step", "motion_queries_total",
+//  "planner_calls_total", "time_s"}, …],
+//  "refinement": {"ran", "attempts", "planner_calls", "failure", "dropped": [{"action", "atom",
+//   "plausibility", "problem"}], "needed": [{"action", "atom", "plausibility", "refusal"}],
+//   "blocking": [{"action", "atom", "plausibility", "problem", "needed", "demonstration_needed"}]},
+//  "preconditions": [{"action", "atom", "kept", "reason", "steps": [{"demonstration", "step",
+//   "action", "atom"}]}]}   (demonstrations and steps counted from 1)
 Json to_json(const tamp::Signature& signature, const SearchResult& result);
 
 }  // namespace di::inference

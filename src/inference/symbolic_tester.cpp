@@ -169,8 +169,8 @@ SymbolicTester::SymbolicTester(pddl::Domain reference, std::vector<LogicalProble
   }
 }
 
-std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
-                                TestOutcome& outcome) {
+std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain, TestOutcome& outcome,
+                                Failure& failure) {
   const LogicalProblem& lp = problems_[index];
   BuiltProblem built = build_problem(domain, lp.objects, lp.initial, lp.goal, lp.name);
   if (!built.unexpressed_goal.empty())
@@ -178,8 +178,10 @@ std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
                        to_string(built.unexpressed_goal.front()));
   ++outcome.planner_calls;
   planner::Result r = planner::solve(domain, built.problem, options_.planner);
-  if (!r.solved())
+  if (!r.solved()) {
+    failure.no_plan = r.status == planner::Status::kUnsolvable;
     return "no task plan (" + planner::to_string(r.status) + ")";
+  }
 
   const pddl::Problem& world = reference_problems_[index];
   State state(world.init.begin(), world.init.end());
@@ -205,9 +207,15 @@ std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
     } else {
       ++outcome.motion_queries;
     }
-    if (auto why = check_step(reference_, world, state, step))
+    if (auto why = check_step(reference_, world, state, step)) {
+      RefusedStep refused{
+          static_cast<int>(index), action.name, {}, named(reference_, world, state)};
+      for (const pddl::ObjectId o : step.args)
+        refused.args.push_back(pddl::object_at(reference_, world, o).name);
+      failure.refused = std::move(refused);
       return fmt::format("step {} {} fails in the world: {}", i + 1,
                          step_text(reference_, world, step), *why);
+    }
     apply(reference_, state, step);
   }
   for (const pddl::GroundLiteral& g : world.goal)
@@ -226,18 +234,38 @@ TestOutcome SymbolicTester::test(const DomainSet& /*set*/, const pddl::Domain& d
       break;
     }
     ++outcome.problems_tried;
-    std::string failure = run(i, domain, outcome);
+    Failure details;
+    std::string failure = run(i, domain, outcome, details);
     if (failure.empty()) {
       ++outcome.problems_solved;
       continue;
     }
-    if (outcome.failure.empty())
+    if (outcome.failure.empty()) {
       outcome.failure = fmt::format("problem '{}': {}", problems_[i].name, failure);
+      outcome.failed_problem = static_cast<int>(i);
+      outcome.no_plan = details.no_plan;
+      outcome.refused = std::move(details.refused);
+    }
     if (options.stop_at_first_failure)
       break;
   }
   outcome.solved = !outcome.timed_out && outcome.problems_solved == problem_count();
   return outcome;
+}
+
+Tester::Plannable SymbolicTester::plannable(const pddl::Domain& domain, int index) {
+  const LogicalProblem& lp = problems_.at(static_cast<std::size_t>(index));
+  BuiltProblem built = build_problem(domain, lp.objects, lp.initial, lp.goal, lp.name);
+  if (!built.unexpressed_goal.empty())
+    return Plannable::kNo;
+  const planner::Result r = planner::solve(domain, built.problem, options_.planner);
+  if (r.solved())
+    return Plannable::kYes;
+  return r.status == planner::Status::kUnsolvable ? Plannable::kNo : Plannable::kUnknown;
+}
+
+std::string SymbolicTester::problem_name(int index) const {
+  return problems_.at(static_cast<std::size_t>(index)).name;
 }
 
 std::vector<std::string> SymbolicTester::goal_predicates() const {

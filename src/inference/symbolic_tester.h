@@ -74,13 +74,20 @@ class SymbolicTester : public Tester {
   std::vector<std::string> goal_predicates() const override;
   TestOutcome test(const DomainSet& set, const pddl::Domain& domain,
                    const TestOptions& options = {}) override;
+  Plannable plannable(const pddl::Domain& domain, int index) override;
+  std::string problem_name(int index) const override;
 
   const pddl::Domain& reference() const { return reference_; }
   const std::vector<LogicalProblem>& problems() const { return problems_; }
 
  private:
-  // Runs one problem; returns an empty string on success, else why it failed.
-  std::string run(std::size_t index, const pddl::Domain& domain, TestOutcome& outcome);
+  struct Failure {
+    bool no_plan = false;
+    std::optional<RefusedStep> refused;  // its state: the reference state, over its predicates
+  };
+  // Runs one problem; returns an empty string on success, else why it failed (and `failure`).
+  std::string run(std::size_t index, const pddl::Domain& domain, TestOutcome& outcome,
+                  Failure& failure);
 
   pddl::Domain reference_;
   std::vector<LogicalProblem> problems_;

@@ -92,8 +92,10 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       continue;
     }
     outcome.limit_hit = outcome.limit_hit || r.limit_hit;
-    if (outcome.failure.empty())
+    if (outcome.failure.empty()) {
       outcome.failure = problem.name + ": " + r.reason;
+      note_failure(outcome, i, r);
+    }
     if (options.stop_at_first_failure)
       break;
   }
@@ -118,8 +120,10 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
     }
     failed[i] = 1;
     --outcome.problems_solved;
-    if (outcome.failure.empty())
+    if (outcome.failure.empty()) {
       outcome.failure = fmt::format("{} {}: {}", problems_[i].name, how, r.reason);
+      note_failure(outcome, i, r);
+    }
     stop = options.stop_at_first_failure;
   };
   auto time_is_up = [&] {
@@ -173,6 +177,29 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
   }
   outcome.solved = !outcome.timed_out && outcome.problems_solved == problem_count();
   return outcome;
+}
+
+void TampTester::note_failure(TestOutcome& outcome, std::size_t problem,
+                              const tamp::SolveResult& r) const {
+  outcome.failed_problem = static_cast<int>(problem);
+  outcome.no_plan = r.no_plan;
+  if (r.refused) {
+    outcome.refused =
+        RefusedStep{static_cast<int>(problem), r.refused->action, r.refused->args,
+                    solver_.vocabulary().abstract(r.refused->before, problems_[problem].objects)};
+  }
+}
+
+Tester::Plannable TampTester::plannable(const pddl::Domain& domain, int index) {
+  const std::optional<planner::Result> r = tamp::plan_initial(
+      solver_.vocabulary(), domain, problems_.at(static_cast<std::size_t>(index)), options_.solve);
+  if (!r || r->status == planner::Status::kUnsolvable)
+    return Plannable::kNo;
+  return r->solved() ? Plannable::kYes : Plannable::kUnknown;
+}
+
+std::string TampTester::problem_name(int index) const {
+  return problems_.at(static_cast<std::size_t>(index)).name;
 }
 
 std::vector<std::string> TampTester::goal_predicates() const {

@@ -76,10 +76,17 @@ class TampTester : public Tester {
   std::vector<std::string> goal_predicates() const override;
   TestOutcome test(const DomainSet& set, const pddl::Domain& domain,
                    const TestOptions& options = {}) override;
+  // The task planner of the strict solve's first call (tamp::plan_initial), with the solve's
+  // options.
+  Plannable plannable(const pddl::Domain& domain, int index) override;
+  std::string problem_name(int index) const override;
 
   const std::vector<tamp::TampProblem>& problems() const { return problems_; }
 
  private:
+  // The first failure's problem, whether it had no plan, and the step the world refused.
+  void note_failure(TestOutcome& outcome, std::size_t problem, const tamp::SolveResult& r) const;
+
   std::vector<tamp::TampProblem> problems_;
   TampTesterOptions options_;
   tamp::TampSolver solver_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tamp/execution.h"
+
 namespace di::inference {
 
 Json to_json(const TestOutcome& outcome) {
@@ -16,6 +18,11 @@ Json to_json(const TestOutcome& outcome) {
   j["failure"] = outcome.failure;
   j["timed_out"] = outcome.timed_out;
   j["limit_hit"] = outcome.limit_hit;
+  j["failed_problem"] = outcome.failed_problem;
+  j["no_plan"] = outcome.no_plan;
+  j["refused_step"] = nullptr;
+  if (outcome.refused)
+    j["refused_step"] = tamp::step_text(outcome.refused->action, outcome.refused->args);
   return j;
 }
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -36,6 +37,18 @@ struct TestOptions {
   Deadline deadline = Deadline::never();
 };
 
+// A step of a validation problem's execution that the world refused (a skill failed on it, or it
+// broke a task rule): the action and its arguments, and the logical state over all of P in which
+// it was tried. The precondition refinement (search.h) reads off it which dropped precondition
+// atoms were false there.
+struct RefusedStep {
+  int problem = 0;  // index into Q_v
+  std::string action;
+  std::vector<std::string> args;
+  tamp::LogicalState state;
+  bool operator==(const RefusedStep&) const = default;
+};
+
 struct TestOutcome {
   bool solved = false;  // every problem of Q_v solved (problems_solved == problem_count)
   int problems_solved = 0;
@@ -51,6 +64,11 @@ struct TestOutcome {
   // A problem failed because its own solve stopped on a limit (the per-problem time limit, or the
   // task planner's): its answer is unknown rather than negative.
   bool limit_hit = false;
+  // The first failing problem (index into Q_v; -1 if none), whether its task planner proved that
+  // the domain has no plan for it, and the step the world refused, if one was.
+  int failed_problem = -1;
+  bool no_plan = false;
+  std::optional<RefusedStep> refused;
 
   bool operator==(const TestOutcome&) const = default;
 };
@@ -72,6 +90,13 @@ class Tester {
   // it); `domain` is the PDDL domain built from ω. Must be deterministic for the same inputs.
   virtual TestOutcome test(const DomainSet& set, const pddl::Domain& domain,
                            const TestOptions& options = {}) = 0;
+  // Whether `domain` admits a task plan for problem `index` of Q_v: the task planner alone, as the
+  // test's first planner call makes it (no skill runs, no motion-planner query; one planner call).
+  // kUnknown when the planner stopped on a limit.
+  enum class Plannable { kYes, kNo, kUnknown };
+  virtual Plannable plannable(const pddl::Domain& domain, int index) = 0;
+  // The name of problem `index` (for reports).
+  virtual std::string problem_name(int index) const = 0;
 };
 
 }  // namespace di::inference

@@ -51,6 +51,7 @@ Execution::Execution(const Vocabulary& vocabulary, const world::Robot& robot,
 
 Execution::StepResult Execution::step(const std::string& action,
                                       const std::vector<std::string>& args) {
+  result_.refused.reset();  // a refused step is the last one tried, or none
   if (deadline_.expired()) {
     result_.limit_hit = true;
     return {Outcome::kTimeLimit,
@@ -60,15 +61,18 @@ Execution::StepResult Execution::step(const std::string& action,
       run_step(vocabulary_.skills(), action, scene_, args, context_, rng_,
                options_.keep_trajectory ? nullptr : options_.memo, result_);
   if (!r.ok()) {
+    result_.refused = RefusedStep{action, args, scene_};
     return {Outcome::kSkillFailed, fmt::format("step {} {} failed: {}", result_.plan.size() + 1,
                                                step_text(action, args), r.reason)};
   }
   if (options_.keep_trajectory)
     result_.steps.push_back({action, args, scene_, r.trajectory});
   result_.plan.push_back(step_text(action, args));
+  world::Scene before = std::move(scene_);
   scene_ = r.scene;
   for (const TaskRule& rule : problem_.rules) {
     if (auto broken = rule.violated(scene_)) {
+      result_.refused = RefusedStep{action, args, std::move(before)};
       return {Outcome::kRuleBroken, fmt::format("step {} {} breaks the rule: {}",
                                                 result_.plan.size(), result_.plan.back(), *broken)};
     }

@@ -1,6 +1,39 @@
 #include "tamp/signature.h"
 
+#include <fmt/format.h>
+
 namespace di::tamp {
+
+namespace {
+
+std::vector<std::string> names_of(const std::vector<ElementSignature>& elements) {
+  std::vector<std::string> out;
+  for (const ElementSignature& e : elements)
+    out.push_back(e.name);
+  return out;
+}
+
+}  // namespace
+
+Json names_json(const Signature& signature) {
+  return {{"predicates", names_of(signature.predicates)}, {"actions", names_of(signature.actions)}};
+}
+
+void check_names_json(const Json& json, const Signature& signature, const std::string& where) {
+  for (const auto& [key, expected] : {std::pair{"predicates", names_of(signature.predicates)},
+                                      std::pair{"actions", names_of(signature.actions)}}) {
+    const std::string at = fmt::format("{}.{}", where, key);
+    const Json& list = field::member(json, key, where);
+    if (!list.is_array())
+      field::fail(at, "expected an array");
+    std::vector<std::string> got;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      got.push_back(field::text(list[i], fmt::format("{}[{}]", at, i)));
+    if (got != expected)
+      field::fail(at, fmt::format("made for another vocabulary ({}), this one has ({})",
+                                  fmt::join(got, ", "), fmt::join(expected, ", ")));
+  }
+}
 
 bool Signature::is_a(std::string_view type, std::string_view parameter) const {
   const auto a = types.find_type(type);

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/json.h"
 #include "pddl/model.h"
 
 namespace di::tamp {
@@ -39,6 +40,14 @@ struct Signature {
     return std::nullopt;
   }
 };
+
+// {"predicates": ["on", …], "actions": ["pick", …]}: the names of P and A in order, which a file
+// made for a vocabulary records (dataset@1, precondition-prior@1).
+Json names_json(const Signature& signature);
+// Throws InputError "<where>.predicates: made for another vocabulary (…), this one has (…)" (or
+// .actions) unless `json` lists exactly the signature's names in order; a field of another kind
+// is an InputError naming it.
+void check_names_json(const Json& json, const Signature& signature, const std::string& where);
 
 // What an action asks of the gripper before its skill runs (the vocabulary's skills check it, so a
 // skill refuses a request the world cannot meet with the reason).

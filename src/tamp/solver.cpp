@@ -233,6 +233,7 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
                                                             ? std::string("time limit")
                                                             : planner::to_string(planned.status)));
       }
+      result.no_plan = planned.status == planner::Status::kUnsolvable;
       return run.finish(false, fmt::format("the task planner found no plan ({})",
                                            planner::to_string(planned.status)));
     }
@@ -244,6 +245,7 @@ SolveResult TampSolver::solve(const pddl::Domain& domain, const TampProblem& pro
       const Execution::StepResult r = run.step(domain, task.objects, step);
       if (r.outcome == Execution::Outcome::kSkillFailed && result.replans < options.replans) {
         ++result.replans;
+        result.refused.reset();  // the solve goes on
         if (k > 0)
           blocked.clear();
         blocked.push_back(step);
@@ -272,17 +274,22 @@ std::optional<pddl::Problem> initial_planning_problem(const Vocabulary& vocabula
   return task;
 }
 
-std::optional<pddl::Plan> initial_task_plan(const Vocabulary& vocabulary,
+std::optional<planner::Result> plan_initial(const Vocabulary& vocabulary,
                                             const pddl::Domain& domain, const TampProblem& problem,
                                             const SolveOptions& options) {
   const std::optional<pddl::Problem> task = initial_planning_problem(vocabulary, domain, problem);
   if (!task)
     return std::nullopt;
-  planner::Result planned =
-      planner::solve(domain, *task, planner_options(options, options.time_limit));
-  if (!planned.solved())
+  return planner::solve(domain, *task, planner_options(options, options.time_limit));
+}
+
+std::optional<pddl::Plan> initial_task_plan(const Vocabulary& vocabulary,
+                                            const pddl::Domain& domain, const TampProblem& problem,
+                                            const SolveOptions& options) {
+  std::optional<planner::Result> planned = plan_initial(vocabulary, domain, problem, options);
+  if (!planned || !planned->solved())
     return std::nullopt;
-  return std::move(planned.plan);
+  return std::move(planned->plan);
 }
 
 SolveResult TampSolver::execute(const pddl::Domain& domain, const TampProblem& problem,

@@ -57,9 +57,19 @@ struct ExecutedStep {
   motion::Trajectory trajectory;
 };
 
+// A step the world refused: a skill failed on it, or it broke a task rule.
+struct RefusedStep {
+  std::string action;
+  std::vector<std::string> args;
+  world::Scene before;  // the scene the step was tried in
+};
+
 struct SolveResult {
   bool success = false;
-  bool limit_hit = false;         // a limit ended the solve (its time limit, or the planner's own)
+  bool limit_hit = false;  // a limit ended the solve (its time limit, or the planner's own)
+  bool no_plan = false;    // the task planner proved that the domain has no plan
+  // The last step tried, when the world refused it: the step that ended a failed solve.
+  std::optional<RefusedStep> refused;
   std::vector<std::string> plan;  // the executed steps, "(pick b1)"
   // The same steps over the domain's actions and the problem's objects in TampProblem::objects
   // order (the object ids of build_planning_problem), for the plan validator.
@@ -95,6 +105,13 @@ bool build_planning_problem(const Vocabulary& vocabulary, const pddl::Domain& do
 std::optional<pddl::Problem> initial_planning_problem(const Vocabulary& vocabulary,
                                                       const pddl::Domain& domain,
                                                       const TampProblem& problem);
+
+// The task planner's answer for the planning problem of `problem`'s initial scene, as a strict
+// solve with `options` plans first (its search and tie-breaking, options.time_limit); nullopt when
+// the domain cannot express the goal.
+std::optional<planner::Result> plan_initial(const Vocabulary& vocabulary,
+                                            const pddl::Domain& domain, const TampProblem& problem,
+                                            const SolveOptions& options = {});
 
 // The task plan a strict solve of `problem` with `domain` and `options` executes first: the problem
 // built from the initial scene, planned with the options' search and tie-breaking (a solve makes

@@ -264,3 +264,66 @@ TEST(TampSearch, UnstackingFromOneDemonstrationKeepsWhatBindsUnstacksSecondArgum
 
 }  // namespace
 }  // namespace di::inference
+
+namespace di::inference {
+namespace {
+
+// The refusal and the planner's verdict come with the outcome, for the precondition refinement.
+TEST(TampTester, ReportsTheRefusedStepInItsStateAndWhetherAProblemHasNoPlan) {
+  DomainBuilder builder(signature(), {recorded("unstacking", 4, 7)});
+  const DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("unstacking"));
+  const DomainSet without_clear =
+      oracle.without(Element::predicate(*signature().find_predicate("clear")));
+  TampTester tester(vocabulary(), tasks::generate_many("unstacking", 4, 5, 200));
+  const TestOutcome refused = tester.test(without_clear, builder.build(without_clear).domain);
+  ASSERT_FALSE(refused.solved);
+  EXPECT_FALSE(refused.no_plan);
+  ASSERT_TRUE(refused.refused) << refused.failure;
+  EXPECT_EQ(refused.refused->problem, refused.failed_problem);
+  EXPECT_EQ(refused.refused->action, "unstack");
+  // The state it was tried in, over all of P: the block it took is covered.
+  ASSERT_EQ(refused.refused->args.size(), 2u);
+  EXPECT_FALSE(refused.refused->state.count({"clear", {refused.refused->args[0]}}));
+  EXPECT_TRUE(refused.refused->state.count({"hand-empty", {}}));
+
+  // Without put-down nothing can be taken apart: the planner proves there is no plan.
+  const DomainSet no_put_down =
+      oracle.without(Element::action(*signature().find_action("put-down")));
+  const pddl::Domain stuck = builder.build(no_put_down).domain;
+  const TestOutcome none = tester.test(no_put_down, stuck);
+  EXPECT_TRUE(none.no_plan) << none.failure;
+  EXPECT_FALSE(none.refused);
+  EXPECT_EQ(none.failed_problem, 0);
+  EXPECT_EQ(none.motion_queries, 0);
+  EXPECT_EQ(tester.plannable(stuck, 0), Tester::Plannable::kNo);
+  EXPECT_EQ(tester.plannable(builder.build(oracle).domain, 0), Tester::Plannable::kYes);
+}
+
+// Issue 23 on the real stack: in a demonstration of two blocks, the one block stacked onto stood
+// on the table, so `stack` requires (on-table ?x2) and no tower of three has a plan whatever
+// Algorithm 1 adds. The refinement drops that atom, through the strict TAMP tester, and the domain
+// builds towers of nine.
+TEST(TampSearch, ATwoBlockStackingDemonstrationIsRefinedToADomainThatBuildsTallTowers) {
+  DomainBuilder builder(signature(), {recorded("stacking", 2, 20000)});
+  const Scores scores = stacking_scores();
+  const auto validation = tasks::generate_many("stacking", 3, 3, 1000);
+  SearchOptions off;
+  off.refine.enabled = false;
+  TampTester plain_tester(vocabulary(), validation, {.memoize = true});
+  const SearchResult plain = search(builder, &scores, plain_tester, off);
+  EXPECT_FALSE(plain.solved);
+  TampTester tester(vocabulary(), validation, {.memoize = true});
+  const SearchResult result = search(builder, &scores, tester);
+  ASSERT_TRUE(result.solved) << result.failure;
+  const PreconditionAtom on_table{*signature().find_action("stack"),
+                                  {*signature().find_predicate("on-table"), {1}}};
+  ASSERT_EQ(result.refinement.dropped.size(), 1u);
+  EXPECT_EQ(result.refinement.dropped[0].atom, on_table);
+  TampTester fresh(vocabulary(), tasks::generate_many("stacking", 9, 2, 5000));
+  const TestOutcome outcome = fresh.test(result.domain_set, result.domain);
+  EXPECT_TRUE(outcome.solved) << outcome.failure << "\n"
+                              << to_string(signature(), result.domain_set);
+}
+
+}  // namespace
+}  // namespace di::inference

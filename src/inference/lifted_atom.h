@@ -1,0 +1,42 @@
+// Lifted atoms over an action's parameters, and precondition atoms (an action and one lifted atom
+// of its precondition): the small values the domain builder, the precondition refinement and the
+// precondition prior share.
+#pragma once
+
+#include <compare>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tamp/logical_state.h"
+#include "tamp/signature.h"
+
+namespace di::inference {
+
+// A lifted atom over an action's parameters: predicate index into the Signature, parameter indices
+// (0-based: ?x<index + 1>).
+struct LiftedAtom {
+  int predicate = 0;
+  std::vector<int> params;
+  auto operator<=>(const LiftedAtom&) const = default;
+  bool operator==(const LiftedAtom&) const = default;
+};
+
+// One atom of an action's precondition: signature action index and the lifted atom.
+struct PreconditionAtom {
+  int action = 0;
+  LiftedAtom atom;
+  auto operator<=>(const PreconditionAtom&) const = default;
+  bool operator==(const PreconditionAtom&) const = default;
+};
+
+// "(on-table ?x2)".
+std::string to_string(const tamp::Signature& signature, const LiftedAtom& atom);
+// "unstack (on-table ?x2)".
+std::string to_string(const tamp::Signature& signature, const PreconditionAtom& atom);
+// The ground atom of `atom` for an instance whose parameters are bound to `args` (object names):
+// (on-table ?x2) of (unstack b1 b0) is (on-table b0).
+tamp::NamedAtom ground(const tamp::Signature& signature, const LiftedAtom& atom,
+                       std::span<const std::string> args);
+
+}  // namespace di::inference
