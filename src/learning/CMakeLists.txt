@@ -3,7 +3,8 @@
 # that programs that never touch a network do not pay libtorch's start-up.
 add_library(di_learning STATIC scene_graph.cpp graph_batch.cpp dataset.cpp dataset_io.cpp
                                model_metadata.cpp relevance_model.cpp backend.cpp
-                               policy_rollout.cpp policy_features.cpp bc_policy.cpp)
+                               policy_rollout.cpp policy_features.cpp bc_policy.cpp
+                               prior_training.cpp)
 target_link_libraries(di_learning PUBLIC di_inference di_tasks di_demo di_tamp di_core
                                   PRIVATE TBB::tbb ${CMAKE_DL_LIBS})
 target_compile_definitions(di_learning PRIVATE

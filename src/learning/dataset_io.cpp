@@ -99,34 +99,10 @@ std::array<double, N> fixed_array(const Json& j, const char* key, const std::str
   return out;
 }
 
-void check_vocabulary(const Json& j, const tamp::Signature& signature, const std::string& where) {
-  auto names = [](const std::vector<tamp::ElementSignature>& v) {
-    std::vector<std::string> out;
-    for (const auto& e : v)
-      out.push_back(e.name);
-    return out;
-  };
-  for (const auto& [key, expected] : {std::pair{"predicates", names(signature.predicates)},
-                                      std::pair{"actions", names(signature.actions)}}) {
-    const Json& a = array_member(j, key, where);
-    std::vector<std::string> got;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      got.push_back(field::text(a[i], fmt::format("{}.{}[{}]", where, key, i)));
-    if (got != expected)
-      fail(fmt::format("{}.{}", where, key),
-           fmt::format("made for another vocabulary ({}), this one has ({})", fmt::join(got, ", "),
-                       fmt::join(expected, ", ")));
-  }
-}
-
 }  // namespace
 
 Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature) {
-  Json vocabulary = {{"predicates", Json::array()}, {"actions", Json::array()}};
-  for (const auto& p : signature.predicates)
-    vocabulary["predicates"].push_back(p.name);
-  for (const auto& a : signature.actions)
-    vocabulary["actions"].push_back(a.name);
+  Json vocabulary = tamp::names_json(signature);
   const DatasetOptions& o = dataset.options;
   Json problems = Json::array();
   for (const DatasetProblem& p : dataset.problems) {
@@ -177,7 +153,7 @@ Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature) {
 Dataset parse_dataset(const Json& json, const tamp::Signature& signature,
                       const std::string& source) {
   check_format(json, "dataset", 1, source);
-  check_vocabulary(member(json, "vocabulary", source), signature, source + ": vocabulary");
+  tamp::check_names_json(member(json, "vocabulary", source), signature, source + ": vocabulary");
   Dataset d;
   {
     const std::string w = source + ": options";

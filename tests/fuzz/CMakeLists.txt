@@ -1,5 +1,5 @@
 # libFuzzer targets: the PDDL parser and every loader (scene@1, tamp-problem@1, demonstration@1,
-# scores@1, dataset@1, track-objects@1, track-actions@1, the BOP files, gripper.csv). The model
+# scores@1, dataset@1, precondition-prior@1, track-objects@1, track-actions@1, the BOP files, gripper.csv). The model
 # file's libtorch archive is not fuzzed (libtorch is not in this build); its JSON metadata
 # (relevance-model@1, bc-policy@1) is, and so is results@1 of evaluate. Built only in a clang build directory configured with -DDI_FUZZ=ON
 # (see the top-level CMakeLists.txt), e.g.
@@ -31,6 +31,8 @@ add_library(di_loaders_fuzz STATIC
             ${DI_SOURCE_DIR}/src/learning/model_metadata.cpp
             ${DI_SOURCE_DIR}/src/learning/policy_features.cpp
             ${DI_SOURCE_DIR}/src/inference/scores.cpp
+            ${DI_SOURCE_DIR}/src/inference/lifted_atom.cpp
+            ${DI_SOURCE_DIR}/src/inference/precondition_prior.cpp
             ${DI_SOURCE_DIR}/src/inference/domain_set.cpp
             ${DI_SOURCE_DIR}/src/experiments/results_file.cpp)
 target_link_libraries(di_loaders_fuzz PUBLIC di_pddl di_core Eigen3::Eigen)
@@ -81,7 +83,7 @@ di_add_fuzzer(pddl_parser_fuzz SOURCE pddl_parser_fuzz.cpp LIBS di_pddl di_core
               SECONDS ${DI_FUZZ_SECONDS} MAX_LEN 4096 DICT ${CMAKE_CURRENT_SOURCE_DIR}/pddl.dict
               CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 foreach(loader scene problem demonstration scores dataset model_metadata policy_metadata
-               track_objects track_actions bop results)
+               track_objects track_actions bop results precondition_prior)
   di_add_fuzzer(${loader}_loader_fuzz SOURCE ${loader}_loader_fuzz.cpp LIBS di_loaders_fuzz
                 SECONDS ${DI_FUZZ_LOADER_SECONDS} MAX_LEN 8192
                 DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict
