@@ -1,6 +1,7 @@
 // domain-infer bench SCENARIO: measured figures (not tests) for the README and for regressions.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli/bench_motion.h"
@@ -14,6 +15,7 @@
 #include "experiments/generalisation.h"
 #include "experiments/inference_benchmark.h"
 #include "planner/benchmarks.h"
+#include "tamp/vocabulary.h"
 
 #ifndef DI_SHARED_IPC_DIR
 #define DI_SHARED_IPC_DIR ""
@@ -120,6 +122,8 @@ int run_planner_bench(const PlannerBenchFlags& flags) {
 struct InferenceBenchFlags {
   bool json = false;
   ScoresFlags scores;
+  std::string refine = "prior";
+  std::string prior;
   std::vector<std::string> tasks;
   std::vector<std::string> methods{"ours", "contraction"};
   experiments::InferenceBenchOptions options;
@@ -128,6 +132,8 @@ struct InferenceBenchFlags {
 int run_inference_bench(InferenceBenchFlags& flags) {
   flags.options.tasks = flags.tasks;
   flags.options.scores = scores_provider(flags.scores);
+  flags.options.refine =
+      refine_options(flags.refine, flags.prior, tamp::Vocabulary::standard().signature());
   flags.options.methods.clear();
   for (const auto& m : flags.methods)
     flags.options.methods.push_back(inference::parse_method(m));
@@ -186,15 +192,27 @@ int run_estimator_bench(EstimatorBenchFlags& flags) {
 struct GeneralisationBenchFlags {
   bool json = false;
   ScoresFlags scores;
+  std::string demo_objects = "3";
   std::optional<int> validation_objects;
   bool no_memoize = false;
+  std::string refine = "prior";
+  std::string prior;
   experiments::GeneralisationOptions options;
 };
 
 int run_generalisation_bench(GeneralisationBenchFlags& flags) {
+  const auto [lo, hi] = parse_range(flags.demo_objects, "--demo-objects");
+  if (lo < 1 || hi > 1000)
+    throw InputError(fmt::format("--demo-objects: expected counts from 1 to 1000, got '{}'",
+                                 flags.demo_objects));
+  flags.options.demo_objects.clear();
+  for (int n = lo; n <= hi; ++n)
+    flags.options.demo_objects.push_back(n);
   flags.options.scores = scores_provider(flags.scores);
   flags.options.validation_objects = flags.validation_objects.value_or(0);
   flags.options.memoize = !flags.no_memoize;
+  flags.options.refine =
+      refine_options(flags.refine, flags.prior, tamp::Vocabulary::standard().signature());
   const auto rows = experiments::run_generalisation_benchmark(flags.options);
   const Json out = experiments::to_json(flags.options, rows);
   if (flags.json) {
@@ -203,12 +221,12 @@ int run_generalisation_bench(GeneralisationBenchFlags& flags) {
   }
   fmt::print(
       "scores from {}; one demonstration of {} objects per seed ({}); |Q_v| = {}; {} "
-      "tie-breaking(s), {} rebound plan(s); {} fresh problems per size\n",
-      flags.options.scores.name, flags.options.demo_objects,
-      fmt::join(flags.options.demo_seeds, " "), flags.options.validation,
-      flags.options.tie_breakings, flags.options.rebound_plans, flags.options.fresh);
-  fmt::print("{:<16} {:>4} {:>14} {:>14} {:>8} {:>8}\n", "task", "Q_v", "fresh (max)", "fresh (2x)",
-             "domains", "queries");
+      "tie-breaking(s), {} rebound plan(s); {} fresh problems per size; refinement: {}\n",
+      flags.options.scores.name, flags.demo_objects, fmt::join(flags.options.demo_seeds, " "),
+      flags.options.validation, flags.options.tie_breakings, flags.options.rebound_plans,
+      flags.options.fresh, flags.refine);
+  fmt::print("{:<16} {:>4} {:>8} {:>14} {:>14} {:>8} {:>8} {:>8} {:>7}\n", "task", "Q_v", "found",
+             "fresh (max)", "fresh (2nd)", "domains", "queries", "refined", "ratio");
   for (const auto& row : rows) {
     auto cell = [&](std::size_t s) {
       if (s >= row.sizes.size())
@@ -216,11 +234,19 @@ int run_generalisation_bench(GeneralisationBenchFlags& flags) {
       const experiments::FreshResult f = row.fresh_total(s);
       return fmt::format("{}/{} @{}", f.solved, f.tried, f.objects);
     };
-    fmt::print("{:<16} {:>4} {:>14} {:>14} {:>8} {:>8}\n", row.task, row.validation_objects,
-               cell(0), cell(1), row.distinct_domains().size(), row.motion_queries());
+    const double ratio = row.refinement_query_ratio();
+    fmt::print("{:<16} {:>4} {:>8} {:>14} {:>14} {:>8} {:>8} {:>8} {:>7}\n", row.task,
+               row.validation_objects, fmt::format("{}/{}", row.domains_found(), row.runs.size()),
+               cell(0), cell(1), row.distinct_domains().size(), row.motion_queries(),
+               row.refined_runs(),
+               std::isnan(ratio) ? std::string("-") : fmt::format("{:.2f}", ratio));
     for (const auto& run : row.runs) {
-      fmt::print("  seed {}: {} ({} queries)\n", run.demo_seed,
+      fmt::print("  {} objects, seed {}: {} ({} queries)\n", run.demo_objects, run.demo_seed,
                  run.solved ? run.domain_set : "no domain: " + run.failure, run.motion_queries);
+      if (!run.dropped.empty())
+        fmt::print("    refined: dropped {}\n", fmt::join(run.dropped, ", "));
+      if (!run.blocking.empty())
+        fmt::print("    blocking: {}\n", fmt::join(run.blocking, ", "));
       for (const auto& free : run.free_parameters)
         fmt::print("    free parameter {}\n", inference::to_string(free));
       for (const auto& f : run.fresh) {
@@ -342,6 +368,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                            "the largest size)");
   inference_checked->count("--fresh-at-max", inference_flags->options.fresh_at_max, 0, 1000,
                            "Fresh problems of the largest size per demonstration set");
+  add_refine_options(*inference_cmd, *inference_checked, inference_flags->refine,
+                     inference_flags->prior);
   inference_cmd->callback([inference_flags, inference_checked, &exit_code] {
     exit_code = guarded(*inference_checked, [&] { return run_inference_bench(*inference_flags); });
   });
@@ -377,8 +405,12 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   gen_cmd->add_option("--task", gen->options.tasks, "Tasks (default: all twelve)");
   gen_cmd->add_option("--demo-seeds", gen->options.demo_seeds,
                       "Seeds of the demonstrations, one run each (default: 0 1 2 3 4)");
-  gen_checked->count("--demo-objects", gen->options.demo_objects, 1, 1000,
-                     "Objects per demonstration");
+  gen_cmd
+      ->add_option("--demo-objects", gen->demo_objects,
+                   "Objects per demonstration: N, or MIN-MAX for one run per size and seed")
+      ->capture_default_str();
+  gen_cmd->add_flag("--fresh-at-largest", gen->options.fresh_at_largest,
+                    "Also solve fresh problems at each task's own largest size");
   gen_checked->count("--validation", gen->options.validation, 1, 1000, "|Q_v|");
   gen_checked->count("--validation-objects", gen->validation_objects, 1, 1000,
                      "Objects per validation problem", "infer's");
@@ -390,6 +422,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   add_scores_options(*gen_cmd, *gen_checked, gen->scores);
   gen_cmd->add_flag("--no-memoize", gen->no_memoize,
                     "Pose every query (the counts reported are the paper's either way)");
+  add_refine_options(*gen_cmd, *gen_checked, gen->refine, gen->prior);
   gen_cmd->callback([gen, gen_checked, &exit_code] {
     exit_code = guarded(*gen_checked, [&] { return run_generalisation_bench(*gen); });
   });

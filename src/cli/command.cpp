@@ -196,6 +196,30 @@ Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
           {"render", render.empty() ? Json(nullptr) : Json(render)}};
 }
 
+void add_refine_options(CLI::App& cmd, FlagSet& flags, std::string& mode, std::string& prior) {
+  flags.choice("--refine", mode, {"prior", "none"},
+               "Precondition refinement where Algorithm 1 alone cannot succeed: prior (drop the "
+               "blocking precondition atoms, least plausible first) or none (Algorithm 1 exactly)");
+  cmd.add_option("--prior", prior,
+                 "Precondition prior of the refinement (default: "
+                 "data/models/precondition-prior.json)");
+}
+
+inference::RefineOptions refine_options(const std::string& mode, const std::string& prior,
+                                        const tamp::Signature& signature) {
+  inference::RefineOptions options;
+  options.enabled = mode != "none";
+  if (!options.enabled) {
+    if (!prior.empty())
+      throw InputError("--prior is used by the refinement; --refine none has none");
+    return options;
+  }
+  options.prior =
+      std::make_shared<const inference::PreconditionPrior>(inference::load_precondition_prior(
+          prior.empty() ? inference::default_precondition_prior_path() : prior, signature));
+  return options;
+}
+
 std::pair<int, int> parse_range(const std::string& text, const std::string& flag) {
   auto number = [&](std::string_view s) {
     int v = 0;

@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "core/json.h"
 #include "experiments/protocol.h"
+#include "inference/refinement.h"
 #include "tamp/problem.h"
 #include "tamp/solver.h"
 
@@ -101,6 +102,13 @@ struct ScoresFlags {
 void add_scores_options(CLI::App& cmd, FlagSet& flags, ScoresFlags& scores);
 experiments::NamedScoresProvider scores_provider(const ScoresFlags& scores);
 
+// The precondition refinement (inference/refinement.h): --refine prior|none and --prior F.
+void add_refine_options(CLI::App& cmd, FlagSet& flags, std::string& mode, std::string& prior);
+// What those flags ask for: "prior" loads the prior (`prior`, or the shipped
+// data/models/precondition-prior.json); "none" is Algorithm 1 alone (and refuses --prior).
+inference::RefineOptions refine_options(const std::string& mode, const std::string& prior,
+                                        const tamp::Signature& signature);
+
 // "2-4" or "3" (a count range of a flag such as --objects); InputError naming `flag` otherwise.
 std::pair<int, int> parse_range(const std::string& text, const std::string& flag);
 
@@ -117,6 +125,7 @@ void add_abstract_command(CLI::App& app, int& exit_code);
 void add_generate_command(CLI::App& app, int& exit_code);
 void add_dataset_command(CLI::App& app, int& exit_code);
 void add_train_command(CLI::App& app, int& exit_code);
+void add_prior_command(CLI::App& app, int& exit_code);
 void add_predict_command(CLI::App& app, int& exit_code);
 void add_import_track_command(CLI::App& app, int& exit_code);
 void add_export_track_command(CLI::App& app, int& exit_code);

@@ -25,6 +25,7 @@
 #include "experiments/evaluation.h"
 #include "experiments/evaluation_report.h"
 #include "experiments/mpi_channel.h"
+#include "tamp/vocabulary.h"
 
 #ifndef DI_VERSION
 #define DI_VERSION "unknown"
@@ -48,6 +49,10 @@ struct EvaluateFlags {
   std::string scale_bc = "logical";
   std::string model;
   std::string policies;
+  int demos_per_size = 5;
+  int demos_fresh = 2;
+  std::string refine = "prior";
+  std::string prior;
   int threads = 0;
   bool resume = false;
   bool json = false;
@@ -121,6 +126,12 @@ int run_evaluate(const EvaluateFlags& f, experiments::MpiChannel* channel) {
   options.scale_bc = f.scale_bc;
   options.model_path = f.model;
   options.policy_dir = f.policies;
+  options.demos_per_size = f.demos_per_size;
+  options.demos_fresh = f.demos_fresh;
+  // Checks the flags and the prior file before any work (the evaluation loads it again).
+  options.refine =
+      refine_options(f.refine, f.prior, tamp::Vocabulary::standard().signature()).enabled;
+  options.prior_path = f.prior;
   const experiments::Evaluation evaluation(options);
   const int threads = f.threads > 0 ? f.threads : default_threads();
   const int rank = channel ? channel->rank() : 0;
@@ -300,11 +311,12 @@ void add_evaluate_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<EvaluateFlags>();
   CLI::App* cmd = app.add_subcommand(
       "evaluate",
-      "The paper's evaluation (fig4, fig5, fig6, table1, scale): results.json, results.csv, SVG "
+      "The paper's evaluation (fig4, fig5, fig6, table1, scale, demos): results.json, results.csv, "
+      "SVG "
       "figures and report.html; on all cores, and across processes under mpirun");
   auto flags = std::make_shared<FlagSet>(*cmd);
   cmd->add_option("--experiments", f->experiments,
-                  "Experiments, comma-separated (default: fig4,fig5,fig6,table1,scale)")
+                  "Experiments, comma-separated (default: fig4,fig5,fig6,table1,scale,demos)")
       ->delimiter(',');
   cmd->add_option("--tasks", f->tasks, "Only these tasks (default: each experiment's own)")
       ->delimiter(',');
@@ -328,6 +340,10 @@ void add_evaluate_command(CLI::App& app, int& exit_code) {
                 "The BC baseline of scale");
   cmd->add_option("--model", f->model, "Relevance estimators (default: data/models/relevance.pt)");
   cmd->add_option("--policies", f->policies, "Folder of the BC policies (default: data/models/bc)");
+  flags->count("--demos-per-size", f->demos_per_size, 1, 10, "demos: demonstration seeds per size");
+  flags->count("--demos-fresh", f->demos_fresh, 0, 10,
+               "demos: fresh problems per run at the paper's and at the task's largest size");
+  add_refine_options(*cmd, *flags, f->refine, f->prior);
   flags->count("--threads", f->threads, 0, 1024,
                "Threads per process (0: the cores, divided among the processes of this machine)");
   cmd->add_flag("--resume", f->resume, "Go on with DIR/results.json: skip the cells it has");

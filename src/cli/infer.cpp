@@ -45,6 +45,8 @@ struct InferFlags {
   int tie_breakings = inference::kDefaultTieBreakings;
   int rebound_plans = inference::kDefaultReboundPlans;
   bool other_tasks = false;  // demonstrations of another task than Q_v's are intended
+  std::string refine = "prior";
+  std::string prior;  // precondition-prior@1; default: the shipped one
   bool json = false;
 };
 
@@ -123,6 +125,37 @@ std::string limited_text(const inference::SearchResult& r, const InferFlags& f) 
       r.limited_tests, r.tests, f.problem_time_limit);
 }
 
+// At most this many demonstrated steps per atom in the text output (--json lists them all).
+constexpr std::size_t kStepsShown = 3;
+
+// The preconditions of the domain, kept and dropped, each with the demonstrated steps it came from
+// and why; when the search failed, the atoms that blocked it and the demonstration that would take
+// each out.
+void print_preconditions(const tamp::Signature& signature, const inference::SearchResult& r) {
+  if (!r.preconditions.empty())
+    fmt::print(";   preconditions (each from the pre-images of the demonstrated steps):\n");
+  for (const inference::PreconditionRecord& p : r.preconditions) {
+    std::vector<std::string> steps;
+    for (std::size_t i = 0; i < p.steps.size() && i < kStepsShown; ++i)
+      steps.push_back(fmt::format("demonstration {} step {} {}: {}", p.steps[i].trajectory + 1,
+                                  p.steps[i].step + 1, p.steps[i].action, p.steps[i].atom));
+    if (p.steps.size() > kStepsShown)
+      steps.push_back(fmt::format("{} more", p.steps.size() - kStepsShown));
+    fmt::print(";     {} {}\n;       from {}\n", inference::to_string(signature, p.atom), p.reason,
+               fmt::join(steps, "; "));
+  }
+  const inference::RefinementReport& refinement = r.refinement;
+  if (r.solved || !refinement.ran)
+    return;
+  fmt::print(";   precondition refinement found no domain: {}\n", refinement.failure);
+  for (const inference::BlockingPrecondition& b : refinement.blocking) {
+    fmt::print(";     blocking: {}{}; {} would remove it\n",
+               inference::to_string(signature, b.atom),
+               b.needed.empty() ? "" : " (the world needed it: " + b.needed + ")",
+               inference::demonstration_needed(signature, b.atom));
+  }
+}
+
 int run_infer(const InferFlags& flags) {
   std::vector<NamedPath> inputs;
   for (const std::string& p : flags.demos)
@@ -133,11 +166,15 @@ int run_infer(const InferFlags& flags) {
     inputs.push_back({"--scores", flags.scores});
   if (!flags.model.empty())
     inputs.push_back({"--model", flags.model});
+  if (!flags.prior.empty())
+    inputs.push_back({"--prior", flags.prior});
   check_outputs({{"-o", flags.output}, {"--failure-output", flags.failure_output}}, inputs,
                 flags.json);
 
   const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
   const tamp::Signature& signature = vocabulary.signature();
+  inference::SearchOptions options;
+  options.refine = refine_options(flags.refine, flags.prior, signature);
 
   std::vector<tamp::TampProblem> problems = validation_problems(flags);
   const std::string task = validation_task(flags, problems);
@@ -148,7 +185,6 @@ int run_infer(const InferFlags& flags) {
 
   // Relevance scores: a scores@1 file when given, else the estimators' prediction from the
   // demonstrations (the blind baselines need none).
-  inference::SearchOptions options;
   options.method = inference::parse_method(flags.method);
   std::optional<inference::Scores> scores;
   Json scores_source = nullptr;
@@ -241,6 +277,7 @@ int run_infer(const InferFlags& flags) {
                  result.memoized_motion_queries);
     for (const inference::FreeParameter& free : result.free_parameters)
       fmt::print(";   free parameter: {}\n", inference::to_string(free));
+    print_preconditions(signature, result);
     if (!result.unbuilt_actions.empty()) {
       fmt::print(";   actions without demonstrations: {}\n",
                  fmt::join(result.unbuilt_actions, ", "));
@@ -303,6 +340,7 @@ void add_infer_command(CLI::App& app, int& exit_code) {
                 "Answer steps asked again in an identical situation from a memo (exact; counted "
                 "as memoized_motion_queries)");
   add_tester_options(*flags, f->tie_breakings, f->rebound_plans);
+  add_refine_options(*cmd, *flags, f->refine, f->prior);
   cmd->add_flag("--json", f->json, "Print one JSON object");
   cmd->callback([f, flags, generator, &exit_code] {
     f->generator_flags_given = std::any_of(generator.begin(), generator.end(),

@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   di::cli::add_generate_command(app, exit_code);
   di::cli::add_dataset_command(app, exit_code);
   di::cli::add_train_command(app, exit_code);
+  di::cli::add_prior_command(app, exit_code);
   di::cli::add_bc_command(app, exit_code);
   di::cli::add_predict_command(app, exit_code);
   di::cli::add_import_track_command(app, exit_code);

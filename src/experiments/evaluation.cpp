@@ -11,6 +11,7 @@
 #include "experiments/bc_benchmark.h"
 #include "experiments/protocol.h"
 #include "inference/domain_builder.h"
+#include "inference/precondition_prior.h"
 #include "inference/search.h"
 #include "inference/tamp_tester.h"
 #include "learning/bc_policy.h"
@@ -28,6 +29,13 @@ namespace {
 constexpr int kDemoObjects = 3;
 constexpr std::uint64_t kDemoSeedOffset = 500;
 constexpr std::uint64_t kValidationSeedOffset = 600;
+// demos: the demonstration of size n, repetition k is seed + 700 + 10 n + k; its fresh problems
+// start at seed + 1000 + (10 n + k) · demos_fresh.
+constexpr std::uint64_t kDemosSeedOffset = 700;
+constexpr std::uint64_t kDemosFreshSeedOffset = 1000;
+constexpr int kMaxDemosPerSize = 10;
+constexpr int kMaxDemosFresh = 10;
+constexpr int kMaxDemosObjects = 29;       // keeps the demonstrations' seeds below seed + 1000
 constexpr int kMaxProblemsPerCount = 500;  // keeps the test seeds below the demonstration's
 const std::vector<std::string> kBcKinds = {"logical", "continuous", "hybrid"};
 
@@ -58,8 +66,9 @@ struct CellList {
   }
 };
 
-EvaluationCell search_cell(const std::string& task, const std::string& method, int validation,
-                           int demonstrations, std::uint64_t seed) {
+EvaluationCell search_cell(const EvaluationOptions& o, const std::string& task,
+                           const std::string& method, int validation, int demonstrations,
+                           std::uint64_t seed) {
   EvaluationCell c;
   c.key = fmt::format("search/{}/{}/q{}/d{}/s{}", task, method, validation, demonstrations, seed);
   c.demonstrations = demonstrations;
@@ -69,6 +78,21 @@ EvaluationCell search_cell(const std::string& task, const std::string& method, i
   c.objects = kDemoObjects;
   c.validation = validation;
   c.seed = seed;
+  c.demo_seed = o.seed + kDemoSeedOffset;
+  return c;
+}
+
+std::uint64_t demos_run_index(int objects, int repetition) {
+  return 10 * static_cast<std::uint64_t>(objects) + static_cast<std::uint64_t>(repetition);
+}
+
+// demos: the search from one demonstration of `objects` objects, repetition k.
+EvaluationCell demos_search_cell(const EvaluationOptions& o, const std::string& task, int objects,
+                                 int repetition) {
+  EvaluationCell c = search_cell(o, task, "ours", o.validation, 1, 0);
+  c.key = fmt::format("search/{}/ours/q{}/n{}/r{}", task, o.validation, objects, repetition);
+  c.objects = objects;
+  c.demo_seed = o.seed + kDemosSeedOffset + demos_run_index(objects, repetition);
   return c;
 }
 
@@ -84,7 +108,7 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
   const auto ours_search = [&](const std::string& task, int q) {
     const std::string k = fmt::format("{}/{}", task, q);
     if (!ours.count(k))
-      ours[k] = list.add(search_cell(task, "ours", q, 1, 0));
+      ours[k] = list.add(search_cell(o, task, "ours", q, 1, 0));
     return ours[k];
   };
   if (wanted("fig4") || wanted("scale"))
@@ -100,14 +124,29 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
   if (wanted("fig5")) {
     const int d = o.fig5_demonstrations;
     for (const auto* t : every)
-      list.add(search_cell(t->name, "ours", o.validation, d, 0));
+      list.add(search_cell(o, t->name, "ours", o.validation, d, 0));
     for (const auto* t : every) {
-      list.add(search_cell(t->name, "contraction", o.validation, d, 0));
-      list.add(search_cell(t->name, "hill-climbing", o.validation, d, 0));
+      list.add(search_cell(o, t->name, "contraction", o.validation, d, 0));
+      list.add(search_cell(o, t->name, "hill-climbing", o.validation, d, 0));
       for (int s = 0; s < o.rib_seeds; ++s)
-        list.add(search_cell(t->name, "rib", o.validation, d, static_cast<std::uint64_t>(s)));
+        list.add(search_cell(o, t->name, "rib", o.validation, d, static_cast<std::uint64_t>(s)));
     }
   }
+  // demos: the sizes within each task's paper range.
+  const auto demo_sizes = [&](const tasks::TaskInfo& t) {
+    std::vector<int> out;
+    for (int n = std::max(o.min_objects, t.min_objects);
+         n <= std::min(o.max_objects, t.paper_max_objects); ++n)
+      out.push_back(n);
+    return out;
+  };
+  std::map<std::string, int> demos_searches;  // "task/n/k" -> cell
+  if (wanted("demos"))
+    for (const auto* t : every)
+      for (const int n : demo_sizes(*t))
+        for (int k = 0; k < o.demos_per_size; ++k)
+          demos_searches[fmt::format("{}/{}/{}", t->name, n, k)] =
+              list.add(demos_search_cell(o, t->name, n, k));
   const auto solves = [&](const std::string& experiment, const tasks::TaskInfo& t,
                           const std::string& method, int objects, int q) {
     for (int i = 0; i < o.problems_per_count; ++i) {
@@ -147,6 +186,30 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
            n <= std::min(o.max_objects, t->max_objects); ++n)
         solves("table1", *t, "ours", n, o.validation);
   }
+  if (wanted("demos")) {
+    for (const auto* t : every)
+      for (const int n : demo_sizes(*t))
+        for (int k = 0; k < o.demos_per_size; ++k) {
+          std::vector<int> counts = {t->paper_max_objects};
+          if (t->max_objects > t->paper_max_objects)
+            counts.push_back(t->max_objects);
+          for (const int objects : counts)
+            for (int i = 0; i < o.demos_fresh; ++i) {
+              EvaluationCell c;
+              c.experiment = "demos";
+              c.task = t->name;
+              c.method = "ours";
+              c.objects = objects;
+              c.validation = o.validation;
+              c.seed = o.seed + kDemosFreshSeedOffset +
+                       demos_run_index(n, k) * static_cast<std::uint64_t>(o.demos_fresh) +
+                       static_cast<std::uint64_t>(i);
+              c.depends_on = demos_searches.at(fmt::format("{}/{}/{}", t->name, n, k));
+              c.key = fmt::format("demos/{}/ours/d{}/r{}/n{}/i{}", t->name, n, k, objects, i);
+              list.add(std::move(c));
+            }
+        }
+  }
   if (wanted("scale")) {
     for (const auto* t : basic)
       for (const std::string& m : {std::string("ours"), "bc-" + o.scale_bc})
@@ -175,21 +238,23 @@ Json base_row(const EvaluationCell& c) {
           {"tests", 0},
           {"domain_set", ""},
           {"domain", ""},
+          {"dropped_preconditions", Json::array()},
           {"time_s", 0.0}};
 }
 
 }  // namespace
 
 const std::vector<std::string>& experiment_names() {
-  static const std::vector<std::string> names = {"fig4", "fig5", "fig6", "table1", "scale"};
+  static const std::vector<std::string> names = {"fig4",   "fig5",  "fig6",
+                                                 "table1", "scale", "demos"};
   return names;
 }
 
 void EvaluationOptions::check() const {
   for (const std::string& e : experiments)
     if (!contains(experiment_names(), e))
-      throw InputError(
-          fmt::format("unknown experiment '{}' (known: fig4, fig5, fig6, table1, scale)", e));
+      throw InputError(fmt::format(
+          "unknown experiment '{}' (known: fig4, fig5, fig6, table1, scale, demos)", e));
   for (const std::string& t : tasks)
     (void)tasks::find_task(t);
   if (problems_per_count < 1 || problems_per_count > kMaxProblemsPerCount)
@@ -215,6 +280,17 @@ void EvaluationOptions::check() const {
         "unknown BC baseline '{}' for scale (known: logical, continuous, hybrid)", scale_bc));
   if (!(time_limit > 0))
     throw InputError("the time limit must be > 0");
+  if (demos_per_size < 1 || demos_per_size > kMaxDemosPerSize)
+    throw InputError(fmt::format("demos: seeds per size must be 1 to {}, not {}", kMaxDemosPerSize,
+                                 demos_per_size));
+  if (demos_fresh < 0 || demos_fresh > kMaxDemosFresh)
+    throw InputError(fmt::format("demos: fresh problems per run must be 0 to {}, not {}",
+                                 kMaxDemosFresh, demos_fresh));
+  const bool demos = experiments.empty() || contains(experiments, "demos");
+  if (demos && max_objects > kMaxDemosObjects)
+    throw InputError(
+        fmt::format("demos: demonstrations of at most {} objects (its seeds stay apart), not {}",
+                    kMaxDemosObjects, max_objects));
 }
 
 Json EvaluationOptions::protocol_json() const {
@@ -237,13 +313,26 @@ Json EvaluationOptions::protocol_json() const {
           {"scale_bc", "bc-" + scale_bc},
           {"model", model_path.empty() ? "shipped" : model_path},
           {"policies", policy_dir.empty() ? "shipped" : policy_dir},
+          {"refine", refine ? "prior" : "none"},
+          {"prior", !refine              ? ""
+                    : prior_path.empty() ? "shipped"
+                                         : prior_path},
+          {"demos_per_size", demos_per_size},
+          {"demos_fresh", demos_fresh},
           {"seeds",
            {{"test_problems", {seed, seed + static_cast<std::uint64_t>(problems_per_count) - 1}},
             {"demonstrations",
              {seed + kDemoSeedOffset,
               seed + kDemoSeedOffset + static_cast<std::uint64_t>(fig5_demonstrations) - 1}},
             {"demonstration_objects", kDemoObjects},
-            {"validation", validation_seeds}}}};
+            {"validation", validation_seeds},
+            {"demos_demonstrations",
+             {seed + kDemosSeedOffset + demos_run_index(min_objects, 0),
+              seed + kDemosSeedOffset + demos_run_index(max_objects, demos_per_size - 1)}},
+            {"demos_fresh",
+             {seed + kDemosFreshSeedOffset, seed + kDemosFreshSeedOffset +
+                                                demos_run_index(max_objects + 1, 0) *
+                                                    static_cast<std::uint64_t>(demos_fresh)}}}}};
 }
 
 struct Evaluation::Resources {
@@ -251,7 +340,8 @@ struct Evaluation::Resources {
   tamp::TampSolver solver{tamp::Vocabulary::standard()};
   std::string model_path;
   std::string policy_dir;
-  mutable std::mutex mutex;  // guards the lazily loaded models below
+  inference::RefineOptions refine;  // its prior loaded once, by the constructor
+  mutable std::mutex mutex;         // guards the lazily loaded models below
   mutable std::unique_ptr<NamedScoresProvider> scores;
   mutable std::map<std::string, std::unique_ptr<learning::BcPolicy>> policies;
 
@@ -284,6 +374,13 @@ Evaluation::Evaluation(EvaluationOptions options) : options_(std::move(options))
   resources_ = std::make_unique<Resources>();
   resources_->model_path = options_.model_path;
   resources_->policy_dir = options_.policy_dir;
+  resources_->refine.enabled = options_.refine;
+  if (options_.refine)
+    resources_->refine.prior =
+        std::make_shared<const inference::PreconditionPrior>(inference::load_precondition_prior(
+            options_.prior_path.empty() ? inference::default_precondition_prior_path()
+                                        : options_.prior_path,
+            resources_->vocabulary.signature()));
 }
 
 Evaluation::~Evaluation() = default;
@@ -297,8 +394,8 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     std::vector<demo::Demonstration> demos;
     std::vector<demo::LogicalTrajectory> trajectories;
     for (int i = 0; i < c.demonstrations; ++i) {
-      demos.push_back(record_oracle_demonstration(
-          c.task, kDemoObjects, options_.seed + kDemoSeedOffset + static_cast<std::uint64_t>(i)));
+      demos.push_back(record_oracle_demonstration(c.task, c.objects,
+                                                  c.demo_seed + static_cast<std::uint64_t>(i)));
       trajectories.push_back(demo::logical_trajectory(r.vocabulary, demos.back()));
     }
     const std::vector<tamp::TampProblem> validation =
@@ -316,6 +413,7 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     // Failing tests of the blind baselines are cheap (most find no plan, with no motion query),
     // and hill-climbing needs several hundred of them.
     search_options.budget = {.max_tests = 5000, .max_motion_queries = -1, .time_s = 300};
+    search_options.refine = r.refine;
     inference::Scores scores;
     if (search_options.method == inference::Method::kOurs)
       scores = r.predict(c.task, demos);
@@ -331,6 +429,8 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     row["domain_set"] = inference::to_string(signature, s.domain_set);
     if (s.solved)
       row["domain"] = pddl::write_domain(s.domain);
+    for (const inference::DroppedPrecondition& d : s.refinement.dropped)
+      row["dropped_preconditions"].push_back(inference::to_string(signature, d.atom));
     row["time_s"] = s.time_s;
     return row;
   }

@@ -12,6 +12,12 @@
 //   fig6   success on fresh problems of the domain Algorithm 1 finds with |Q_v| = 1 … 5.
 //   table1 the composed tasks at 3–9 objects, ours from one demonstration each.
 //   scale  ours and the best BC baseline at 10, 12, 15 and 20 objects (within each task's range).
+//   demos  (issue 23) one demonstration of every size of `min_objects`–`max_objects` (within each
+//          task's paper range), `demos_per_size` seeds each, on every task: the domain found, then
+//          `demos_fresh` fresh problems at the paper's largest size and at the task's own largest.
+//
+// Every `ours` search runs Algorithm 1 with the precondition refinement unless `refine` is off
+// (inference/refinement.h); its search row lists the atoms it dropped ("dropped_preconditions").
 //
 // Cells of two kinds: a "search" cell (experiment "search") runs one domain search; a "solve"
 // cell solves one test problem, and an `ours` solve depends on the search whose domain it uses.
@@ -20,7 +26,9 @@
 //   test problem i of every count: seed + i (i < problems_per_count ≤ 500);
 //   the demonstration of every search: seed + 500 (3 objects, recorded by the oracle); fig5's
 //   further ones seed + 501, seed + 502;
-//   Q_v: seeds seed + 600, seed + 601, … (infer's default size, 3 objects).
+//   Q_v: seeds seed + 600, seed + 601, … (infer's default size, 3 objects);
+//   demos: the demonstration of size n and repetition k seed + 700 + 10 n + k (k < 10, n < 30),
+//   its fresh problems seed + 1000 + (10 n + k) · demos_fresh + i (i < demos_fresh ≤ 10).
 #pragma once
 
 #include <cstdint>
@@ -34,7 +42,7 @@
 namespace di::experiments {
 
 // In the report's order.
-const std::vector<std::string>& experiment_names();  // fig4, fig5, fig6, table1, scale
+const std::vector<std::string>& experiment_names();  // fig4, fig5, fig6, table1, scale, demos
 
 struct EvaluationOptions {
   std::vector<std::string> experiments;  // empty: all of experiment_names()
@@ -53,8 +61,12 @@ struct EvaluationOptions {
   double time_limit = 30;  // per test problem (and per validation problem of a search)
   std::uint64_t seed = 30000;
   std::string scale_bc = "logical";  // the BC baseline of `scale`
+  int demos_per_size = 5;            // demos: seeds per demonstration size, 1–10
+  int demos_fresh = 2;               // demos: fresh problems per run and size, 0–10
+  bool refine = true;                // the precondition refinement of `ours`
   std::string model_path;            // empty: the shipped relevance estimators
   std::string policy_dir;            // empty: data/models/bc
+  std::string prior_path;            // empty: the shipped precondition prior
 
   // Throws InputError for an unknown experiment, task or BC kind, or a value out of range.
   void check() const;
@@ -68,11 +80,12 @@ struct EvaluationCell {
   std::string experiment;  // "search" for a search cell
   std::string task;
   std::string method;
-  int objects = 0;         // of the test problem; of the demonstration for a search
-  int validation = 0;      // |Q_v| of the search (of the domain, for an `ours` solve)
-  int demonstrations = 0;  // a search's (seeds seed + 500, seed + 501, …)
-  std::uint64_t seed = 0;  // the problem's generator seed; the method's seed for a search
-  int depends_on = -1;     // the search cell whose domain an `ours` solve uses
+  int objects = 0;              // of the test problem; of the demonstration for a search
+  int validation = 0;           // |Q_v| of the search (of the domain, for an `ours` solve)
+  int demonstrations = 0;       // a search's (seeds demo_seed, demo_seed + 1, …)
+  std::uint64_t demo_seed = 0;  // a search's first demonstration seed
+  std::uint64_t seed = 0;       // the problem's generator seed; the method's seed for a search
+  int depends_on = -1;          // the search cell whose domain an `ours` solve uses
   bool is_search() const { return experiment == "search"; }
 };
 

@@ -59,7 +59,8 @@ Tally sum_matching(const std::map<Key, Tally>& tallies, Match match) {
   return total;
 }
 
-// Task names of the rows of `experiment`, in the paper's order.
+// Task names of the rows of `experiment`, in the paper's order, then any other task (a task file)
+// by name.
 std::vector<std::string> tasks_in(const std::vector<Json>& rows, const std::string& experiment) {
   std::set<std::string> present;
   for (const Json& r : rows)
@@ -67,8 +68,9 @@ std::vector<std::string> tasks_in(const std::vector<Json>& rows, const std::stri
       present.insert(r["task"].get<std::string>());
   std::vector<std::string> out;
   for (const tasks::TaskInfo& t : tasks::task_list())
-    if (present.count(t.name))
+    if (present.erase(t.name))
       out.push_back(t.name);
+  out.insert(out.end(), present.begin(), present.end());
   return out;
 }
 
@@ -594,6 +596,105 @@ std::string evaluation_report_html(const ResultsFile& results,
             "</p>" +
             table({"task", "objects", "ours", "ours s/problem", bc, bc + " s/problem"}, cells) +
             (limits.empty() ? "" : "<ul>" + limits + "</ul>");
+  }
+
+  if (const auto names = tasks_in(rows, "demos"); !names.empty()) {
+    // The demos searches: "search/<task>/ours/q<v>/n<size>/r<k>".
+    std::map<std::string, std::vector<const Json*>> by_task;
+    std::map<int, std::pair<int, int>> by_size;  // size -> (found, runs)
+    for (const Json& r : rows) {
+      if (r["kind"] != "search" || r["method"] != "ours")
+        continue;
+      const std::string key = r["cell"];
+      const auto parts = [&] {
+        std::vector<std::string> out;
+        std::size_t from = 0;
+        for (std::size_t to; (to = key.find('/', from)) != std::string::npos; from = to + 1)
+          out.push_back(key.substr(from, to - from));
+        out.push_back(key.substr(from));
+        return out;
+      }();
+      if (parts.size() != 6 || parts[4].rfind('n', 0) != 0 || parts[5].rfind('r', 0) != 0)
+        continue;
+      by_task[r["task"]].push_back(&r);
+      auto& [found, runs] = by_size[r["objects"].get<int>()];
+      found += r["success"].get<bool>();
+      ++runs;
+    }
+    std::vector<std::vector<std::string>> cells;
+    int all_runs = 0, all_found = 0;
+    Tally at_paper_max, at_largest;
+    for (const std::string& task : names) {
+      const std::vector<const Json*>& runs = by_task[task];
+      int found = 0, refined = 0;
+      double q_refined = 0, q_plain = 0;
+      int n_refined = 0, n_plain = 0;
+      for (const Json* r : runs) {
+        if (!(*r)["success"].get<bool>())
+          continue;
+        ++found;
+        const bool was_refined =
+            r->contains("dropped_preconditions") && !(*r)["dropped_preconditions"].empty();
+        refined += was_refined;
+        (was_refined ? q_refined : q_plain) += (*r)["motion_queries"].get<double>();
+        ++(was_refined ? n_refined : n_plain);
+      }
+      all_runs += static_cast<int>(runs.size());
+      all_found += found;
+      const tasks::TaskInfo& info = tasks::find_task(task);
+      const auto fresh = [&](int objects) {
+        return sum_matching(tallies, [&](const Key& k) {
+          return std::get<0>(k) == "demos" && std::get<1>(k) == task && std::get<4>(k) == objects;
+        });
+      };
+      const Tally nine = fresh(info.paper_max_objects);
+      const Tally largest =
+          info.max_objects > info.paper_max_objects ? fresh(info.max_objects) : nine;
+      at_paper_max.tried += nine.tried;
+      at_paper_max.solved += nine.solved;
+      at_largest.tried += largest.tried;
+      at_largest.solved += largest.solved;
+      const auto rate = [](const Tally& t) {
+        return t.tried ? fmt::format("{}/{} ({})", t.solved, t.tried, percent(t.rate())) : "–";
+      };
+      double queries = 0;
+      for (const Json* r : runs)
+        queries += (*r)["motion_queries"].get<double>();
+      cells.push_back(
+          {task, fmt::format("{}/{}", found, runs.size()), std::to_string(refined), rate(nine),
+           fmt::format("{} at {}", rate(largest), info.max_objects),
+           runs.empty() ? "–" : fmt::format("{:.0f}", queries / static_cast<double>(runs.size())),
+           n_refined && n_plain && q_plain > 0
+               ? fmt::format("{:.2f}", (q_refined / n_refined) / (q_plain / n_plain))
+               : "–"});
+    }
+    cells.push_back(
+        {"all", fmt::format("{}/{}", all_found, all_runs), "",
+         fmt::format("{}/{} ({})", at_paper_max.solved, at_paper_max.tried,
+                     percent(at_paper_max.rate())),
+         fmt::format("{}/{} ({})", at_largest.solved, at_largest.tried, percent(at_largest.rate())),
+         "", ""});
+    std::vector<std::string> size_head = {"demonstration size"};
+    std::vector<std::string> size_line = {"domains found"};
+    for (const auto& [n, fr] : by_size) {
+      size_head.push_back(std::to_string(n));
+      size_line.push_back(fmt::format("{}/{}", fr.first, fr.second));
+    }
+    body +=
+        "<h2>Demos — one demonstration of every size</h2><p>Not in the paper (issue 23). Each "
+        "task is inferred from one demonstration of each size, " +
+        std::to_string(results.protocol.value("demos_per_size", 0)) +
+        " seeds per size, with the precondition refinement (protocol: refine = " +
+        escape(results.protocol.value("refine", std::string("?"))) +
+        "); each domain found solves fresh problems at the paper's largest size and at the "
+        "task's own. The targets: a domain in at least 98 % of the runs, and at least 95 % of the "
+        "fresh problems solved at both sizes. \"refined\": runs whose domain came from the "
+        "refinement; the last column is their mean queries over those of the runs that needed "
+        "none (the target: at most 1.5).</p>" +
+        table({"task", "domains found", "refined", "fresh at 9", "fresh at the largest size",
+               "queries per search", "refined / unrefined queries"},
+              cells) +
+        table(size_head, {size_line});
   }
 
   // Runs: wall time and the cell time of each experiment.

@@ -89,6 +89,7 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       search_options.method = method;
       search_options.seed = options.seed;
       search_options.budget = options.budget;
+      search_options.refine = options.refine;
       SearchResult result = search(builder, &scores, tester, search_options);
       InferenceBenchRow row;
       row.task = info.name;
@@ -102,6 +103,8 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       row.tests = result.tests;
       row.time_s = result.time_s;
       row.failure = result.failure;
+      for (const DroppedPrecondition& d : result.refinement.dropped)
+        row.dropped.push_back(to_string(signature, d.atom));
       row.oracle_minimal = oracle_minimal;
       row.equals_oracle = result.domain_set == oracle_set;
       row.max_objects = info.paper_max_objects;
@@ -164,6 +167,7 @@ Json to_json(const InferenceBenchOptions& options, const std::vector<InferenceBe
                            {"tests", r.tests},
                            {"time_s", r.time_s},
                            {"failure", r.failure},
+                           {"dropped_preconditions", r.dropped},
                            {"fresh_solved", r.fresh_solved},
                            {"fresh_tried", r.fresh_tried},
                            {"fresh_failure", r.fresh_failure},

@@ -40,6 +40,7 @@ struct InferenceBenchOptions {
   bool memoize = false;
   int tie_breakings = inference::kDefaultTieBreakings;  // of the TAMP tester
   int rebound_plans = inference::kDefaultReboundPlans;
+  inference::RefineOptions refine;  // Algorithm 1's precondition refinement (search.h)
   inference::Budget budget{.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
 };
 
@@ -55,6 +56,7 @@ struct InferenceBenchRow {
   std::int64_t tests = 0;
   double time_s = 0;
   std::string failure;
+  std::vector<std::string> dropped;  // precondition atoms the refinement left out (Algorithm 1)
   int fresh_solved = 0;  // fresh problems with min..max objects solved by the domain found
   int fresh_tried = 0;
   std::string fresh_failure;  // why the first unsolved fresh problem failed; empty if none

@@ -1,5 +1,7 @@
 #include "experiments/protocol.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <memory>
 
@@ -23,6 +25,10 @@ std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656
   return h;
 }
 
+// A recording retries with other seeds of the skills' sampling, as a demonstrator would try again:
+// at 9 objects a sampled grasp can leave no collision-free descent.
+constexpr int kRecordingAttempts = 5;
+
 // One robot model for all the solves of a process.
 const tamp::TampSolver& solver() {
   static const tamp::TampSolver shared(tamp::Vocabulary::standard());
@@ -38,10 +44,15 @@ demo::Demonstration record_oracle_demonstration(const std::string& task, int obj
       info.name, std::clamp(objects, info.min_objects, info.paper_max_objects), seed);
   tamp::SolveOptions keep;
   keep.keep_trajectory = true;
-  const tamp::SolveResult r = solver().solve(tasks::oracle_domain(info.name), p, keep);
-  if (!r.success)
-    throw InputError(info.name + ": the oracle could not record a demonstration: " + r.reason);
-  return demo::record_demonstration(p, r, solver().robot());
+  std::string reasons;
+  for (int attempt = 0; attempt < kRecordingAttempts; ++attempt) {
+    keep.seed = static_cast<std::uint64_t>(attempt);
+    const tamp::SolveResult r = solver().solve(tasks::oracle_domain(info.name), p, keep);
+    if (r.success)
+      return demo::record_demonstration(p, r, solver().robot());
+    reasons += fmt::format("{}skills' seed {}: {}", reasons.empty() ? "" : "; ", attempt, r.reason);
+  }
+  throw InputError(info.name + ": the oracle could not record a demonstration: " + reasons);
 }
 
 NamedScoresProvider oracle_scores(double noise, std::uint64_t seed) {

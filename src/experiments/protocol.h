@@ -15,8 +15,9 @@
 namespace di::experiments {
 
 // A demonstration of `task` with `objects` objects (clamped to the task's range): the oracle
-// domain's strict solve of generated problem `seed`, recorded. Throws InputError when the oracle
-// cannot solve it.
+// domain's strict solve of generated problem `seed`, recorded; when a skill fails, the solve is
+// tried again with the skills' sampling seeded 1, 2, … (5 tries in all). Throws InputError when
+// the oracle cannot solve it.
 demo::Demonstration record_oracle_demonstration(const std::string& task, int objects,
                                                 std::uint64_t seed);
 

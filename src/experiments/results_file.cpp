@@ -8,6 +8,12 @@
 
 namespace di::experiments {
 
+namespace {
+
+constexpr const char* kDroppedPreconditions = "dropped_preconditions";
+
+}  // namespace
+
 const std::vector<std::string>& method_names() {
   static const std::vector<std::string> names = {
       "ours", "bc-logical", "bc-continuous", "bc-hybrid", "rib", "contraction", "hill-climbing"};
@@ -32,6 +38,7 @@ const std::vector<std::string>& result_columns() {
                                                    "tests",
                                                    "domain_set",
                                                    "domain",
+                                                   "dropped_preconditions",
                                                    "time_s"};
   return columns;
 }
@@ -46,9 +53,12 @@ namespace {
 
 std::string csv_field(const Json& v) {
   std::string text;
-  if (v.is_string())
+  if (v.is_string()) {
     text = v.get<std::string>();
-  else if (v.is_boolean())
+  } else if (v.is_array()) {  // a list of names: "a; b"
+    for (const Json& e : v)
+      text += (text.empty() ? "" : "; ") + (e.is_string() ? e.get<std::string>() : e.dump());
+  } else if (v.is_boolean())
     text = v.get<bool>() ? "true" : "false";
   else
     text = v.dump();
@@ -72,8 +82,12 @@ std::string rows_to_csv(const std::vector<Json>& rows) {
   out += "\r\n";
   for (const Json& row : rows) {
     std::string line;
-    for (std::size_t i = 0; i < result_columns().size(); ++i)
-      line += (i ? "," : "") + csv_field(row.at(result_columns()[i]));
+    for (std::size_t i = 0; i < result_columns().size(); ++i) {
+      const std::string& column = result_columns()[i];
+      // An optional column a row lacks (a file written before it existed) is empty.
+      const bool absent = column == kDroppedPreconditions && !row.contains(column);
+      line += (i ? "," : "") + (absent ? std::string() : csv_field(row.at(column)));
+    }
     out += line + "\r\n";
   }
   return out;
@@ -103,6 +117,12 @@ ResultsFile results_from_json(const Json& json, const std::string& source) {
     checked["seed"] = row["seed"].unsigned_integer();
     checked["success"] = row["success"].boolean();
     checked["time_s"] = row["time_s"].number_in(0, 1e9);
+    // Optional (files made before the precondition refinement lack it).
+    if (const auto dropped = row.optional("dropped_preconditions")) {
+      checked["dropped_preconditions"] = Json::array();
+      for (const JsonField& atom : dropped->elements())
+        checked["dropped_preconditions"].push_back(atom.name());
+    }
     if (checked["kind"] != "search" && checked["kind"] != "solve")
       row["kind"].fail("expected \"search\" or \"solve\"");
     const std::string method = checked["method"].get<std::string>();

@@ -13,7 +13,8 @@ namespace di::experiments {
 // The methods of results@1 rows.
 const std::vector<std::string>& method_names();  // ours, bc-logical, …, rib, contraction, …
 
-// The columns of results@1 rows, in order (results.csv's header).
+// The columns of results@1 rows, in order (results.csv's header). "dropped_preconditions" is
+// optional (files written before the precondition refinement lack it; empty in the CSV then).
 const std::vector<std::string>& result_columns();
 // The row with the fields that vary from run to run (time_s) left out: rows of two runs of the same
 // cells are the same when these are.

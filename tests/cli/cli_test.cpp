@@ -453,4 +453,63 @@ TEST(Cli, InferTakesTheTaskOrValidationFilesNotBoth) {
   std::filesystem::remove(path);
 }
 
+// Issue 23: a two-block stacking demonstration. Algorithm 1 alone (--refine none) runs out of
+// elements; the refinement drops the coincidental (on-table ?x2) of stack and says where each
+// precondition atom came from.
+TEST(Infer, RefinesACoincidentalPreconditionAndReportsWhereEachAtomCameFrom) {
+  const std::string demo = temp_path("stacking-n2.json");
+  ASSERT_EQ(run("record --task stacking --objects 2 --seed 20000 -o " + demo).status, 0);
+  const std::string base = "infer --demo " + demo + " --task stacking --validation 2";
+  const Outcome plain = run(base + " --refine none --json");
+  EXPECT_EQ(plain.status, 1) << plain.err;
+  const di::Json p = di::parse_json(plain.out, "stdout");
+  EXPECT_FALSE(p["solved"].get<bool>());
+  EXPECT_FALSE(p["refinement"]["ran"].get<bool>());
+  EXPECT_NE(p["failure"].get<std::string>().find("priority list ran out"), std::string::npos);
+
+  const Outcome refined = run(base + " --json");
+  ASSERT_EQ(refined.status, 0) << refined.err;
+  const di::Json j = di::parse_json(refined.out, "stdout");
+  EXPECT_TRUE(j["solved"].get<bool>());
+  ASSERT_EQ(j["refinement"]["dropped"].size(), 1u);
+  EXPECT_EQ(j["refinement"]["dropped"][0]["action"], "stack");
+  EXPECT_EQ(j["refinement"]["dropped"][0]["atom"], "(on-table ?x2)");
+  bool refine_test = false;
+  for (const di::Json& t : j["trace"])
+    refine_test = refine_test || t["stage"] == "refine";
+  EXPECT_TRUE(refine_test);
+  ASSERT_FALSE(j["preconditions"].empty());
+  for (const di::Json& pre : j["preconditions"]) {
+    EXPECT_FALSE(pre["steps"].empty()) << pre.dump();
+    EXPECT_EQ(pre["steps"][0]["demonstration"], 1);
+  }
+
+  const Outcome text = run(base);
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find(";   preconditions"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("from demonstration 1 step"), std::string::npos) << text.out;
+
+  expect_usage_error(base + " --refine none --prior x.json", "--refine none");
+  expect_usage_error(base + " --refine sometimes", "--refine");
+  expect_usage_error(base + " --prior /nonexistent/prior.json", "/nonexistent/prior.json");
+  std::filesystem::remove(demo);
+}
+
+TEST(Prior, CountsTheTrainingSetIntoAPriorFile) {
+  const std::string dataset = temp_path("prior-dataset.json");
+  const std::string prior = temp_path("prior.json");
+  ASSERT_EQ(
+      run("dataset --tasks unstacking --per-task 2 --objects 2 --seed 40 -o " + dataset).status, 0);
+  const Outcome r = run("prior --dataset " + dataset + " -o " + prior + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const di::Json j = di::parse_json(r.out, "stdout");
+  EXPECT_EQ(j["problems"], 2);
+  EXPECT_GT(j["observations"].get<int>(), 0);
+  EXPECT_EQ(di::read_json_file(prior)["format"], "domain-infer/precondition-prior@1");
+  expect_usage_error("prior --dataset " + dataset + " -o " + prior + " --strength 0", "--strength");
+  expect_usage_error("prior --dataset " + dataset + " -o " + dataset, "-o");
+  std::filesystem::remove(dataset);
+  std::filesystem::remove(prior);
+}
+
 }  // namespace

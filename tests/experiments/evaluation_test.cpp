@@ -10,6 +10,7 @@
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -91,6 +92,42 @@ TEST(EvaluationCells, CoverTheProtocolOfEachExperiment) {
   EXPECT_EQ(fig5, 2 * (1 + 1 + 1 + 2));  // ours, contraction, hill-climbing, 2 RIB seeds
 }
 
+// demos: one search per task, demonstration size (within the task's paper range) and seed, each
+// with fresh problems at the paper's largest size and at the task's own; the demonstrations'
+// seeds are distinct.
+TEST(EvaluationCells, DemosSearchEverySizeAndSeedAndSolveAtNineAndAtTheLargestSize) {
+  EvaluationOptions o = small_options();
+  o.experiments = {"demos"};
+  o.demos_per_size = 3;
+  o.demos_fresh = 2;
+  const Evaluation e(o);
+  std::map<std::string, int> searches, solves;
+  std::set<std::pair<std::string, std::uint64_t>> demo_seeds;
+  for (const EvaluationCell& c : e.cells()) {
+    if (c.is_search()) {
+      ++searches[c.task];
+      EXPECT_EQ(c.method, "ours");
+      EXPECT_EQ(c.demonstrations, 1);
+      EXPECT_GE(c.objects, 3);
+      EXPECT_LE(c.objects, 4);
+      EXPECT_TRUE(demo_seeds.insert({c.task, c.demo_seed}).second) << c.key;
+      continue;
+    }
+    ++solves[c.task];
+    EXPECT_EQ(c.experiment, "demos");
+    const tasks::TaskInfo& info = tasks::find_task(c.task);
+    EXPECT_TRUE(c.objects == info.paper_max_objects || c.objects == info.max_objects) << c.key;
+    const EvaluationCell& search = e.cells().at(static_cast<std::size_t>(c.depends_on));
+    EXPECT_TRUE(search.is_search());
+    EXPECT_EQ(search.task, c.task);
+  }
+  EXPECT_EQ(searches["stacking"], 2 * 3);  // sizes 3 and 4, three seeds each
+  EXPECT_EQ(searches["cook-and-plate"], 2 * 3);
+  EXPECT_EQ(solves["stacking"], 2 * 3 * 2 * 2);  // two sizes of fresh problems, two each
+  o.demos_per_size = 11;
+  EXPECT_THROW(Evaluation{o}, InputError);
+}
+
 TEST(EvaluationCells, TestSeedsAreDisjointFromTheDemonstrationsAndValidationProblems) {
   EvaluationOptions o = small_options();
   o.problems_per_count = 500;  // the largest allowed
@@ -100,11 +137,23 @@ TEST(EvaluationCells, TestSeedsAreDisjointFromTheDemonstrationsAndValidationProb
   EXPECT_LT(last_test, seeds["demonstrations"][0].get<std::uint64_t>());
   EXPECT_LT(seeds["demonstrations"][1].get<std::uint64_t>(),
             seeds["validation"][0].get<std::uint64_t>());
-  for (const EvaluationCell& c : e.cells())
-    if (!c.is_search()) {
+  EXPECT_LT(seeds["validation"].back().get<std::uint64_t>(),
+            seeds["demos_demonstrations"][0].get<std::uint64_t>());
+  EXPECT_LT(seeds["demos_demonstrations"][1].get<std::uint64_t>(),
+            seeds["demos_fresh"][0].get<std::uint64_t>());
+  for (const EvaluationCell& c : e.cells()) {
+    if (c.is_search() && c.demo_seed != seeds["demonstrations"][0].get<std::uint64_t>()) {
+      // a search of demos
+      EXPECT_GE(c.demo_seed, seeds["demos_demonstrations"][0].get<std::uint64_t>());
+      EXPECT_LE(c.demo_seed, seeds["demos_demonstrations"][1].get<std::uint64_t>());
+    } else if (c.experiment == "demos") {
+      EXPECT_GE(c.seed, seeds["demos_fresh"][0].get<std::uint64_t>()) << c.key;
+      EXPECT_LE(c.seed, seeds["demos_fresh"][1].get<std::uint64_t>()) << c.key;
+    } else if (!c.is_search()) {
       EXPECT_GE(c.seed, o.seed);
       EXPECT_LE(c.seed, last_test);
     }
+  }
   o.problems_per_count = 501;
   EXPECT_THROW(Evaluation{o}, InputError);
 }
@@ -369,6 +418,9 @@ Json sample_row(const std::string& cell, const std::string& experiment, const st
       {"tests", 0},
       {"domain_set", "{on, holding | pick, stack}"},
       {"domain", experiment == "search" ? "(define (domain d)\n  (:requirements :strips))" : ""},
+      {"dropped_preconditions",
+       experiment == "search" ? Json::array({"stack (on-table ?x2)", "unstack (on-table ?x2)"})
+                              : Json::array()},
       {"time_s", 0.25}};
 }
 
@@ -382,11 +434,24 @@ TEST(ResultsFiles, CsvHasTheRowsOfTheJsonFieldForField) {
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (std::size_t k = 0; k < result_columns().size(); ++k) {
       const Json& v = rows[r][result_columns()[k]];
-      const std::string expected = v.is_string()    ? v.get<std::string>()
-                                   : v.is_boolean() ? (v.get<bool>() ? "true" : "false")
-                                                    : v.dump();
+      std::string expected = v.is_string()    ? v.get<std::string>()
+                             : v.is_boolean() ? (v.get<bool>() ? "true" : "false")
+                                              : v.dump();
+      if (v.is_array()) {  // a list of names, "; "-joined
+        expected.clear();
+        for (const Json& e : v)
+          expected += (expected.empty() ? "" : "; ") + e.get<std::string>();
+      }
       EXPECT_EQ(csv[r + 1][k], expected) << result_columns()[k];
     }
+  // A row of a file written before the column existed has it empty.
+  Json old = rows[0];
+  old.erase("dropped_preconditions");
+  const auto old_csv = test_support::parse_csv(rows_to_csv({old}));
+  const auto column = static_cast<std::size_t>(
+      std::find(result_columns().begin(), result_columns().end(), "dropped_preconditions") -
+      result_columns().begin());
+  EXPECT_EQ(old_csv.at(1).at(column), "");
 }
 
 TEST(ResultsFiles, RoundTripAndCorruptFilesAreRefusedByName) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "inference/domain_set.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
@@ -13,7 +15,7 @@ GeneralisationOptions unstacking(int tie_breakings, int rebound_plans) {
   GeneralisationOptions o;
   o.tasks = {"unstacking"};
   o.demo_seeds = {0, 1};
-  o.demo_objects = 4;
+  o.demo_objects = {4};
   o.fresh = 3;
   o.tie_breakings = tie_breakings;
   o.rebound_plans = rebound_plans;
@@ -89,6 +91,54 @@ TEST(GeneralisationBenchmark, OracleScoresAreSeededByTheDemonstrations) {
   const tamp::Signature& sig = tamp::Vocabulary::standard().signature();
   EXPECT_EQ(inference::top_domain_set(sig, sa),
             inference::domain_set_of(sig, tasks::oracle_domain("stacking")));
+}
+
+// Issue 23's sweep: one demonstration of each size. The two-block ones stack onto, and unstack
+// from, a block on the table only; Algorithm 1 alone finds nothing from them, the refinement finds
+// the domain of the larger demonstrations, and the sizes where Algorithm 1 succeeds are run as it
+// runs them.
+TEST(GeneralisationBenchmark, TheSweepRefinesTheSmallDemonstrationsAndLeavesTheOthersAlone) {
+  GeneralisationOptions options;
+  options.tasks = {"stacking", "unstacking"};
+  options.demo_seeds = {20000};
+  options.demo_objects = {2, 3};
+  options.fresh = 2;
+  options.fresh_at_largest = true;
+  GeneralisationOptions plain = options;
+  plain.refine.enabled = false;
+  const auto refined = run_generalisation_benchmark(options);
+  const auto alone = run_generalisation_benchmark(plain);
+  ASSERT_EQ(refined.size(), 2u);
+  for (std::size_t t = 0; t < refined.size(); ++t) {
+    const GeneralisationRow& row = refined[t];
+    SCOPED_TRACE(row.task);
+    ASSERT_EQ(row.sizes.size(), 2u);  // the paper's largest size and the task's own
+    EXPECT_EQ(row.sizes[1], tasks::find_task(row.task).max_objects);
+    EXPECT_EQ(row.largest, 1);
+    ASSERT_EQ(row.runs.size(), 2u);
+    EXPECT_EQ(row.domains_found(), 2);
+    EXPECT_EQ(row.fresh_total(0).solved, row.fresh_total(0).tried);
+    EXPECT_EQ(row.fresh_total(1).solved, row.fresh_total(1).tried);
+    // Two blocks: refined; three: Algorithm 1's own run, query for query.
+    EXPECT_EQ(row.runs[0].demo_objects, 2);
+    EXPECT_FALSE(alone[t].runs[0].solved);
+    EXPECT_TRUE(row.runs[0].refined);
+    EXPECT_EQ(row.runs[0].dropped.size(), 1u);
+    EXPECT_FALSE(row.runs[1].refined);
+    ASSERT_TRUE(alone[t].runs[1].solved);
+    EXPECT_EQ(row.runs[1].domain_set, alone[t].runs[1].domain_set);
+    EXPECT_EQ(row.runs[1].motion_queries, alone[t].runs[1].motion_queries);
+    EXPECT_EQ(row.runs[1].tests, alone[t].runs[1].tests);
+    EXPECT_EQ(row.distinct_domains().size(), 1u);
+    EXPECT_FALSE(std::isnan(row.refinement_query_ratio()));
+  }
+  const Json j = to_json(options, refined);
+  EXPECT_EQ(j["demo_objects"], Json::array({2, 3}));
+  EXPECT_EQ(j["refine"], "prior");
+  EXPECT_EQ(j["totals"]["runs"], 4);
+  EXPECT_EQ(j["totals"]["domains_found"], 4);
+  EXPECT_TRUE(j["tasks"][0]["runs"][0]["refined"].get<bool>());
+  EXPECT_EQ(to_json(plain, alone)["refine"], "none");
 }
 
 }  // namespace
