@@ -21,12 +21,13 @@ struct PriorFlags {
 };
 
 int run_prior(const PriorFlags& f) {
-  check_outputs({{"-o", f.output}}, {{"--dataset", f.dataset}}, f.json);
   const tamp::Signature& signature = tamp::Vocabulary::standard().signature();
   const learning::Dataset dataset = learning::load_dataset(f.dataset, signature);
   const inference::PreconditionPrior prior =
       learning::count_precondition_prior(dataset, signature, f.strength);
-  write_json_file(f.output, inference::precondition_prior_to_json(prior, signature));
+  write_json_file_checked(
+      f.output, inference::precondition_prior_to_json(prior, signature), "precondition prior",
+      [&](const Json& j) { (void)inference::parse_precondition_prior(j, signature, f.output); });
   std::int64_t seen = 0, needed = 0;
   for (const auto& [atom, c] : prior.counts()) {
     seen += c.seen;
@@ -56,12 +57,12 @@ void add_prior_command(CLI::App& app, int& exit_code) {
       "prior",
       "Count the precondition prior of the refinement (precondition-prior@1) on a dataset@1 "
       "file of the basic tasks");
-  cmd->add_option("--dataset", f->dataset, "dataset@1 file (domain-infer dataset)")->required();
-  cmd->add_option("-o,--output", f->output, "Prior file to write")->required();
   auto flags = std::make_shared<FlagSet>(*cmd);
+  flags->input("--dataset", f->dataset, "dataset@1 file (domain-infer dataset)")->required();
+  flags->output("-o,--output", f->output, "Prior file to write")->required();
   flags->number("--strength", f->strength, 0.001, 1000,
                 "Weight of the predicate's and the overall rate against an atom's own counts");
-  cmd->add_flag("--json", f->json, "Print one JSON object");
+  flags->json(f->json);
   cmd->callback(
       [f, flags, &exit_code] { exit_code = guarded(*flags, [&] { return run_prior(*f); }); });
 }

@@ -65,8 +65,7 @@ PreconditionPrior parse_precondition_prior(const Json& json, const tamp::Signatu
                                            const std::string& source) {
   const JsonField root(json, source);
   root.check_format("precondition-prior", 1);
-  const JsonField vocabulary = root["vocabulary"];
-  tamp::check_names_json(vocabulary.json(), signature, vocabulary.where());
+  tamp::check_names_json(root["vocabulary"], signature);
 
   PreconditionPrior prior;
   const JsonField training = root["training"];

@@ -68,14 +68,19 @@ class Run {
     if (options_.on_test)
       options_.on_test(result.trace.back());
     if (o.timed_out)
-      throw BudgetExhausted{"time limit"};  // this test's answer is unknown: its costs still count
+      throw BudgetExhausted{expired_reason()};  // this test's answer is unknown: its costs count
     return o;
   }
 
-  // Throws BudgetExhausted once the wall-time budget has passed.
+  // Throws BudgetExhausted once the wall-time budget has passed (or a stop was requested).
   void check_time() const {
     if (deadline_.expired())
-      throw BudgetExhausted{"time limit"};
+      throw BudgetExhausted{expired_reason()};
+  }
+
+  // Why the deadline passed: the budget's time, or a request to stop (core/timer.h).
+  static std::string expired_reason() {
+    return interruption_signal() != 0 ? "interrupted" : "time limit";
   }
 
   std::string plus(Element e) const { return "+" + describe(signature(), e); }

@@ -19,19 +19,15 @@ Json names_json(const Signature& signature) {
   return {{"predicates", names_of(signature.predicates)}, {"actions", names_of(signature.actions)}};
 }
 
-void check_names_json(const Json& json, const Signature& signature, const std::string& where) {
+void check_names_json(const JsonField& json, const Signature& signature) {
   for (const auto& [key, expected] : {std::pair{"predicates", names_of(signature.predicates)},
                                       std::pair{"actions", names_of(signature.actions)}}) {
-    const std::string at = fmt::format("{}.{}", where, key);
-    const Json& list = field::member(json, key, where);
-    if (!list.is_array())
-      field::fail(at, "expected an array");
     std::vector<std::string> got;
-    for (std::size_t i = 0; i < list.size(); ++i)
-      got.push_back(field::text(list[i], fmt::format("{}[{}]", at, i)));
+    for (const JsonField& name : json[key].elements())
+      got.push_back(name.text());
     if (got != expected)
-      field::fail(at, fmt::format("made for another vocabulary ({}), this one has ({})",
-                                  fmt::join(got, ", "), fmt::join(expected, ", ")));
+      json[key].fail(fmt::format("made for another vocabulary ({}), this one has ({})",
+                                 fmt::join(got, ", "), fmt::join(expected, ", ")));
   }
 }
 
