@@ -197,10 +197,12 @@ Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
 
 void add_refine_options(FlagSet& flags, std::string& mode, std::string& prior) {
   flags.choice("--refine", mode, {"prior", "none"},
-               "Precondition refinement where Algorithm 1 alone cannot succeed: prior (drop the "
-               "blocking precondition atoms, least plausible first) or none (Algorithm 1 exactly)");
-  flags.input("--prior", prior,
-              "Precondition prior of the refinement (default: data/models/precondition-prior.json)");
+               "Precondition refinement where Algorithm 1 alone cannot succeed: prior (leave out "
+               "the precondition atoms that block Q_v, the prior's least plausible ones) or none "
+               "(Algorithm 1 exactly)");
+  flags.input(
+      "--prior", prior,
+      "Precondition prior of the refinement (default: data/models/precondition-prior.json)");
 }
 
 inference::RefineOptions refine_options(const std::string& mode, const std::string& prior,

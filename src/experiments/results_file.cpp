@@ -53,12 +53,9 @@ namespace {
 
 std::string csv_field(const Json& v) {
   std::string text;
-  if (v.is_string()) {
+  if (v.is_string())
     text = v.get<std::string>();
-  } else if (v.is_array()) {  // a list of names: "a; b"
-    for (const Json& e : v)
-      text += (text.empty() ? "" : "; ") + (e.is_string() ? e.get<std::string>() : e.dump());
-  } else if (v.is_boolean())
+  else if (v.is_boolean())
     text = v.get<bool>() ? "true" : "false";
   else
     text = v.dump();

@@ -434,14 +434,10 @@ TEST(ResultsFiles, CsvHasTheRowsOfTheJsonFieldForField) {
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (std::size_t k = 0; k < result_columns().size(); ++k) {
       const Json& v = rows[r][result_columns()[k]];
-      std::string expected = v.is_string()    ? v.get<std::string>()
-                             : v.is_boolean() ? (v.get<bool>() ? "true" : "false")
-                                              : v.dump();
-      if (v.is_array()) {  // a list of names, "; "-joined
-        expected.clear();
-        for (const Json& e : v)
-          expected += (expected.empty() ? "" : "; ") + e.get<std::string>();
-      }
+      // Numbers and lists as JSON.
+      const std::string expected = v.is_string()    ? v.get<std::string>()
+                                   : v.is_boolean() ? (v.get<bool>() ? "true" : "false")
+                                                    : v.dump();
       EXPECT_EQ(csv[r + 1][k], expected) << result_columns()[k];
     }
   // A row of a file written before the column existed has it empty.
