@@ -26,7 +26,7 @@ std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 14695981039346656
 }
 
 // A recording retries with other seeds of the skills' sampling, as a demonstrator would try again:
-// at 9 objects a sampled grasp can leave no collision-free descent.
+// at 9 objects a sampled grasp can leave no collision-free descent. Not after a limit ended a try.
 constexpr int kRecordingAttempts = 5;
 
 // One robot model for all the solves of a process.
@@ -51,6 +51,8 @@ demo::Demonstration record_oracle_demonstration(const std::string& task, int obj
     if (r.success)
       return demo::record_demonstration(p, r, solver().robot());
     reasons += fmt::format("{}skills' seed {}: {}", reasons.empty() ? "" : "; ", attempt, r.reason);
+    if (r.limit_hit)
+      break;  // a time limit or a stop, not a sampled grasp: another seed would meet it too
   }
   throw InputError(info.name + ": the oracle could not record a demonstration: " + reasons);
 }
