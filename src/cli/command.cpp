@@ -128,7 +128,8 @@ int guarded(const FlagSet& flags, const std::function<int()>& body) {
 CLI::Option* add_generator_options(CLI::App& cmd, FlagSet& flags, GeneratorFlags& generator,
                                    const std::string& seed_help) {
   (void)cmd;
-  CLI::Option* task = flags.input("--task", generator.task, "Task name (see `domain-infer tasks`)");
+  CLI::Option* task = flags.input(
+      "--task", generator.task, "Task: a name (see `domain-infer tasks`) or a task file (task@1)");
   flags.count("--objects", generator.objects, 1, 1000,
               "Number of task objects (within the task's range, see `domain-infer tasks`)");
   flags.seed("--seed", generator.seed, seed_help);
@@ -238,6 +239,7 @@ void add_all_commands(CLI::App& app, int& exit_code) {
   add_bc_command(app, exit_code);
   add_predict_command(app, exit_code);
   add_import_track_command(app, exit_code);
+  add_import_problem_command(app, exit_code);
   add_export_track_command(app, exit_code);
   add_evaluate_command(app, exit_code);
 }

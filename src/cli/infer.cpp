@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "cli/command.h"
+#include "cli/infer_traces.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/json.h"
@@ -71,20 +72,20 @@ std::vector<tamp::TampProblem> validation_problems(const InferFlags& flags) {
   }
   const tasks::TaskInfo& task = tasks::find_task(flags.task);
   const int objects =
-      flags.validation_objects.value_or(tasks::default_validation_objects(task.name));
+      flags.validation_objects.value_or(tasks::default_validation_objects(flags.task));
   if (objects < task.min_objects || objects > task.max_objects) {
     throw InputError(fmt::format("--validation-objects {}: task '{}' takes {} to {} objects",
                                  objects, task.name, task.min_objects, task.max_objects));
   }
-  return tasks::generate_many(task.name, objects, flags.validation, flags.validation_seed);
+  return tasks::generate_many(flags.task, objects, flags.validation, flags.validation_seed);
 }
 
-// The task Q_v is about: --task, or the one task its files name ("" when they name none or
-// several).
+// The task Q_v is about: --task's name (a task file's path resolves to the name in it), or the one
+// task its files name ("" when they name none or several).
 std::string validation_task(const InferFlags& flags,
                             const std::vector<tamp::TampProblem>& problems) {
   if (!flags.task.empty())
-    return flags.task;
+    return tasks::find_task(flags.task).name;
   std::string task;
   for (const tamp::TampProblem& p : problems) {
     if (p.task.empty() || (!task.empty() && p.task != task))
@@ -94,10 +95,10 @@ std::string validation_task(const InferFlags& flags,
   return task;
 }
 
-// Every demonstration names a known task (or none) and, unless --allow-other-task, Q_v's task.
+// Unless --allow-other-task, every demonstration that names a task names Q_v's (a task's name is
+// a label: any name will do).
 demo::Demonstration load_demo(const std::string& path, const std::string& task, bool other_tasks) {
   demo::Demonstration d = demo::load_demonstration(path);
-  tasks::check_task(d.task, path);
   if (!other_tasks && !task.empty() && !d.task.empty() && d.task != task) {
     throw InputError(SourceLocation{path, 0, 0},
                      fmt::format("task: a demonstration of '{}', but the validation problems are "
@@ -158,7 +159,36 @@ void print_preconditions(const tamp::Signature& signature, const inference::Sear
   }
 }
 
+// The trace mode (infer_traces.h) with the flags both modes share; the demonstration mode's own
+// flags are refused there.
+TraceInferFlags with_shared_flags(const InferFlags& f, TraceInferFlags t, const FlagSet& flags) {
+  if (!f.demos.empty() || !f.task.empty() || !f.validation_files.empty() || !f.model.empty() ||
+      f.generator_flags_given || f.memoize || f.other_tasks || flags.given("--refine") ||
+      flags.given("--prior")) {
+    throw InputError(
+        "--traces learns from symbolic traces: --demo, --task, --validation*, --model, --memoize, "
+        "--allow-other-task, --refine and --prior belong to learning from demonstrations");
+  }
+  t.output = f.output;
+  t.failure_output = f.failure_output;
+  t.json = f.json;
+  t.method = f.method;
+  t.scores = f.scores;
+  t.seed = f.seed;
+  t.max_tests = f.max_tests;
+  t.max_queries = f.max_queries;
+  t.time_limit = f.time_limit;
+  t.search_flags_given = !f.scores.empty();
+  for (const char* name : {"--method", "--seed", "--max-tests", "--max-queries", "--time-limit"})
+    t.search_flags_given = t.search_flags_given || flags.given(name);
+  return t;
+}
+
 int run_infer(const InferFlags& flags) {
+  if (flags.demos.empty())
+    throw InputError(
+        "give the demonstrations (--demo F, repeatable), or symbolic traces (--traces T ... "
+        "--trace-problems P ... --signature D)");
   // --time-limit bounds the whole command: reading, predicting and searching.
   const Deadline deadline =
       flags.time_limit ? Deadline::after_seconds(*flags.time_limit) : Deadline::never();
@@ -311,8 +341,11 @@ void add_infer_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "infer", "Infer a planning domain from demonstrations (Algorithm 1 or a baseline)");
   auto flags = std::make_shared<FlagSet>(*cmd);
-  flags->inputs("--demo", f->demos, "Demonstration file (demonstration@1); repeatable")->required();
-  flags->input("--task", f->task, "Task whose generator makes the validation problems");
+  flags->inputs("--demo", f->demos, "Demonstration file (demonstration@1); repeatable");
+  auto traces = std::make_shared<TraceInferFlags>();
+  add_trace_infer_options(*flags, *traces);
+  flags->input("--task", f->task,
+               "Task whose generator makes the validation problems: a name or a task file");
   const std::vector<CLI::Option*> generator = {
       flags->count("--validation", f->validation, 1, 1000, "Number of validation problems"),
       flags->count("--validation-objects", f->validation_objects, 1, 1000,
@@ -345,9 +378,14 @@ void add_infer_command(CLI::App& app, int& exit_code) {
   add_tester_options(*flags, f->tie_breakings, f->rebound_plans);
   add_refine_options(*flags, f->refine, f->prior);
   flags->json(f->json);
-  cmd->callback([f, flags, generator, &exit_code] {
+  cmd->callback([f, traces, flags, generator, &exit_code] {
     f->generator_flags_given = std::any_of(generator.begin(), generator.end(),
                                            [](const CLI::Option* o) { return o->count() > 0; });
+    if (traces->given()) {
+      exit_code =
+          guarded(*flags, [&] { return run_infer_traces(with_shared_flags(*f, *traces, *flags)); });
+      return;
+    }
     exit_code = guarded(*flags, [&] { return run_infer(*f); });
   });
 }

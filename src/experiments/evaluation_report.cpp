@@ -59,8 +59,8 @@ Tally sum_matching(const std::map<Key, Tally>& tallies, Match match) {
   return total;
 }
 
-// Task names of the rows of `experiment`, in the paper's order, then any other task (a task file)
-// by name.
+// Task names of the rows of `experiment`, in the paper's order, then the others (task files) by
+// name.
 std::vector<std::string> tasks_in(const std::vector<Json>& rows, const std::string& experiment) {
   std::set<std::string> present;
   for (const Json& r : rows)
@@ -542,11 +542,15 @@ std::string evaluation_report_html(const ResultsFile& results,
                           task, n, rate, published, rate - published));
       }
       cells.push_back(std::move(ours));
-      cells.push_back(std::move(paper));
+      // A task the paper does not have (a task file) has no published row.
+      if (std::any_of(paper_table1().begin(), paper_table1().end(),
+                      [&](const PaperTable1Row& p) { return p.task == task; }))
+        cells.push_back(std::move(paper));
     }
     body += "<h2>Table I — composed tasks</h2>" + figure("table1") +
             "<p>Success (%) of the domain Algorithm 1 infers from one demonstration, next to the "
-            "paper's Table I.</p>" +
+            "paper's Table I (tasks the paper does not have, from task files, have no paper "
+            "row).</p>" +
             table(head, cells);
   }
 

@@ -8,19 +8,32 @@
 #include <string>
 #include <vector>
 
+#include "pddl/model.h"
 #include "tamp/logical_state.h"
 #include "tamp/signature.h"
 
 namespace di::inference {
 
-// A lifted atom over an action's parameters: predicate index into the Signature, parameter indices
-// (0-based: ?x<index + 1>).
+// A lifted atom over an action's parameters: predicate index into the Signature (or
+// pddl::kEquality) and its terms, each a parameter index (>= 0; ?x<index + 1>) or a constant of
+// the signature (constant_term).
 struct LiftedAtom {
   int predicate = 0;
   std::vector<int> params;
   auto operator<=>(const LiftedAtom&) const = default;
   bool operator==(const LiftedAtom&) const = default;
 };
+
+// The term of a lifted atom that stands for the signature's constant `k`, and back.
+constexpr int constant_term(pddl::ObjectId k) {
+  return -1 - k;
+}
+constexpr bool is_constant_term(int term) {
+  return term < 0;
+}
+constexpr pddl::ObjectId term_constant(int term) {
+  return -1 - term;
+}
 
 // One atom of an action's precondition: signature action index and the lifted atom.
 struct PreconditionAtom {

@@ -21,7 +21,8 @@ struct ElementSignature {
 };
 
 struct Signature {
-  // A domain that holds only the type hierarchy: no predicates, no actions, no constants.
+  // A domain that holds only the type hierarchy and the constants (objects every problem has; the
+  // standard vocabulary has none): no predicates, no actions.
   pddl::Domain types;
   std::vector<ElementSignature> predicates;  // P
   std::vector<ElementSignature> actions;     // A
@@ -73,5 +74,11 @@ const std::vector<ActionDeclaration>& standard_actions();
 // classifiers and skills): its types, P and A. Built once; cheap to reach, with no world behind it,
 // so loaders of files over the vocabulary need nothing else.
 const Signature& standard_signature();
+
+// A domain over the signature that constrains nothing: its types, every predicate of P, and every
+// action of A with its typed parameters and no precondition or effect. A plan of A's actions can
+// be read against it when no domain says more; executing it, the skills alone decide whether a
+// step can be done.
+pddl::Domain unconstrained_domain(const Signature& signature);
 
 }  // namespace di::tamp
