@@ -42,8 +42,9 @@ tamp::NamedAtom named(const pddl::Domain& domain, const pddl::Problem& problem,
   return out;
 }
 
+template <class Atoms>
 tamp::LogicalState named(const pddl::Domain& domain, const pddl::Problem& problem,
-                         std::span<const pddl::GroundAtom> atoms) {
+                         const Atoms& atoms) {
   tamp::LogicalState out;
   for (const pddl::GroundAtom& a : atoms)
     out.insert(named(domain, problem, a));
