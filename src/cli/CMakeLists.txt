@@ -2,7 +2,7 @@
 # library (di_cli) so that tests can walk their declared flags; the executable is main.cpp.
 add_library(di_cli STATIC command.cpp exit_status.cpp flags.cpp plan.cpp validate.cpp bench.cpp render.cpp bench_motion.cpp infer.cpp
   tasks.cpp vocabulary.cpp solve.cpp bench_tasks.cpp record.cpp abstract.cpp
-  generate.cpp dataset.cpp train.cpp predict.cpp
+  generate.cpp dataset.cpp train.cpp prior.cpp predict.cpp
   import_track.cpp import_problem.cpp export_track.cpp bench_tracks.cpp bench_limits.cpp bc.cpp evaluate.cpp
   infer_traces.cpp bench_amlgym.cpp)
 target_compile_definitions(di_cli PRIVATE DI_VERSION="${PROJECT_VERSION}")

@@ -47,6 +47,8 @@ struct InferFlags {
   int tie_breakings = inference::kDefaultTieBreakings;
   int rebound_plans = inference::kDefaultReboundPlans;
   bool other_tasks = false;  // demonstrations of another task than Q_v's are intended
+  std::string refine = "prior";
+  std::string prior;  // precondition-prior@1; default: the shipped one
   bool json = false;
 };
 
@@ -126,14 +128,46 @@ std::string limited_text(const inference::SearchResult& r, const InferFlags& f) 
       r.limited_tests, r.tests, f.problem_time_limit);
 }
 
+// At most this many demonstrated steps per atom in the text output (--json lists them all).
+constexpr std::size_t kStepsShown = 3;
+
+// The preconditions of the domain, kept and dropped, each with the demonstrated steps it came from
+// and why; when the search failed, the atoms that blocked it and the demonstration that would take
+// each out.
+void print_preconditions(const tamp::Signature& signature, const inference::SearchResult& r) {
+  if (!r.preconditions.empty())
+    fmt::print(";   preconditions (each from the pre-images of the demonstrated steps):\n");
+  for (const inference::PreconditionRecord& p : r.preconditions) {
+    std::vector<std::string> steps;
+    for (std::size_t i = 0; i < p.steps.size() && i < kStepsShown; ++i)
+      steps.push_back(fmt::format("demonstration {} step {} {}: {}", p.steps[i].trajectory + 1,
+                                  p.steps[i].step + 1, p.steps[i].action, p.steps[i].atom));
+    if (p.steps.size() > kStepsShown)
+      steps.push_back(fmt::format("{} more", p.steps.size() - kStepsShown));
+    fmt::print(";     {} {}\n;       from {}\n", inference::to_string(signature, p.atom), p.reason,
+               fmt::join(steps, "; "));
+  }
+  const inference::RefinementReport& refinement = r.refinement;
+  if (r.solved || !refinement.ran)
+    return;
+  fmt::print(";   precondition refinement found no domain: {}\n", refinement.failure);
+  for (const inference::BlockingPrecondition& b : refinement.blocking) {
+    fmt::print(";     blocking: {}{}; {} would remove it\n",
+               inference::to_string(signature, b.atom),
+               b.needed.empty() ? "" : " (the world needed it: " + b.needed + ")",
+               inference::demonstration_needed(signature, b.atom));
+  }
+}
+
 // The trace mode (infer_traces.h) with the flags both modes share; the demonstration mode's own
 // flags are refused there.
 TraceInferFlags with_shared_flags(const InferFlags& f, TraceInferFlags t, const FlagSet& flags) {
   if (!f.demos.empty() || !f.task.empty() || !f.validation_files.empty() || !f.model.empty() ||
-      f.generator_flags_given || f.memoize || f.other_tasks) {
+      f.generator_flags_given || f.memoize || f.other_tasks || flags.given("--refine") ||
+      flags.given("--prior")) {
     throw InputError(
-        "--traces learns from symbolic traces: --demo, --task, --validation*, --model, --memoize "
-        "and --allow-other-task belong to learning from demonstrations");
+        "--traces learns from symbolic traces: --demo, --task, --validation*, --model, --memoize, "
+        "--allow-other-task, --refine and --prior belong to learning from demonstrations");
   }
   t.output = f.output;
   t.failure_output = f.failure_output;
@@ -165,6 +199,7 @@ int run_infer(const InferFlags& flags) {
     learning::start_loading_networks();  // about a second, while the inputs are read
   const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
   const tamp::Signature& signature = vocabulary.signature();
+  options.refine = refine_options(flags.refine, flags.prior, signature);
 
   std::vector<tamp::TampProblem> problems = validation_problems(flags);
   const std::string task = validation_task(flags, problems);
@@ -275,6 +310,7 @@ int run_infer(const InferFlags& flags) {
                  result.memoized_motion_queries);
     for (const inference::FreeParameter& free : result.free_parameters)
       fmt::print(";   free parameter: {}\n", inference::to_string(free));
+    print_preconditions(signature, result);
     if (!result.unbuilt_actions.empty()) {
       fmt::print(";   actions without demonstrations: {}\n",
                  fmt::join(result.unbuilt_actions, ", "));
@@ -340,6 +376,7 @@ void add_infer_command(CLI::App& app, int& exit_code) {
                 "Answer steps asked again in an identical situation from a memo (exact; counted "
                 "as memoized_motion_queries)");
   add_tester_options(*flags, f->tie_breakings, f->rebound_plans);
+  add_refine_options(*flags, f->refine, f->prior);
   flags->json(f->json);
   cmd->callback([f, traces, flags, generator, &exit_code] {
     f->generator_flags_given = std::any_of(generator.begin(), generator.end(),
