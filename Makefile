@@ -40,10 +40,14 @@ test-release: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 900
 
 # The unit suite again under AddressSanitizer and UBSan (no benchmarks, no fuzzing).
+# intercept_tls_get_addr=0: GCC 12's sanitizer runtime mistakes some of glibc's dynamic TLS blocks
+# (those of the dlopen'ed libtorch module) for the pre-2.25 layout and reads a bogus range from
+# them, and LeakSanitizer's tracer then dies with SIGSEGV at exit ("Tracer caught signal 11") after
+# the test has passed. Without the interceptor leaks are still found; dynamic TLS is not scanned.
 test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_SANITIZE=ON -DDI_BENCH=OFF
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L unit --timeout 900
 
 # libFuzzer on the PDDL parser and on each JSON loader for a fixed time (a clang build of core,
