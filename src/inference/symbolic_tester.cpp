@@ -51,11 +51,6 @@ tamp::LogicalState named(const pddl::Domain& domain, const pddl::Problem& proble
   return out;
 }
 
-std::string step_text(const pddl::Domain& domain, const pddl::Problem& problem,
-                      const pddl::PlanStep& step) {
-  return to_string(domain, problem, step);
-}
-
 }  // namespace
 
 tamp::Signature signature_of(const pddl::Domain& domain, const pddl::DomainSource* source) {
@@ -140,7 +135,7 @@ demo::LogicalTrajectory record_trajectory(const pddl::Domain& domain, const pddl
     const pddl::PlanStep& step = plan[i];
     if (auto why = check_step(domain, problem, state, step))
       throw InputError(fmt::format("record_trajectory: step {} {}: {}", i + 1,
-                                   step_text(domain, problem, step), *why));
+                                   pddl::to_string(domain, problem, step), *why));
     pddl::apply(domain, state, step);
     trace.actions.push_back(step);
     trace.states.emplace_back(state.begin(), state.end());
@@ -213,7 +208,7 @@ std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain, T
         refused.args.push_back(pddl::object_at(reference_, world, o).name);
       failure.refused = std::move(refused);
       return fmt::format("step {} {} fails in the world: {}", i + 1,
-                         step_text(reference_, world, step), *why);
+                         pddl::to_string(reference_, world, step), *why);
     }
     pddl::apply(reference_, state, step);
   }

@@ -22,11 +22,6 @@ bool contains(const std::vector<pddl::Plan>& plans, const pddl::Plan& plan) {
   return std::find(plans.begin(), plans.end(), plan) != plans.end();
 }
 
-std::string step_text(const pddl::Domain& domain, const pddl::Problem& problem,
-                      const pddl::PlanStep& step) {
-  return pddl::to_string(domain, problem, step);
-}
-
 }  // namespace
 
 std::vector<pddl::Plan> rebound_plans(const pddl::Domain& domain, const pddl::Problem& problem,
@@ -182,8 +177,8 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
           variant.begin());
       run(i, variant, strict,
           fmt::format("with {} instead of {} (a plan the domain admits as well)",
-                      step_text(domain, *task, variant[changed]),
-                      step_text(domain, *task, executed[i].front()[changed])));
+                      pddl::to_string(domain, *task, variant[changed]),
+                      pddl::to_string(domain, *task, executed[i].front()[changed])));
     }
   }
   outcome.solved = !outcome.timed_out && outcome.problems_solved == problem_count();

@@ -12,6 +12,9 @@ target_compile_definitions(di_learning PRIVATE
 
 # The libtorch code, as objects for the module and for the tests and benchmarks that reach into it.
 add_library(di_learning_nn OBJECT nn.cpp graph_batch.cpp)
+# graph_batch.cpp is in both targets: its own unit, so that a program linking both (the learning
+# benchmarks) takes it from the objects and never pulls a second copy out of the archive.
+set_source_files_properties(graph_batch.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_target_properties(di_learning_nn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(di_learning_nn PUBLIC ${DI_SOURCE_DIR}/src)
 target_link_libraries(di_learning_nn PUBLIC torch fmt::fmt spdlog::spdlog)

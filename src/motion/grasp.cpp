@@ -12,10 +12,8 @@ namespace di::motion {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 double angle_diff(double a, double b) {
-  return std::abs(std::remainder(a - b, 2 * kPi));
+  return std::abs(std::remainder(a - b, 2 * std::numbers::pi));
 }
 
 // Horizontal distance between two bodies' centres beyond which the hand at one cannot touch the
@@ -68,7 +66,7 @@ std::vector<Grasp> top_grasps(const world::Scene& s, int index, const SkillConte
     for (int k = 0; k < 4; ++k) {
       // k even: fingers across the body's y extent; odd: across its x extent.
       const double width = k % 2 == 0 ? b.extents.y() : b.extents.x();
-      options.emplace_back(body_yaw + k * kPi / 2, width);
+      options.emplace_back(body_yaw + k * std::numbers::pi / 2, width);
     }
   } else {
     for (double yaw : alternating_yaws(natural, std::max(1, c.options().grasp_candidates))) {

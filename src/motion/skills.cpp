@@ -18,8 +18,6 @@ using world::Scene;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 Pose raised(Pose p, double dz) {
   p.translation().z() += dz;
   return p;
@@ -216,7 +214,7 @@ std::vector<double> yaw_variants(const Body& b, double yaw, bool quarter_turns) 
   const bool square = std::abs(b.extents.x() - b.extents.y()) < 1e-6;
   const int n = quarter_turns || square ? 4 : 2;
   for (int k = 0; k < n; ++k) {
-    out.push_back(yaw + k * 2 * kPi / n);
+    out.push_back(yaw + k * 2 * std::numbers::pi / n);
   }
   return out;
 }
@@ -568,7 +566,7 @@ SkillResult place_in(const Scene& scene, std::string_view fixture, SkillContext&
   const double yaw = world::yaw_of(fx.pose);
   const auto target = [&](const Eigen::Vector2d& local, int k) -> Placement {
     const Eigen::Vector3d at = fx.pose * Eigen::Vector3d(local.x(), local.y(), slot->floor);
-    return {resting_pose(held, at.x(), at.y(), at.z(), yaw + (k % 2) * kPi / 2), drop};
+    return {resting_pose(held, at.x(), at.y(), at.z(), yaw + (k % 2) * std::numbers::pi / 2), drop};
   };
   std::vector<Placement> sampled;
   for (int k = 0; k < c.options().placement_candidates; ++k) {

@@ -2,6 +2,9 @@
 # FCL, KDL, urdfdom and cairo stay private: no public header of this layer includes them.
 add_library(di_world STATIC robot.cpp gripper.cpp scene.cpp scene_io.cpp collision.cpp render.cpp)
 target_include_directories(di_world PUBLIC ${DI_SOURCE_DIR}/src)
+# CollisionChecker::Impl holds types of collision.cpp's anonymous namespace, which GCC allows only
+# in the main file of a translation unit (-Wsubobject-linkage): that file is its own unit.
+set_source_files_properties(collision.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(di_world PUBLIC di_core Eigen3::Eigen
                                PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${orocos_kdl_LIBRARIES} fcl
                                        PkgConfig::CAIRO PkgConfig::FONTCONFIG)

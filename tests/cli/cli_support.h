@@ -35,6 +35,23 @@ inline std::filesystem::path test_folder(const std::string& name) {
   return d;
 }
 
+// A fresh folder under the temporary directory, removed with everything in it when it goes.
+class Scratch {
+ public:
+  explicit Scratch(const std::string& name) : dir_(temp_path(name)) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~Scratch() { std::filesystem::remove_all(dir_); }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  std::string operator/(const std::string& file) const { return dir_ + "/" + file; }
+  const std::string& path() const { return dir_; }
+
+ private:
+  std::string dir_;
+};
+
 // Runs domain-infer with `args` (shell words), capturing stdout, stderr and the exit status.
 inline Outcome run(const std::string& args) {
   std::string err_file = temp_path("stderr");

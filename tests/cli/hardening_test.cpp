@@ -20,19 +20,6 @@ using namespace di::cli_test;
 namespace fs = std::filesystem;
 
 // A scratch directory of its own per test.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name) : dir_(temp_path(name)) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Scratch() { fs::remove_all(dir_); }
-  std::string operator/(const std::string& file) const { return dir_ + "/" + file; }
-
- private:
-  std::string dir_;
-};
-
 std::string infer_with(const std::string& demo, const std::string& rest) {
   return "infer --demo " + demo + " " + rest;  // scores: the shipped estimators
 }

@@ -21,20 +21,6 @@ namespace {
 using namespace di::cli_test;
 namespace fs = std::filesystem;
 
-class Scratch {
- public:
-  explicit Scratch(const std::string& name) : dir_(temp_path("r2-" + name)) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Scratch() { fs::remove_all(dir_); }
-  std::string operator/(const std::string& file) const { return dir_ + "/" + file; }
-  const std::string& path() const { return dir_; }
-
- private:
-  std::string dir_;
-};
-
 di::Json json_of(const Outcome& r) {
   return di::parse_json(r.out, "stdout");
 }
@@ -48,7 +34,7 @@ di::Json stacking_problem(const Scratch& dir) {
 
 // 6. One error shape: file, line, column, field, message, for every loader.
 TEST(Reliability, EveryErrorHasOneJsonShapeWithTheFieldApart) {
-  const Scratch dir("shape");
+  const Scratch dir("r2-shape");
   di::Json problem = stacking_problem(dir);
   problem["objects"][0]["type"] = 7;
   di::write_json_file(dir / "p.json", problem);
@@ -78,7 +64,7 @@ TEST(Reliability, EveryErrorHasOneJsonShapeWithTheFieldApart) {
 
 // 5. Duplicate keys are refused with their location, in every loader (they go through one parser).
 TEST(Reliability, DuplicateJsonKeysAreRefusedWhereTheyAre) {
-  const Scratch dir("dup");
+  const Scratch dir("r2-dup");
   std::string text = stacking_problem(dir).dump(1);
   // The second "name" of the problem's root object.
   text.insert(1, "\n\"name\": \"again\",");
@@ -94,7 +80,7 @@ TEST(Reliability, DuplicateJsonKeysAreRefusedWhereTheyAre) {
 // 2. One name rule: names that would not survive PDDL, or that PDDL cannot tell apart, are refused
 // by the loaders; what import-track would write is read back first.
 TEST(Reliability, NamesThatPddlCannotCarryAreRefusedByEveryLoader) {
-  const Scratch dir("names");
+  const Scratch dir("r2-names");
   const di::Json base = stacking_problem(dir);
   for (const std::string bad : {"b;0", "?x", "-b", ":init", "b 0", "b(0", "b\t0"}) {
     di::Json p = base;
@@ -129,7 +115,7 @@ TEST(Reliability, NamesThatPddlCannotCarryAreRefusedByEveryLoader) {
 // 3. Bounded work: a size cap on every input, estimates before large allocations, and running
 // out of memory reported as a memory limit (exit 3 with the JSON error), never an abort.
 TEST(Reliability, LargeInputsAndAllocationsAreLimitsNotCrashes) {
-  const Scratch dir("bounded");
+  const Scratch dir("r2-bounded");
   // The size cap, lowered by the global flag.
   di::write_file_atomically(dir / "big.json", std::string(3 << 20, ' ') + "{}");
   const Outcome capped = run("--max-input-mb 2 solve --problem " + (dir / "big.json") + " --json");
@@ -169,7 +155,7 @@ TEST(Reliability, LargeInputsAndAllocationsAreLimitsNotCrashes) {
 }
 
 TEST(Reliability, TrainingRefusesNetworksThatWouldNotFitAndDataThatWouldOverflow) {
-  const Scratch dir("training");
+  const Scratch dir("r2-training");
   ASSERT_EQ(run("dataset --tasks stacking --per-task 4 --objects 2 -o " + (dir / "ds.json")).status,
             0);
   const Outcome huge = run("train --dataset " + (dir / "ds.json") +
@@ -194,7 +180,7 @@ TEST(Reliability, TrainingRefusesNetworksThatWouldNotFitAndDataThatWouldOverflow
 
 // 5. A model file damaged where it still parses is refused by its content hash.
 TEST(Reliability, ADamagedModelFileIsRefusedByItsContentHash) {
-  const Scratch dir("hash");
+  const Scratch dir("r2-hash");
   std::string bytes = di::read_file(shipped("models/relevance.pt"));
   ASSERT_GT(bytes.size(), 4096u);
   // Flip 64 bytes in the middle of the archive, inside the parameters' data.
@@ -214,7 +200,7 @@ TEST(Reliability, ADamagedModelFileIsRefusedByItsContentHash) {
 // 4. Limits: exit 3 in every command, with the best domain only under --failure-output; a
 // search stopped by its time limit does not replace -o.
 TEST(Reliability, EveryLimitIsExitThree) {
-  const Scratch dir("limits");
+  const Scratch dir("r2-limits");
   const Outcome ds = run("dataset --tasks hanoi --per-task 1 --objects 9 --time-limit 0.001 -o " +
                          (dir / "ds.json") + " --json");
   EXPECT_EQ(ds.status, 3) << ds.err;
@@ -236,7 +222,7 @@ TEST(Reliability, EveryLimitIsExitThree) {
 // 4. SIGINT and SIGTERM: the command stops at its next limit check and says so (exit 3, and the
 // JSON error with --json), instead of dying silently.
 TEST(Reliability, AnInterruptedCommandStopsAndSaysSo) {
-  const Scratch dir("signal");
+  const Scratch dir("r2-signal");
   const std::string cmd = std::string(DI_BINARY_DIR) + "/domain-infer infer --demo " +
                           shipped("demos/hanoi-n3-s0.json") +
                           " --task hanoi --validation-objects 12 --json > " + (dir / "out.txt") +
@@ -263,7 +249,7 @@ TEST(Reliability, AnInterruptedCommandStopsAndSaysSo) {
 
 // 5. evaluate: one writer per --out, and resumed rows checked before any work.
 TEST(Reliability, EvaluateLocksItsFolderAndChecksResumedRows) {
-  const Scratch dir("evaluate");
+  const Scratch dir("r2-evaluate");
   const std::string small =
       "evaluate --experiments table1 --tasks labeling --objects 3-3 --problems-per-count 1 "
       "--threads 1 --out " +
@@ -293,7 +279,7 @@ TEST(Reliability, EvaluateLocksItsFolderAndChecksResumedRows) {
 }
 
 TEST(Reliability, RenderTakesJsonAndStandardOutputIsNamedAsSuch) {
-  const Scratch dir("render");
+  const Scratch dir("r2-render");
   const Outcome r =
       run("render " + shipped("scenes/tabletop.json") + " -o " + (dir / "s.png") + " --json");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "pddl/parser.h"
 #include "pddl/writer.h"
+#include "tests/inference/inference_support.h"
 
 namespace di::inference {
 namespace {
@@ -15,8 +16,10 @@ using demo::LogicalStep;
 using demo::LogicalTrajectory;
 using tamp::LogicalState;
 using tamp::NamedAtom;
+using testing::action;
+using testing::step;
 
-tamp::Signature make_signature() {
+tamp::Signature typed_blocks_signature() {
   tamp::Signature s;
   s.types.name = "types";
   s.types.types.push_back(pddl::Type{"item", pddl::kObjectType});
@@ -31,11 +34,6 @@ tamp::Signature make_signature() {
                {"swap", {"block", "block"}},
                {"wait", {}}};
   return s;
-}
-
-LogicalStep step(std::string action, std::vector<std::string> args, LogicalState pre,
-                 LogicalState post) {
-  return LogicalStep{std::move(action), std::move(args), std::move(pre), std::move(post)};
 }
 
 LogicalTrajectory trajectory(std::vector<LogicalStep> steps) {
@@ -64,18 +62,12 @@ LogicalTrajectory two_picks() {
   });
 }
 
-const pddl::Action& action(const pddl::Domain& d, const std::string& name) {
-  auto id = d.find_action(name);
-  EXPECT_TRUE(id.has_value()) << name;
-  return d.actions.at(static_cast<std::size_t>(*id));
-}
-
 std::string text(const pddl::Domain& d) {
   return pddl::write_domain(d);
 }
 
 TEST(Lift, KeepsArgumentsAndNullaryDropsOthers) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   LogicalState image{{"clear", {"a"}}, {"on", {"a", "b"}}, {"on", {"c", "b"}}, {"handempty", {}}};
   std::vector<std::string> args{"a", "b"};
   auto lifted = lift(sig, image, args);
@@ -84,7 +76,7 @@ TEST(Lift, KeepsArgumentsAndNullaryDropsOthers) {
 }
 
 TEST(Lift, RepeatedObjectLiftsToEveryReading) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   LogicalState image{{"clear", {"a"}}, {"on", {"a", "a"}}};
   std::vector<std::string> args{"a", "a"};
   auto lifted = lift(sig, image, args);
@@ -94,7 +86,7 @@ TEST(Lift, RepeatedObjectLiftsToEveryReading) {
 }
 
 TEST(DomainBuilder, PreconditionIsTheIntersectionOfLiftedPreImages) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   DomainBuilder builder(sig, {two_picks()});
   BuiltDomain built = builder.build(DomainSet::full(sig));
   EXPECT_EQ(builder.instance_count(0), 2);
@@ -112,7 +104,7 @@ TEST(DomainBuilder, PreconditionIsTheIntersectionOfLiftedPreImages) {
 }
 
 TEST(DomainBuilder, IntersectsAcrossTrajectories) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   LogicalTrajectory t = two_picks();
   LogicalTrajectory first = t, second = t;
   first.steps.resize(1);
@@ -130,7 +122,7 @@ TEST(DomainBuilder, IntersectsAcrossTrajectories) {
 }
 
 TEST(DomainBuilder, EffectsAreChangesAgainstThePrecondition) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   // stack(a b) twice: once b was red before and after (unchanged, not an effect), once not.
   LogicalTrajectory t = trajectory({
       step("stack", {"a", "b"}, {{"holding", {"a"}}, {"clear", {"b"}}, {"red", {"b"}}},
@@ -148,7 +140,7 @@ TEST(DomainBuilder, EffectsAreChangesAgainstThePrecondition) {
 }
 
 TEST(DomainBuilder, RestrictsToTheDomainSet) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   DomainBuilder builder(sig, {two_picks()});
   std::vector<std::string> preds{"clear", "holding"}, acts{"pick"};
   BuiltDomain built = builder.build(DomainSet::from_names(sig, preds, acts));
@@ -163,7 +155,7 @@ TEST(DomainBuilder, RestrictsToTheDomainSet) {
 }
 
 TEST(DomainBuilder, ActionWithoutInstanceIsReportedAndLeftOut) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   DomainBuilder builder(sig, {two_picks()});
   BuiltDomain built = builder.build(DomainSet::full(sig));
   EXPECT_EQ(built.unbuilt_actions, (std::vector<std::string>{"stack", "swap", "wait"}));
@@ -174,7 +166,7 @@ TEST(DomainBuilder, ActionWithoutInstanceIsReportedAndLeftOut) {
 
 // stack(a, b) and stack(c, a): both with (clear ?x2); only the first with (red ?x2).
 TEST(DomainBuilder, ReportsParametersNoPreconditionMentionsWithWhatTheDemonstrationsBoundThemBy) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   DomainBuilder builder(
       sig,
       {trajectory({step("stack", {"a", "b"}, {{"holding", {"a"}}, {"clear", {"b"}}, {"red", {"b"}}},
@@ -199,7 +191,7 @@ TEST(DomainBuilder, ReportsParametersNoPreconditionMentionsWithWhatTheDemonstrat
 }
 
 TEST(DomainBuilder, SameObjectInTwoParameters) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   // swap(a a): clear(a) reads as clear(?x1) and clear(?x2); swap(b c) has only clear(b), so the
   // intersection keeps clear(?x1) alone; red likewise (red(c) is false, so red(?x2) goes).
   LogicalTrajectory t = trajectory({
@@ -221,7 +213,7 @@ TEST(DomainBuilder, SameObjectInTwoParameters) {
 }
 
 TEST(DomainBuilder, NullaryAction) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   LogicalTrajectory t = trajectory({step("wait", {}, {{"handempty", {}}, {"clear", {"a"}}},
                                          {{"handempty", {}}, {"clear", {"a"}}})});
   std::string pddl = text(DomainBuilder(sig, {t}).build(DomainSet::full(sig)).domain);
@@ -232,7 +224,7 @@ TEST(DomainBuilder, NullaryAction) {
 }
 
 TEST(DomainBuilder, TypesAndParametersFromTheSignature) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   pddl::Domain d = DomainBuilder(sig, {two_picks()}).build(DomainSet::full(sig)).domain;
   EXPECT_EQ(d.types, sig.types.types);
   EXPECT_EQ(d.predicates[4].parameters[0].types, std::vector<pddl::TypeId>{1});  // red ?x1 - item
@@ -241,7 +233,7 @@ TEST(DomainBuilder, TypesAndParametersFromTheSignature) {
 }
 
 TEST(DomainBuilder, DeterministicAndOrderIndependent) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   LogicalTrajectory t = two_picks();
   LogicalTrajectory reversed = t;
   std::reverse(reversed.steps.begin(), reversed.steps.end());
@@ -253,7 +245,7 @@ TEST(DomainBuilder, DeterministicAndOrderIndependent) {
 }
 
 TEST(DomainBuilder, WriteParseRoundTrip) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   LogicalTrajectory t = two_picks();
   t.steps.push_back(step("stack", {"a", "b"}, {{"holding", {"a"}}, {"clear", {"b"}}},
                          {{"on", {"a", "b"}}, {"clear", {"a"}}, {"handempty", {}}}));
@@ -265,7 +257,7 @@ TEST(DomainBuilder, WriteParseRoundTrip) {
 }
 
 TEST(DomainBuilder, RejectsMalformedTrajectories) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   auto expect_error = [&](LogicalTrajectory t, const std::string& fragment) {
     try {
       DomainBuilder(sig, {t}, {}, "demo.json");
@@ -293,7 +285,7 @@ TEST(DomainBuilder, RejectsMalformedTrajectories) {
 }
 
 TEST(BuildProblem, SeesTheStateThroughTheDomainSet) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = typed_blocks_signature();
   std::vector<std::string> preds{"clear", "on"}, acts{"pick"};
   pddl::Domain d =
       DomainBuilder(sig, {two_picks()}).build(DomainSet::from_names(sig, preds, acts)).domain;

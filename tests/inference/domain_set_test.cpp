@@ -7,7 +7,7 @@
 namespace di::inference {
 namespace {
 
-tamp::Signature make_signature() {
+tamp::Signature set_signature() {
   tamp::Signature s;
   s.predicates = {{"on", {"block", "block"}}, {"clear", {"block"}}, {"handempty", {}}};
   s.actions = {{"pick", {"block"}}, {"place", {"block"}}};
@@ -15,7 +15,7 @@ tamp::Signature make_signature() {
 }
 
 TEST(DomainSet, FromNamesIsSortedAndDuplicateFree) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = set_signature();
   std::vector<std::string> p{"handempty", "on", "on"}, a{"place"};
   DomainSet d = DomainSet::from_names(sig, p, a);
   EXPECT_EQ(d.predicates(), (std::vector<int>{0, 2}));
@@ -27,14 +27,14 @@ TEST(DomainSet, FromNamesIsSortedAndDuplicateFree) {
 }
 
 TEST(DomainSet, UnknownNamesAreInputErrors) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = set_signature();
   std::vector<std::string> bad{"under"}, none;
   EXPECT_THROW(DomainSet::from_names(sig, bad, none), InputError);
   EXPECT_THROW(DomainSet::from_names(sig, none, bad), InputError);
 }
 
 TEST(DomainSet, InsertEraseAndValueSemantics) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = set_signature();
   DomainSet a;
   a.insert(Element::action(1));
   a.insert(Element::predicate(1));
@@ -52,7 +52,7 @@ TEST(DomainSet, InsertEraseAndValueSemantics) {
 }
 
 TEST(DomainSet, FullAndElementsOrder) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = set_signature();
   DomainSet full = DomainSet::full(sig);
   EXPECT_EQ(full.size(), 5);
   EXPECT_EQ(full.elements(), all_elements(sig));

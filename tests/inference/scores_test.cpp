@@ -10,7 +10,7 @@
 namespace di::inference {
 namespace {
 
-tamp::Signature make_signature() {
+tamp::Signature scores_signature() {
   tamp::Signature s;
   s.predicates = {{"on", {}}, {"clear", {}}, {"hot", {}}};
   s.actions = {{"pick", {}}, {"place", {}}, {"heat", {}}};
@@ -25,7 +25,7 @@ Scores make_scores() {
 }
 
 TEST(Scores, Equation1ByHand) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = scores_signature();
   Scores s = make_scores();
   std::vector<std::string> p{"on", "hot"}, a{"place"};
   DomainSet set = DomainSet::from_names(sig, p, a);
@@ -36,7 +36,7 @@ TEST(Scores, Equation1ByHand) {
 }
 
 TEST(Scores, TopSetHasEveryElementAboveOneHalfAndMaximisesEquation1) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = scores_signature();
   Scores s = make_scores();
   DomainSet top = top_domain_set(sig, s);
   std::vector<std::string> p{"on", "clear"}, a{"pick"};
@@ -52,7 +52,7 @@ TEST(Scores, TopSetHasEveryElementAboveOneHalfAndMaximisesEquation1) {
 }
 
 TEST(Scores, PriorityListByDescendingScoreTiesByName) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = scores_signature();
   Scores s = make_scores();
   s.predicates[2] = 0.4;  // hot ties with place
   DomainSet top = top_domain_set(sig, s);
@@ -86,14 +86,14 @@ TEST(Scores, LogSpaceAvoidsUnderflow) {
 }
 
 TEST(Scores, ZeroScoreInsideIsMinusInfinity) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = scores_signature();
   Scores s = make_scores();
   s.actions[0] = 0.0;
   EXPECT_EQ(log_domain_score(s, DomainSet::full(sig)), -INFINITY);
 }
 
 TEST(ScoresFile, LoadsAndRoundTrips) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = scores_signature();
   std::string text = R"({"format": "domain-infer/scores@1",
     "predicates": {"on": 0.93, "clear": 0.5, "hot": 0},
     "actions": {"pick": 1, "place": 0.25, "heat": 0.125}})";
@@ -108,7 +108,7 @@ TEST(ScoresFile, LoadsAndRoundTrips) {
 // Every field is read through the checked readers: a value of any other kind anywhere is an
 // InputError naming the file, never a library exception.
 TEST(ScoresFile, AValueOfAnyKindAnywhereIsAnInputError) {
-  const tamp::Signature sig = make_signature();
+  const tamp::Signature sig = scores_signature();
   Scores s;
   s.predicates = {0.9, 0.5, 0.1};
   s.actions = {0.8, 0.2, 0.3};
@@ -119,7 +119,7 @@ TEST(ScoresFile, AValueOfAnyKindAnywhereIsAnInputError) {
 }
 
 TEST(ScoresFile, ClearErrors) {
-  tamp::Signature sig = make_signature();
+  tamp::Signature sig = scores_signature();
   auto expect_error = [&](const std::string& text, const std::string& fragment) {
     try {
       parse_scores(text, sig, "s.json");

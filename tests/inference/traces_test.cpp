@@ -15,6 +15,7 @@
 #include "inference/domain_set.h"
 #include "pddl/parser.h"
 #include "pddl/writer.h"
+#include "tests/inference/inference_support.h"
 
 namespace di::inference {
 namespace {
@@ -22,11 +23,8 @@ namespace {
 using demo::LogicalStep;
 using demo::LogicalTrajectory;
 using tamp::LogicalState;
-
-LogicalStep step(std::string action, std::vector<std::string> args, LogicalState pre,
-                 LogicalState post) {
-  return LogicalStep{std::move(action), std::move(args), std::move(pre), std::move(post)};
-}
+using testing::action;
+using testing::step;
 
 LogicalTrajectory trajectory(std::vector<tamp::ObjectDecl> objects,
                              std::vector<LogicalStep> steps) {
@@ -289,10 +287,6 @@ TraceSet sample_traces(const std::string& domain, const std::vector<int>& indice
         sample(fmt::format("problems/learning/{}/{}_{}_prob.pddl", domain, k, domain)));
   }
   return load_traces(sample("domains/" + domain + ".pddl"), traces, problems);
-}
-
-const pddl::Action& action(const pddl::Domain& d, const std::string& name) {
-  return d.actions.at(static_cast<std::size_t>(*d.find_action(name)));
 }
 
 // The effects are the reference's wherever an action occurs, and its preconditions contain the

@@ -10,13 +10,12 @@
 #include "core/files.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
+#include "tests/learning/learning_support.h"
 
 namespace di::learning {
 namespace {
 
-const tamp::Vocabulary& vocabulary() {
-  return tamp::Vocabulary::standard();
-}
+using testing::vocabulary;
 
 // Eight stacking problems with 2 and 3 blocks, solved by the oracle.
 const Dataset& stacking_dataset() {

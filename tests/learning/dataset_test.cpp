@@ -9,14 +9,13 @@
 #include "inference/scores.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
+#include "tests/learning/learning_support.h"
 #include "tests/support/json_mutations.h"
 
 namespace di::learning {
 namespace {
 
-const tamp::Signature& standard() {
-  return tamp::Vocabulary::standard().signature();
-}
+using testing::standard;
 
 DatasetOptions small_options() {
   DatasetOptions o;

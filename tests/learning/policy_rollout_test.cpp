@@ -5,13 +5,12 @@
 #include <stdexcept>
 
 #include "tasks/tasks.h"
+#include "tests/learning/learning_support.h"
 
 namespace di::learning {
 namespace {
 
-const tamp::Vocabulary& vocabulary() {
-  return tamp::Vocabulary::standard();
-}
+using testing::vocabulary;
 
 std::size_t slots() {
   return static_cast<std::size_t>(argument_slots(vocabulary().signature()));

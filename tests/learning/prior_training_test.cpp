@@ -6,13 +6,12 @@
 #include "inference/domain_builder.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
+#include "tests/learning/learning_support.h"
 
 namespace di::learning {
 namespace {
 
-const tamp::Signature& standard() {
-  return tamp::Vocabulary::standard().signature();
-}
+using testing::standard;
 
 inference::PreconditionAtom atom(const std::string& action, const std::string& predicate,
                                  std::vector<int> params) {
@@ -20,7 +19,7 @@ inference::PreconditionAtom atom(const std::string& action, const std::string& p
           {*standard().find_predicate(predicate), std::move(params)}};
 }
 
-const Dataset& small_dataset() {
+const Dataset& two_task_dataset() {
   static const Dataset d = [] {
     DatasetOptions o;
     o.tasks = {"unstacking", "washing"};
@@ -36,7 +35,7 @@ const Dataset& small_dataset() {
 // Each problem's intersected precondition, as the domain builder makes it from a demonstration:
 // an atom the action keeps true is one observation, needed when the task's oracle requires it.
 TEST(PriorTraining, CountsTheAtomsEachActionKeepsTrueAgainstItsTasksOracle) {
-  const Dataset& d = small_dataset();
+  const Dataset& d = two_task_dataset();
   const inference::PreconditionPrior prior = count_precondition_prior(d, standard());
   std::int64_t expected = 0;
   for (const DatasetProblem& p : d.problems) {
@@ -68,7 +67,7 @@ TEST(PriorTraining, CountsTheAtomsEachActionKeepsTrueAgainstItsTasksOracle) {
 }
 
 TEST(PriorTraining, TheTrajectoryOfATrainingProblemChainsItsStates) {
-  const DatasetProblem& p = small_dataset().problems.front();
+  const DatasetProblem& p = two_task_dataset().problems.front();
   const demo::LogicalTrajectory t = training_trajectory(p);
   ASSERT_EQ(t.steps.size(), p.steps.size());
   for (std::size_t i = 0; i + 1 < t.steps.size(); ++i)
@@ -77,7 +76,7 @@ TEST(PriorTraining, TheTrajectoryOfATrainingProblemChainsItsStates) {
 }
 
 TEST(PriorTraining, RefusesAComposedTask) {
-  Dataset d = small_dataset();
+  Dataset d = two_task_dataset();
   d.problems.front().task = "labeling";
   EXPECT_THROW(count_precondition_prior(d, standard()), InputError);
 }

@@ -6,15 +6,14 @@
 
 #include "core/error.h"
 #include "tamp/vocabulary.h"
+#include "tests/learning/learning_support.h"
 
 namespace di::learning {
 namespace {
 
-using tamp::NamedAtom;
+using testing::standard;
 
-const tamp::Signature& standard() {
-  return tamp::Vocabulary::standard().signature();
-}
+using tamp::NamedAtom;
 
 int column(const std::vector<std::string>& names, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
