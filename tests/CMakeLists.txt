@@ -1,7 +1,9 @@
 include(GoogleTest)
 
 # di_add_test(NAME SOURCES ... LIBS ... [LABEL slow]): one GoogleTest program, its tests labelled
-# "unit" (ctest -L unit: the fast suite, also run under the sanitizers) or LABEL when given.
+# "unit" (ctest -L unit: the fast suite, also run under the sanitizers) or LABEL when given. Tests
+# of a suite whose name ends in Slow (the end-to-end sweeps that start the executable a hundred
+# times) are labelled slow whatever the program's label: they run in the Release suite only.
 # Tests find shipped data under DI_SOURCE_DIR and the developers' shared data under DI_SHARED_DIR
 # (absent for users: such tests skip, saying so).
 function(di_add_test name)
@@ -17,7 +19,9 @@ function(di_add_test name)
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "-*Slow.*" PROPERTIES LABELS ${ARG_LABEL}
+                       DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "*Slow.*" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # The layer check (scripts/check_layers.py: every #include "layer/..." in src/ against the layer

@@ -64,6 +64,8 @@ class EvaluateCli : public ::testing::Test {
 };
 std::string* EvaluateCli::reference_ = nullptr;
 Outcome* EvaluateCli::outcome_ = nullptr;
+// The same reference run, for the tests of the Release suite only (tests/CMakeLists.txt).
+class EvaluateCliSlow : public EvaluateCli {};
 
 TEST_F(EvaluateCli, WritesResultsCsvFiguresAndAReportThatAgree) {
   ASSERT_EQ(outcome_->status, 0) << outcome_->err;
@@ -174,7 +176,7 @@ TEST_F(EvaluateCli, TheReportOpensInChromiumWithEveryFigureDrawn) {
   fs::remove_all(profile);
 }
 
-TEST_F(EvaluateCli, RowsAreTheSameWithOneThreadAndUnderMpirun) {
+TEST_F(EvaluateCliSlow, RowsAreTheSameWithOneThreadAndUnderMpirun) {
   ASSERT_EQ(outcome_->status, 0) << outcome_->err;
   const std::vector<Json> reference = comparable_rows(*reference_);
   const std::string one = fresh_dir("one-thread");
@@ -239,7 +241,7 @@ const std::string kLonger =
     "evaluate --experiments fig4 --tasks stacking,sorting --objects 2-9 --problems-per-count 2 "
     "--threads 2";
 
-TEST(EvaluateCliResume, AKilledRunKeepsItsFileAndResumeFinishesWithoutRedoingCells) {
+TEST(EvaluateCliResumeSlow, AKilledRunKeepsItsFileAndResumeFinishesWithoutRedoingCells) {
   for (const int signal : {SIGKILL, SIGINT}) {
     const std::string dir = fresh_dir("killed-" + std::to_string(signal));
     const std::string err = dir + ".err";

@@ -141,7 +141,7 @@ TEST(Hardening, LimitsExitThreeAndSayWhichLimit) {
 
 // 7 and 8. One validator for every value flag of every subcommand: the same message for the same
 // kind of flag, out-of-range integers refused (never wrapped), and every default in --help.
-TEST(Hardening, OneValidatorForEveryValueFlag) {
+TEST(HardeningSlow, OneValidatorForEveryValueFlag) {
   const std::string plan =
       "plan " + data("blocksworld/domain.pddl") + " " + data("blocksworld/p5.pddl");
   const std::string demo = shipped("demos/stacking-n3-s0.json");

@@ -76,7 +76,7 @@ std::string planned_file(const std::string& command, const std::string& flag) {
   return "scene_gt.json";
 }
 
-TEST(IoPlanCli, EveryInputGivenAsEveryOutputOfEverySubcommandIsRefusedBeforeAnyWork) {
+TEST(IoPlanCliSlow, EveryInputGivenAsEveryOutputOfEverySubcommandIsRefusedBeforeAnyWork) {
   const std::string dir = temp_path("io-walk");
   fs::remove_all(dir);
   fs::create_directories(dir);
