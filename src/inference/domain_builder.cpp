@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "tamp/arguments.h"
+#include "tamp/execution.h"
 
 namespace di::inference {
 
@@ -136,30 +137,6 @@ pddl::Atom to_pddl(const LiftedAtom& atom, const std::vector<int>& predicate_ids
   for (int p : atom.params)
     out.args.push_back(is_constant_term(p) ? pddl::Term::constant(term_constant(p))
                                            : pddl::Term::parameter(p));
-  return out;
-}
-
-std::string lifted_text(const tamp::Signature& signature, const LiftedAtom& atom) {
-  std::string out =
-      "(" + (atom.predicate == pddl::kEquality
-                 ? std::string("=")
-                 : signature.predicates[static_cast<std::size_t>(atom.predicate)].name);
-  for (int p : atom.params)
-    out += is_constant_term(p)
-               ? " " + signature.types.constants[static_cast<std::size_t>(term_constant(p))].name
-               : fmt::format(" ?x{}", p + 1);
-  return out + ")";
-}
-
-// The ground atom a lifted atom stands for under an instance's arguments.
-NamedAtom grounding(const tamp::Signature& signature, const LiftedAtom& atom,
-                    std::span<const std::string> args) {
-  NamedAtom out{signature.predicates[static_cast<std::size_t>(atom.predicate)].name, {}};
-  for (int p : atom.params)
-    out.args.push_back(
-        is_constant_term(p)
-            ? signature.types.constants[static_cast<std::size_t>(term_constant(p))].name
-            : args[static_cast<std::size_t>(p)]);
   return out;
 }
 
@@ -334,7 +311,7 @@ void DomainBuilder::learn_beyond_intersections() {
         if (!negative[a])
           negative[a] = typed_atoms(signature_, signature_.actions[a]);
         std::erase_if(*negative[a], [&](const LiftedAtom& l) {
-          return step.pre_image.count(grounding(signature_, l, step.args)) > 0;
+          return step.pre_image.count(ground(signature_, l, step.args)) > 0;
         });
       }
       for (auto& [ij, flags] : pairs[a]) {
@@ -407,7 +384,30 @@ bool DomainBuilder::adds(int action, int predicate) const {
   return false;
 }
 
-BuiltDomain DomainBuilder::build(const DomainSet& set) const {
+bool DomainBuilder::deletes(const PreconditionAtom& atom) const {
+  const ActionModel& m = models_.at(static_cast<std::size_t>(atom.action));
+  return std::binary_search(m.pre.begin(), m.pre.end(), atom.atom) &&
+         !std::binary_search(m.post.begin(), m.post.end(), atom.atom);
+}
+
+std::vector<DemonstratedStep> DomainBuilder::provenance(const PreconditionAtom& atom) const {
+  const std::string& name = signature_.actions.at(static_cast<std::size_t>(atom.action)).name;
+  std::vector<DemonstratedStep> out;
+  for (std::size_t t = 0; t < trajectories_.size(); ++t) {
+    const std::vector<demo::LogicalStep>& steps = trajectories_[t].steps;
+    for (std::size_t s = 0; s < steps.size(); ++s) {
+      if (steps[s].action != name)
+        continue;
+      out.push_back({static_cast<int>(t), static_cast<int>(s),
+                     tamp::step_text(steps[s].action, steps[s].args),
+                     atom_text(ground(signature_, atom.atom, steps[s].args))});
+    }
+  }
+  return out;
+}
+
+BuiltDomain DomainBuilder::build(const DomainSet& set,
+                                 std::span<const PreconditionAtom> dropped) const {
   BuiltDomain out;
   pddl::Domain& d = out.domain;
   d.name = options_.domain_name;
@@ -439,8 +439,12 @@ BuiltDomain DomainBuilder::build(const DomainSet& set) const {
     action.parameters = parameters_of(signature_, sig);
     auto pre = restrict_to_set(m.pre);
     auto post = restrict_to_set(m.post);
-    for (const LiftedAtom& l : pre)
-      action.precondition.push_back(pddl::Literal{to_pddl(l, predicate_ids), true});
+    for (const LiftedAtom& l : pre) {
+      const bool left_out =
+          std::find(dropped.begin(), dropped.end(), PreconditionAtom{a, l}) != dropped.end();
+      if (!left_out)
+        action.precondition.push_back(pddl::Literal{to_pddl(l, predicate_ids), true});
+    }
     for (const LiftedAtom& l : m.equal)
       action.precondition.push_back(pddl::Literal{to_pddl(l, predicate_ids), true});
     for (const LiftedAtom& l : restrict_to_set(m.negative))
@@ -455,7 +459,7 @@ BuiltDomain DomainBuilder::build(const DomainSet& set) const {
       FreeParameter free{sig.name, k, {}};
       for (const LiftedAtom& l : m.pre)
         if (std::find(l.params.begin(), l.params.end(), k) != l.params.end())
-          free.bound_in_demonstrations.push_back(lifted_text(signature_, l));
+          free.bound_in_demonstrations.push_back(to_string(signature_, l));
       out.free_parameters.push_back(std::move(free));
     }
     d.actions.push_back(std::move(action));

@@ -42,17 +42,13 @@ tamp::NamedAtom named(const pddl::Domain& domain, const pddl::Problem& problem,
   return out;
 }
 
+template <class Atoms>
 tamp::LogicalState named(const pddl::Domain& domain, const pddl::Problem& problem,
-                         std::span<const pddl::GroundAtom> atoms) {
+                         const Atoms& atoms) {
   tamp::LogicalState out;
   for (const pddl::GroundAtom& a : atoms)
     out.insert(named(domain, problem, a));
   return out;
-}
-
-std::string step_text(const pddl::Domain& domain, const pddl::Problem& problem,
-                      const pddl::PlanStep& step) {
-  return to_string(domain, problem, step);
 }
 
 }  // namespace
@@ -139,7 +135,7 @@ demo::LogicalTrajectory record_trajectory(const pddl::Domain& domain, const pddl
     const pddl::PlanStep& step = plan[i];
     if (auto why = check_step(domain, problem, state, step))
       throw InputError(fmt::format("record_trajectory: step {} {}: {}", i + 1,
-                                   step_text(domain, problem, step), *why));
+                                   pddl::to_string(domain, problem, step), *why));
     pddl::apply(domain, state, step);
     trace.actions.push_back(step);
     trace.states.emplace_back(state.begin(), state.end());
@@ -167,8 +163,8 @@ SymbolicTester::SymbolicTester(pddl::Domain reference, std::vector<LogicalProble
   }
 }
 
-std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
-                                TestOutcome& outcome) {
+std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain, TestOutcome& outcome,
+                                Failure& failure) {
   const LogicalProblem& lp = problems_[index];
   BuiltProblem built = build_problem(domain, lp.objects, lp.initial, lp.goal, lp.name);
   if (!built.unexpressed_goal.empty())
@@ -176,8 +172,10 @@ std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
                        to_string(built.unexpressed_goal.front()));
   ++outcome.planner_calls;
   planner::Result r = planner::solve(domain, built.problem, options_.planner);
-  if (!r.solved())
+  if (!r.solved()) {
+    failure.no_plan = r.status == planner::Status::kUnsolvable;
     return "no task plan (" + planner::to_string(r.status) + ")";
+  }
 
   const pddl::Problem& world = reference_problems_[index];
   State state(world.init.begin(), world.init.end());
@@ -203,9 +201,15 @@ std::string SymbolicTester::run(std::size_t index, const pddl::Domain& domain,
     } else {
       ++outcome.motion_queries;
     }
-    if (auto why = check_step(reference_, world, state, step))
+    if (auto why = check_step(reference_, world, state, step)) {
+      RefusedStep refused{
+          static_cast<int>(index), action.name, {}, named(reference_, world, state)};
+      for (const pddl::ObjectId o : step.args)
+        refused.args.push_back(pddl::object_at(reference_, world, o).name);
+      failure.refused = std::move(refused);
       return fmt::format("step {} {} fails in the world: {}", i + 1,
-                         step_text(reference_, world, step), *why);
+                         pddl::to_string(reference_, world, step), *why);
+    }
     pddl::apply(reference_, state, step);
   }
   for (const pddl::GroundLiteral& g : world.goal)
@@ -224,18 +228,38 @@ TestOutcome SymbolicTester::test(const DomainSet& /*set*/, const pddl::Domain& d
       break;
     }
     ++outcome.problems_tried;
-    std::string failure = run(i, domain, outcome);
+    Failure details;
+    std::string failure = run(i, domain, outcome, details);
     if (failure.empty()) {
       ++outcome.problems_solved;
       continue;
     }
-    if (outcome.failure.empty())
+    if (outcome.failure.empty()) {
       outcome.failure = fmt::format("problem '{}': {}", problems_[i].name, failure);
+      outcome.failed_problem = static_cast<int>(i);
+      outcome.no_plan = details.no_plan;
+      outcome.refused = std::move(details.refused);
+    }
     if (options.stop_at_first_failure)
       break;
   }
   outcome.solved = !outcome.timed_out && outcome.problems_solved == problem_count();
   return outcome;
+}
+
+Tester::Plannable SymbolicTester::plannable(const pddl::Domain& domain, int index) {
+  const LogicalProblem& lp = problems_.at(static_cast<std::size_t>(index));
+  BuiltProblem built = build_problem(domain, lp.objects, lp.initial, lp.goal, lp.name);
+  if (!built.unexpressed_goal.empty())
+    return Plannable::kNo;
+  const planner::Result r = planner::solve(domain, built.problem, options_.planner);
+  if (r.solved())
+    return Plannable::kYes;
+  return r.status == planner::Status::kUnsolvable ? Plannable::kNo : Plannable::kUnknown;
+}
+
+std::string SymbolicTester::problem_name(int index) const {
+  return problems_.at(static_cast<std::size_t>(index)).name;
 }
 
 std::vector<std::string> SymbolicTester::goal_predicates() const {

@@ -22,11 +22,6 @@ bool contains(const std::vector<pddl::Plan>& plans, const pddl::Plan& plan) {
   return std::find(plans.begin(), plans.end(), plan) != plans.end();
 }
 
-std::string step_text(const pddl::Domain& domain, const pddl::Problem& problem,
-                      const pddl::PlanStep& step) {
-  return pddl::to_string(domain, problem, step);
-}
-
 }  // namespace
 
 std::vector<pddl::Plan> rebound_plans(const pddl::Domain& domain, const pddl::Problem& problem,
@@ -99,8 +94,10 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       break;
     }
     outcome.limit_hit = outcome.limit_hit || r.limit_hit;
-    if (outcome.failure.empty())
+    if (outcome.failure.empty()) {
       outcome.failure = problem.name + ": " + r.reason;
+      note_failure(outcome, i, r);
+    }
     if (options.stop_at_first_failure)
       break;
   }
@@ -129,8 +126,10 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
     }
     failed[i] = 1;
     --outcome.problems_solved;
-    if (outcome.failure.empty())
+    if (outcome.failure.empty()) {
       outcome.failure = fmt::format("{} {}: {}", problems_[i].name, how, r.reason);
+      note_failure(outcome, i, r);
+    }
     stop = options.stop_at_first_failure;
   };
   auto time_is_up = [&] {
@@ -178,12 +177,35 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
           variant.begin());
       run(i, variant, strict,
           fmt::format("with {} instead of {} (a plan the domain admits as well)",
-                      step_text(domain, *task, variant[changed]),
-                      step_text(domain, *task, executed[i].front()[changed])));
+                      pddl::to_string(domain, *task, variant[changed]),
+                      pddl::to_string(domain, *task, executed[i].front()[changed])));
     }
   }
   outcome.solved = !outcome.timed_out && outcome.problems_solved == problem_count();
   return outcome;
+}
+
+void TampTester::note_failure(TestOutcome& outcome, std::size_t problem,
+                              const tamp::SolveResult& r) const {
+  outcome.failed_problem = static_cast<int>(problem);
+  outcome.no_plan = r.no_plan;
+  if (r.refused) {
+    outcome.refused =
+        RefusedStep{static_cast<int>(problem), r.refused->action, r.refused->args,
+                    solver_.vocabulary().abstract(r.refused->before, problems_[problem].objects)};
+  }
+}
+
+Tester::Plannable TampTester::plannable(const pddl::Domain& domain, int index) {
+  const std::optional<planner::Result> r = tamp::plan_initial(
+      solver_.vocabulary(), domain, problems_.at(static_cast<std::size_t>(index)), options_.solve);
+  if (!r || r->status == planner::Status::kUnsolvable)
+    return Plannable::kNo;
+  return r->solved() ? Plannable::kYes : Plannable::kUnknown;
+}
+
+std::string TampTester::problem_name(int index) const {
+  return problems_.at(static_cast<std::size_t>(index)).name;
 }
 
 std::vector<std::string> TampTester::goal_predicates() const {
