@@ -10,22 +10,29 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 30
 FUZZ_LOADER_SECONDS ?= 10
 
-.PHONY: all deps build demo test test-release test-asan test-fuzz bench clean
+.PHONY: all deps configure build build-cli demo test test-release test-asan test-fuzz bench clean
 
 all: build
 
 deps:
 	@bash scripts/install-deps.sh
 
-build: deps
+configure: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+# Everything: the executable, the tests and the micro-benchmarks.
+build: configure
 	cmake --build $(BUILD) -j $(JOBS)
+
+# What the demo runs and nothing else: the executable (and the libtorch module it loads).
+build-cli: configure
+	cmake --build $(BUILD) -j $(JOBS) --target domain-infer
 
 # The main job: infer the domain of cook-and-plate, a composed task the relevance estimators never
 # saw in training, from one shipped demonstration, with the shipped estimators' scores and
 # Algorithm 1 (strict TAMP validation); print the domain; then solve and draw a 9-object problem
 # with it.
-demo: build
+demo: build-cli
 	./$(BUILD)/domain-infer infer --demo data/demos/cook-and-plate-n3-s0.json --task cook-and-plate \
 	  --validation 3 -o $(BUILD)/cook-and-plate-inferred.pddl
 	@echo "--- $(BUILD)/cook-and-plate-inferred.pddl"
