@@ -8,6 +8,14 @@ include(GoogleTest)
 # (absent for users: such tests skip, saying so).
 function(di_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  # One label: gtest_discover_tests would split a list of them into separate properties.
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  # The sanitized build runs the tests labelled unit only: it does not build the other programs.
+  if(DI_SANITIZE AND NOT ARG_LABEL STREQUAL "unit")
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   # tests/support/*.h: helpers several test programs share.
@@ -15,13 +23,11 @@ function(di_add_test name)
   target_compile_definitions(${name} PRIVATE DI_SOURCE_DIR="${DI_SOURCE_DIR}"
                                              DI_SHARED_DIR="${DI_SHARED_DIR}"
                                              DI_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  # One label: gtest_discover_tests would split a list of them into separate properties.
-  if(NOT ARG_LABEL)
-    set(ARG_LABEL unit)
-  endif()
   gtest_discover_tests(${name} TEST_FILTER "-*Slow.*" PROPERTIES LABELS ${ARG_LABEL}
                        DISCOVERY_TIMEOUT 60)
-  gtest_discover_tests(${name} TEST_FILTER "*Slow.*" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+  if(NOT DI_SANITIZE)
+    gtest_discover_tests(${name} TEST_FILTER "*Slow.*" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # The layer check (scripts/check_layers.py: every #include "layer/..." in src/ against the layer

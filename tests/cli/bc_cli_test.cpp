@@ -52,7 +52,7 @@ TEST(BcCli, ATinyStepBudgetStopsTheRunWithExitOne) {
   EXPECT_EQ(j["decisions"], 1);
 }
 
-TEST(BcCli, BadPoliciesAndFlagsExitTwo) {
+TEST(BcCliSlow, BadPoliciesAndFlagsExitTwo) {
   // Another task's policy.
   Outcome other = run("bc solve --task sorting --objects 3 --policy " + stacking_policy());
   EXPECT_EQ(other.status, 2);

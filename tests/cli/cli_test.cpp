@@ -89,7 +89,7 @@ TEST(Cli, BadInputFilesExitTwoWithTheLocation) {
   EXPECT_NE(missing.err.find("/no/such/domain.pddl"), std::string::npos);
 }
 
-TEST(Cli, MalformedInputsAllExitTwoWithoutCrashing) {
+TEST(CliSlow, MalformedInputsAllExitTwoWithoutCrashing) {
   std::filesystem::path dir = std::string(DI_SOURCE_DIR) + "/tests/data/pddl/malformed";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "no malformed corpus";

@@ -221,7 +221,7 @@ TEST(HardeningSlow, OneValidatorForEveryValueFlag) {
 
 // 8, continued: the learning and pose-track subcommands check their value flags with the same
 // validator (exit 2 and the FlagSet's message, before any file is read or written).
-TEST(Hardening, LearningAndTrackSubcommandsUseTheOneValidator) {
+TEST(HardeningSlow, LearningAndTrackSubcommandsUseTheOneValidator) {
   const std::string never = temp_path("never-written");
   const std::string dataset = "dataset -o " + never;
   const std::string train = "train --dataset missing.json -o " + never;
