@@ -23,14 +23,16 @@ endif()
 if(DI_WERROR)
   add_compile_options(-Werror)
 endif()
-# Unity builds: each target's sources are compiled eight to a translation unit, so that the
-# header-only libraries every file includes (CLI11, nlohmann/json, Eigen, GoogleTest) are parsed and
-# their inline code generated once per batch, not once per file. A fresh build takes about a third
-# of the processor time (the subcommands alone: 90 s against 420 s).
-option(DI_UNITY_BUILD "Compile each target's sources in batches of eight" ON)
+# Unity builds: each target's sources are compiled as one translation unit, so that the header-only
+# libraries every file includes (CLI11, nlohmann/json, Eigen, GoogleTest) are parsed and their inline
+# code generated once per target, not once per file. The sanitized build, whose time is mostly code
+# generation, gains the most (the subcommands: 71 s against 182 s in batches of eight and about
+# 590 s file by file). Files whose names would clash are named apart; a file that cannot share a
+# unit says so with SKIP_UNITY_BUILD_INCLUSION.
+option(DI_UNITY_BUILD "Compile each target's sources as one translation unit" ON)
 if(DI_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
 endif()
 if(DI_SANITIZE)
   # -O1 with line tables only: the sanitized build compiles in less than half the time of -O2 -g

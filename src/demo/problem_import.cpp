@@ -18,7 +18,7 @@ namespace {
 
 using world::Pose;
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
+[[noreturn]] void throw_input_error(const std::string& where, const std::string& what) {
   throw InputError(fmt::format("{}: {}", where, what));
 }
 
@@ -48,12 +48,13 @@ std::vector<NamedAtom> goal_difference(const tamp::Vocabulary& v, const world::S
     return a.predicate == "in" && in_through_support(stacked, a.args[0], a.args[1]);
   });
   if (out.empty()) {
-    fail(where,
-         fmt::format("the goal configuration holds no atom{} that the initial one does not, so "
-                     "there is nothing to achieve",
-                     o.goal_predicates.empty()
-                         ? ""
-                         : fmt::format(" of {}", fmt::join(o.goal_predicates, ", "))));
+    throw_input_error(
+        where,
+        fmt::format("the goal configuration holds no atom{} that the initial one does not, so "
+                    "there is nothing to achieve",
+                    o.goal_predicates.empty()
+                        ? ""
+                        : fmt::format(" of {}", fmt::join(o.goal_predicates, ", "))));
   }
   return out;
 }
@@ -99,10 +100,11 @@ tamp::TampProblem import_problem(const tamp::Vocabulary& vocabulary, const Track
     for (const bop::GtFrame& f : in.poses)
       if (f.id == id)
         return f;
-    fail(in.poses_source, in.poses.empty()
-                              ? std::string("no frames")
-                              : fmt::format("the {} frame {} is not in the track (frames {} to {})",
-                                            which, id, in.poses.front().id, in.poses.back().id));
+    throw_input_error(in.poses_source,
+                      in.poses.empty()
+                          ? std::string("no frames")
+                          : fmt::format("the {} frame {} is not in the track (frames {} to {})",
+                                        which, id, in.poses.front().id, in.poses.back().id));
   };
   const bop::GtFrame& first = find_frame(initial_frame, "initial");
   const bop::GtFrame& last = find_frame(goal_frame, "goal");
@@ -128,26 +130,27 @@ tamp::TampProblem import_problem(const tamp::Vocabulary& vocabulary, const Track
       if (fixture_ids.contains(d.obj_id))
         continue;
       if (!instances.contains(d.obj_id))
-        fail(in.poses_source,
-             fmt::format("frame {}: obj_id {} is not in {}", f.id, d.obj_id, in.objects_source));
+        throw_input_error(in.poses_source, fmt::format("frame {}: obj_id {} is not in {}", f.id,
+                                                       d.obj_id, in.objects_source));
       seen[d.obj_id].push_back(cam * d.model_to_camera);
     }
     std::vector<Pose> out(movable.size(), Pose::Identity());
     for (const auto& [obj_id, ids] : instances) {
       const std::vector<Pose>& dets = seen[obj_id];
       if (dets.size() > ids.size())
-        fail(in.poses_source,
-             fmt::format("frame {}: {} poses of obj_id {}, but {} declares {}", f.id, dets.size(),
-                         obj_id, in.objects_source, ids.size()));
+        throw_input_error(in.poses_source,
+                          fmt::format("frame {}: {} poses of obj_id {}, but {} declares {}", f.id,
+                                      dets.size(), obj_id, in.objects_source, ids.size()));
       if (dets.size() < ids.size()) {
         std::vector<std::string> names;
         for (const std::size_t m : ids)
           names.push_back(movable[m]->object.name);
-        fail(in.poses_source,
-             fmt::format("frame {}: {} of {} (obj_id {}) {} not detected; import-problem needs "
-                         "every object in both frames",
-                         f.id, ids.size() - dets.size(), fmt::join(names, ", "), obj_id,
-                         ids.size() - dets.size() == 1 ? "is" : "are"));
+        throw_input_error(
+            in.poses_source,
+            fmt::format("frame {}: {} of {} (obj_id {}) {} not detected; import-problem needs "
+                        "every object in both frames",
+                        f.id, ids.size() - dets.size(), fmt::join(names, ", "), obj_id,
+                        ids.size() - dets.size() == 1 ? "is" : "are"));
       }
       // Named as import-track names them at the initial frame; at the goal frame, by the least
       // total motion from there.
@@ -197,17 +200,19 @@ tamp::TampProblem import_problem(const tamp::Vocabulary& vocabulary, const world
        {std::tuple{&initial, &initial_source, &goal, &goal_source},
         std::tuple{&goal, &goal_source, &initial, &initial_source}}) {
     if (scene->robot.attached) {
-      fail(*source,
-           fmt::format("robot: the hand holds {}; an imported configuration has "
-                       "everything set down",
-                       scene->bodies[static_cast<std::size_t>(scene->robot.attached->body)].name));
+      throw_input_error(
+          *source,
+          fmt::format("robot: the hand holds {}; an imported configuration has "
+                      "everything set down",
+                      scene->bodies[static_cast<std::size_t>(scene->robot.attached->body)].name));
     }
     for (const world::Body& b : scene->bodies)
       if (other->find_body(b.name) < 0)
-        fail(*source, fmt::format("bodies: '{}' is not in {}", b.name, *other_source));
+        throw_input_error(*source, fmt::format("bodies: '{}' is not in {}", b.name, *other_source));
     for (const world::Fixture& f : scene->fixtures)
       if (other->find_fixture(f.name) < 0)
-        fail(*source, fmt::format("fixtures: '{}' is not in {}", f.name, *other_source));
+        throw_input_error(*source,
+                          fmt::format("fixtures: '{}' is not in {}", f.name, *other_source));
   }
   const tamp::Signature& sig = vocabulary.signature();
   for (const auto& [name, type] : types) {
@@ -232,9 +237,10 @@ tamp::TampProblem import_problem(const tamp::Vocabulary& vocabulary, const world
     if (const auto it = types.find(name); it != types.end())
       return it->second;
     if (by_kind.empty() || !sig.types.find_type(by_kind)) {
-      fail(initial_source, fmt::format("{} '{}' ({}) has no type of its kind in the vocabulary: "
-                                       "give --type {}=TYPE",
-                                       kind_text, name, by_kind, name));
+      throw_input_error(initial_source,
+                        fmt::format("{} '{}' ({}) has no type of its kind in the vocabulary: "
+                                    "give --type {}=TYPE",
+                                    kind_text, name, by_kind, name));
     }
     return by_kind;
   };
