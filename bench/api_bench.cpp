@@ -49,7 +49,6 @@ void BM_InferStacking(benchmark::State& state) {
   const di::tamp::Vocabulary& vocabulary = di::tamp::Vocabulary::standard();
   for (auto _ : state) {
     di::demo::Demonstration demo = di::demo::load_demonstration(path);
-    di::tasks::check_task(demo.task, path);
     std::vector<di::tamp::TampProblem> problems = di::tasks::generate_many(
         demo.task, di::tasks::default_validation_objects(demo.task), 3, 1000);
     std::vector<di::demo::LogicalTrajectory> trajectories{

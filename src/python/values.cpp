@@ -112,9 +112,9 @@ std::vector<std::string> atom_texts(const std::vector<tamp::NamedAtom>& atoms) {
 // What tasks::load_problem makes of a file, from a text.
 tamp::TampProblem problem_from_text(const std::string& text, const std::string& source) {
   tamp::TampProblem p = tamp::problem_from_json(parse_json(text, source), source);
-  tasks::check_task(p.task, source);
   if (!p.task.empty())
-    p.rules = tasks::task_rules(p.task);
+    if (const tasks::TaskInfo* known = tasks::known_task(p.task))
+      p.rules = tasks::task_rules(known->name);
   world::Robot::panda().check_configuration(p.scene.robot.joints, p.scene.robot.gripper,
                                             source + ": scene.robot");
   return p;
@@ -267,18 +267,12 @@ void bind_demonstration(py::module_& m) {
       "A demonstration (demonstration@1): objects, frames (poses, joints, gripper), actions.")
       .def_static(
           "load",
-          [](const std::filesystem::path& p) {
-            demo::Demonstration d = demo::load_demonstration(p.string());
-            tasks::check_task(d.task, p.string());
-            return d;
-          },
+          [](const std::filesystem::path& p) { return demo::load_demonstration(p.string()); },
           py::arg("path"), "Reads a demonstration@1 file.")
       .def_static(
           "from_json",
           [](const std::string& text, const std::string& source) {
-            demo::Demonstration d = demonstration_from_text(text, source);
-            tasks::check_task(d.task, source);
-            return d;
+            return demonstration_from_text(text, source);
           },
           py::arg("text"), py::arg("source") = "demonstration", "Reads demonstration@1 JSON text.")
       .def("to_json",
@@ -468,7 +462,6 @@ std::vector<demo::Demonstration> demonstrations_argument(const py::handle& demos
     }
     const std::string path = path_text(item);
     out.push_back(demo::load_demonstration(path));
-    tasks::check_task(out.back().task, path);
     sources.push_back(path);
   }
   return out;
