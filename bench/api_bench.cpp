@@ -1,6 +1,8 @@
 // The C++ side of the Python module's overhead benchmark (bench/python_overhead.py runs this and
 // the module's calls in turn): the work domain_infer.plan and domain_infer.infer do, through the
 // C++ API. build/api_micro_bench --benchmark_filter=Plan
+// Processor time is the whole process's (the module's side: time.process_time), so a thread the
+// work starts is counted on both sides.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -39,7 +41,7 @@ void BM_PlanBlocks5(benchmark::State& state) {
     benchmark::DoNotOptimize(text);
   }
 }
-BENCHMARK(BM_PlanBlocks5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanBlocks5)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 
 // domain_infer.infer([data/demos/stacking-n3-s0.json], validation=3): the demonstration read, three
 // validation problems generated, the shipped estimators' scores, Algorithm 1 with TAMP tests, the
@@ -68,7 +70,7 @@ void BM_InferStacking(benchmark::State& state) {
     benchmark::DoNotOptimize(report);
   }
 }
-BENCHMARK(BM_InferStacking)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_InferStacking)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime();
 
 }  // namespace
 

@@ -8,8 +8,10 @@ Each round runs build/api_micro_bench (Google Benchmark: bench/api_bench.cpp, th
 makes) and then the module's calls in this process, A B A B, so that the machine's load falls on
 both alike: domain_infer.plan of the shipped 5-block problem (PDDL text in, plan out) and
 domain_infer.infer of the shipped stacking demonstration (validation=3, the shipped estimators).
-Prints per round the medians and the ratio Python / C++, and at the end the median ratio of the
-rounds; with --json one JSON object.
+Both are timed in processor time of the whole process (Google Benchmark's MeasureProcessCPUTime,
+time.process_time), which other processes on a shared machine disturb far less than wall time,
+and in wall time. Prints per round the medians and the ratios Python / C++, and at the end the
+median ratios over the rounds; with --json one JSON object.
 """
 
 import argparse
@@ -23,36 +25,42 @@ import time
 
 
 def cpp_medians(binary, plan_reps, infer_reps):
-    """Median seconds per call of each C++ benchmark."""
+    """Median seconds per call of each C++ benchmark: {name: {"cpu": s, "wall": s}}."""
     out = {}
     for name, reps in (("BM_PlanBlocks5", plan_reps), ("BM_InferStacking", infer_reps)):
-        r = subprocess.run([binary, f"--benchmark_filter=^{name}$", "--benchmark_format=json",
+        r = subprocess.run([binary, f"--benchmark_filter=^{name}(/|$)", "--benchmark_format=json",
                             f"--benchmark_repetitions={reps}",
                             "--benchmark_report_aggregates_only=true"],
                            capture_output=True, text=True, check=True)
         report = json.loads(r.stdout)
         median = next(b for b in report["benchmarks"] if b.get("aggregate_name") == "median")
         scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[median["time_unit"]]
-        out[name] = median["real_time"] * scale
+        out[name] = {"cpu": median["cpu_time"] * scale, "wall": median["real_time"] * scale}
     return out
 
 
-def python_median(call, reps):
-    times = []
-    for _ in range(reps):
-        start = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+def python_median(call, reps, batch=1):
+    """Median seconds per call over reps // batch batches of `batch` calls, each batch timed as a
+    whole (as Google Benchmark times its iterations: reading the process's processor time is a
+    system call of a few microseconds here, too much to read around every short call):
+    {"cpu": s, "wall": s}."""
+    cpu, wall = [], []
+    for _ in range(max(1, reps // batch)):
+        start_cpu, start_wall = time.process_time(), time.perf_counter()
+        for _ in range(batch):
+            call()
+        cpu.append((time.process_time() - start_cpu) / batch)
+        wall.append((time.perf_counter() - start_wall) / batch)
+    return {"cpu": statistics.median(cpu), "wall": statistics.median(wall)}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("build_dir", type=pathlib.Path)
-    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--plan-reps", type=int, default=300,
                         help="calls of plan per measurement (each a few milliseconds)")
-    parser.add_argument("--infer-reps", type=int, default=3,
+    parser.add_argument("--infer-reps", type=int, default=5,
                         help="calls of infer per measurement (each about a second)")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
@@ -76,22 +84,27 @@ def main():
     rounds = []
     for k in range(args.rounds):
         cpp = cpp_medians(binary, max(5, args.plan_reps // 20), args.infer_reps + 1)
-        py = {"BM_PlanBlocks5": python_median(plan, args.plan_reps),
+        py = {"BM_PlanBlocks5": python_median(plan, args.plan_reps, batch=20),
               "BM_InferStacking": python_median(infer, args.infer_reps)}
-        row = {name: {"cpp_s": cpp[name], "python_s": py[name], "ratio": py[name] / cpp[name]}
+        row = {name: {clock: {"cpp_s": cpp[name][clock], "python_s": py[name][clock],
+                              "ratio": py[name][clock] / cpp[name][clock]}
+                      for clock in ("cpu", "wall")}
                for name in cpp}
         rounds.append(row)
         if not args.json:
             print(f"round {k + 1}: " + "; ".join(
-                f"{name[3:]} C++ {v['cpp_s'] * 1e3:.3f} ms, Python {v['python_s'] * 1e3:.3f} ms, "
-                f"ratio {v['ratio']:.3f}" for name, v in row.items()), flush=True)
-    summary = {name: statistics.median(r[name]["ratio"] for r in rounds) for name in rounds[0]}
+                f"{name[3:]} {clock} C++ {v[clock]['cpp_s'] * 1e3:.3f} ms, Python "
+                f"{v[clock]['python_s'] * 1e3:.3f} ms, ratio {v[clock]['ratio']:.3f}"
+                for name, v in row.items() for clock in ("cpu", "wall")), flush=True)
+    summary = {name: {clock: statistics.median(r[name][clock]["ratio"] for r in rounds)
+                      for clock in ("cpu", "wall")}
+               for name in rounds[0]}
     if args.json:
         print(json.dumps({"rounds": rounds, "median_ratio": summary}))
     else:
-        print("median ratio Python / C++: " +
-              ", ".join(f"{name[3:]} {ratio:.3f}" for name, ratio in summary.items()))
-
+        print("median ratio Python / C++: " + ", ".join(
+            f"{name[3:]} {ratio['cpu']:.3f} (processor time), {ratio['wall']:.3f} (wall time)"
+            for name, ratio in summary.items()))
 
 if __name__ == "__main__":
     main()

@@ -2,7 +2,9 @@
 
 #include <Python.h>
 #include <pythread.h>
+#include <signal.h>
 
+#include <atomic>
 #include <exception>
 
 #include "cli/exit_status.h"
@@ -98,8 +100,15 @@ void translate(std::exception_ptr p) {
   }
 }
 
+// The handler SIGINT was given before ours (Python's, which trips the Python-level handler: the
+// KeyboardInterrupt of default_int_handler, or the user's own). Read in the signal handler.
+std::atomic<void (*)(int)> g_chained_handler{nullptr};
+static_assert(std::atomic<void (*)(int)>::is_always_lock_free);
+
 extern "C" void interrupt_work(int signal) {
   di::request_interruption(signal);
+  if (void (*chained)(int) = g_chained_handler.load(std::memory_order_relaxed))
+    chained(signal);
 }
 
 }  // namespace
@@ -126,26 +135,36 @@ void register_errors(py::module_& m) {
 InterruptionScope::InterruptionScope() {
   if (PyThread_get_thread_ident() != g_main_thread)
     return;
-  struct sigaction ours {};
-  ours.sa_handler = &interrupt_work;
-  sigemptyset(&ours.sa_mask);
-  installed_ = ::sigaction(SIGINT, &ours, &previous_) == 0;
-}
-
-InterruptionScope::~InterruptionScope() {
-  if (!installed_)
+  // One query per call, no change: ours stays installed once it is (changing the disposition on
+  // every call cost two system calls, 5 us of a 55 us plan on this machine). A disposition that is
+  // no function (SIG_DFL, SIG_IGN) or takes siginfo is not Python's and is left alone.
+  struct sigaction current {};
+  if (::sigaction(SIGINT, nullptr, &current) != 0)
     return;
-  ::sigaction(SIGINT, &previous_, nullptr);
-  // A call that ended on an exception keeps no pending interruption for the next one.
+  if (current.sa_handler != &interrupt_work) {
+    if ((current.sa_flags & SA_SIGINFO) != 0 || current.sa_handler == SIG_DFL ||
+        current.sa_handler == SIG_IGN)
+      return;
+    // Python put its handler back (signal.signal) or this is the first call: chain onto it.
+    g_chained_handler.store(current.sa_handler, std::memory_order_relaxed);
+    struct sigaction ours = current;
+    ours.sa_handler = &interrupt_work;
+    if (::sigaction(SIGINT, &ours, nullptr) != 0)
+      return;
+  }
+  active_ = true;
+  // A SIGINT between calls went to Python's handler as well; it does not stop this call.
   di::g_interruption_signal.store(0, std::memory_order_relaxed);
 }
 
 void InterruptionScope::raise_if_interrupted() {
-  if (!installed_ || di::interruption_signal() == 0)
+  if (!active_ || di::interruption_signal() == 0)
     return;
   di::g_interruption_signal.store(0, std::memory_order_relaxed);
-  PyErr_SetNone(PyExc_KeyboardInterrupt);
-  throw py::error_already_set();
+  // Python's own handler was tripped by the same signal: run it now (KeyboardInterrupt, or what
+  // the user's handler raises; a handler that returns lets the call return its result).
+  if (PyErr_CheckSignals() != 0)
+    throw py::error_already_set();
 }
 
 }  // namespace di::python

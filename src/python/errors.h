@@ -17,7 +17,6 @@
 #pragma once
 
 #include <pybind11/pybind11.h>
-#include <signal.h>
 
 #include <optional>
 #include <stdexcept>
@@ -39,20 +38,22 @@ class NotSolved : public std::runtime_error {
 // Adds the exception classes to `m` and translates C++ exceptions into them.
 void register_errors(py::module_& m);
 
-// Routes SIGINT to di::request_interruption while it lives (on the main thread only: Python's
-// handler is process-wide), then puts Python's handler back.
+// Makes a SIGINT during a long call reach di::request_interruption (on the main thread only:
+// Python's handler is process-wide). The first scope chains a handler onto Python's SIGINT
+// handler and leaves it installed: it asks the work to stop, then runs Python's, so Python's
+// handling of Ctrl-C between calls is unchanged. A later scope installs it again only if Python's
+// signal.signal put its own back.
 class InterruptionScope {
  public:
   InterruptionScope();
-  ~InterruptionScope();
   InterruptionScope(const InterruptionScope&) = delete;
   InterruptionScope& operator=(const InterruptionScope&) = delete;
-  // Raises KeyboardInterrupt when a SIGINT came while the scope lived (and clears it).
+  // After the call, with the GIL: when a SIGINT came during it, runs Python's signal handlers
+  // (KeyboardInterrupt by default) and raises what they raise.
   void raise_if_interrupted();
 
  private:
-  bool installed_ = false;
-  struct sigaction previous_ {};
+  bool active_ = false;
 };
 
 // Runs `body` without the GIL inside an InterruptionScope.

@@ -4,6 +4,7 @@ import os
 import pathlib
 import signal
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -165,3 +166,39 @@ def test_ctrl_c_stops_a_long_call_and_the_next_call_runs():
         timer.cancel()
         timer.join()
     assert di.infer([hanoi], validation=1, method="rib", max_tests=1).limit is not None
+
+
+def test_ctrl_c_between_calls_is_pythons_keyboard_interrupt_and_does_not_stop_the_next_call():
+    # After a long call the module's handler stays chained onto Python's: a SIGINT in Python code
+    # is Python's KeyboardInterrupt as before, and the next long call is not stopped by it.
+    assert di.plan(BLOCKS / "domain.pddl", BLOCKS / "p5.pddl").solved
+    with pytest.raises(KeyboardInterrupt):
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(5)
+    assert di.plan(BLOCKS / "domain.pddl", BLOCKS / "p5.pddl").solved
+
+
+def test_ctrl_c_stops_a_long_call_under_a_handler_the_user_installed():
+    # signal.signal puts Python's handler back in place of the module's: the next long call chains
+    # onto it again, so the SIGINT stops the work and the user's handler decides what is raised.
+    class Stop(Exception):
+        pass
+
+    calls = []
+
+    def handler(signum, frame):
+        calls.append(signum)
+        raise Stop()
+
+    hanoi = DATA / "demos" / "hanoi-n3-s0.json"
+    previous = signal.signal(signal.SIGINT, handler)
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    try:
+        timer.start()
+        with pytest.raises(Stop):
+            di.infer([hanoi], validation=10, method="rib")
+    finally:
+        timer.cancel()
+        timer.join()
+        signal.signal(signal.SIGINT, previous)
+    assert calls == [signal.SIGINT]
