@@ -1,7 +1,8 @@
 # The robot world: scene, robot kinematics (urdfdom + KDL), collision (FCL), pictures (cairo).
 # FCL, KDL, urdfdom and cairo stay private: no public header of this layer includes them.
 add_library(di_world STATIC robot.cpp gripper.cpp scene.cpp scene_io.cpp collision.cpp render.cpp)
-target_include_directories(di_world PUBLIC ${DI_SOURCE_DIR}/src)
+target_include_directories(di_world PUBLIC $<BUILD_INTERFACE:${DI_SOURCE_DIR}/src>
+                                          $<INSTALL_INTERFACE:${DI_INSTALL_INCLUDEDIR}>)
 # CollisionChecker::Impl holds types of collision.cpp's anonymous namespace, which GCC allows only
 # in the main file of a translation unit (-Wsubobject-linkage): that file is its own unit.
 set_source_files_properties(collision.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
