@@ -43,8 +43,12 @@ demo: build-cli
 
 test: test-release test-asan test-fuzz
 
+# Each suite ends with one line: how many tests ran, passed, failed and were skipped, by name
+# (scripts/test_summary.py; ctest itself gives no count of skipped tests).
 test-release: build
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 900
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 900 \
+	  --output-junit $(abspath $(BUILD))/junit.xml; \
+	  status=$$?; python3 scripts/test_summary.py "Release suite" $(BUILD)/junit.xml; exit $$status
 
 # The unit suite again under AddressSanitizer and UBSan (no benchmarks, no fuzzing).
 # intercept_tls_get_addr=0: GCC 12's sanitizer runtime mistakes some of glibc's dynamic TLS blocks
@@ -55,7 +59,9 @@ test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_SANITIZE=ON -DDI_BENCH=OFF
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L unit --timeout 900
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L unit --timeout 900 \
+	  --output-junit $(abspath $(ASAN_BUILD))/junit.xml; \
+	  status=$$?; python3 scripts/test_summary.py "Sanitized suite" $(ASAN_BUILD)/junit.xml; exit $$status
 
 # libFuzzer on the PDDL parser and on each JSON loader for a fixed time (a clang build of core,
 # pddl and the loaders' few files only).
@@ -63,7 +69,9 @@ test-fuzz: deps
 	CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_FUZZ=ON \
 	  -DDI_FUZZ_SECONDS=$(FUZZ_SECONDS) -DDI_FUZZ_LOADER_SECONDS=$(FUZZ_LOADER_SECONDS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
-	ctest --test-dir $(FUZZ_BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(FUZZ_BUILD) --output-on-failure -j $(JOBS) \
+	  --output-junit $(abspath $(FUZZ_BUILD))/junit.xml; \
+	  status=$$?; python3 scripts/test_summary.py "Fuzzing" $(FUZZ_BUILD)/junit.xml; exit $$status
 
 bench: build
 	./$(BUILD)/domain-infer bench planner

@@ -38,6 +38,10 @@ add_test(NAME layer_check COMMAND ${Python3_EXECUTABLE} ${DI_SOURCE_DIR}/scripts
 add_test(NAME layer_check_self_test
          COMMAND ${Python3_EXECUTABLE} ${DI_SOURCE_DIR}/scripts/check_layers.py --self-test)
 set_tests_properties(layer_check layer_check_self_test PROPERTIES LABELS unit)
+# make test's summary line of each suite (scripts/test_summary.py) on a junit file of known counts.
+add_test(NAME test_summary_self_test
+         COMMAND ${Python3_EXECUTABLE} ${DI_SOURCE_DIR}/scripts/test_summary.py --self-test)
+set_tests_properties(test_summary_self_test PROPERTIES LABELS unit)
 
 foreach(layer core pddl planner world motion tamp tasks demo inference learning experiments cli
               python)

@@ -196,12 +196,11 @@ TEST(Search, LimitsStopTheSearchWithTheirStatus) {
   EXPECT_EQ(solve(i.domain, i.problem, memory).status, Status::kMemoryLimit);
 }
 
-TEST(Search, IpcInstancesSolveWithValidPlans) {
-  if (!testing::have_ipc())
-    GTEST_SKIP() << "../shared/benchmarks/ipc absent: IPC instances not tested";
-  namespace fs = std::filesystem;
+// GBFS-FF on every IPC problem under `dir` (DOMAIN/domain.pddl + problems): the number solved, each
+// with a plan the validator accepts.
+int solve_ipc_instances(const std::string& dir) {
   int solved = 0;
-  for (const auto& c : planner_benchmark_cases(testing::ipc_dir())) {
+  for (const auto& c : planner_benchmark_cases(dir)) {
     if (c.source == "generated")
       continue;
     auto i = parse(c.domain_text, c.problem_text);
@@ -209,15 +208,23 @@ TEST(Search, IpcInstancesSolveWithValidPlans) {
     EXPECT_TRUE(r.solved()) << c.name << ": " << to_string(r.status);
     solved += r.solved();
   }
-  EXPECT_GT(solved, 20);
+  return solved;
+}
+
+TEST(Search, IpcSampleSolvesWithValidPlans) {
+  EXPECT_EQ(solve_ipc_instances(testing::ipc_sample_dir()), 12);
+}
+
+TEST(Search, SharedIpcInstancesSolveWithValidPlans) {
+  if (!testing::have_shared_ipc())
+    GTEST_SKIP() << "../shared/benchmarks/ipc absent: only the repository's IPC sample is tested";
+  EXPECT_GT(solve_ipc_instances(testing::shared_ipc_dir()), 20);
 }
 
 TEST(Search, AstarSolvesSmallIpcInstancesOptimally) {
-  if (!testing::have_ipc())
-    GTEST_SKIP() << "../shared/benchmarks/ipc absent: IPC instances not tested";
   for (const char* name : {"blocks/probBLOCKS-4-0", "blocks/probBLOCKS-5-1", "gripper/prob01",
                            "logistics00/probLOGISTICS-4-0"}) {
-    std::string path = testing::ipc_dir() + "/" + name + ".pddl";
+    std::string path = testing::ipc_sample_dir() + "/" + name + ".pddl";
     std::string dir = path.substr(0, path.rfind('/'));
     auto i = parse(read_file(dir + "/domain.pddl"), read_file(path));
     Result r = solve_and_validate(i, search_options(SearchKind::kAstar));

@@ -46,12 +46,18 @@ inline Result solve_and_validate(const Instance& i, const Options& options) {
   return r;
 }
 
-inline std::string ipc_dir() {
+// Real IPC instances: the sample in the repository (tests/data/ipc: four domains, three problems
+// each), always there, and the developers' whole set (../shared/benchmarks/ipc), absent for users.
+inline std::string ipc_sample_dir() {
+  return std::string(DI_SOURCE_DIR) + "/tests/data/ipc";
+}
+
+inline std::string shared_ipc_dir() {
   return std::string(DI_SHARED_DIR) + "/benchmarks/ipc";
 }
 
-inline bool have_ipc() {
-  return std::filesystem::is_directory(ipc_dir());
+inline bool have_shared_ipc() {
+  return std::filesystem::is_directory(shared_ipc_dir());
 }
 
 }  // namespace di::planner::testing
