@@ -215,6 +215,31 @@ Json solve_result_json(const std::string& problem, const tamp::SolveResult& r,
                           : Json(nullptr)}};
 }
 
+void add_refine_options(FlagSet& flags, std::string& mode, std::string& prior) {
+  flags.choice("--refine", mode, {"prior", "none"},
+               "Precondition refinement where Algorithm 1 alone cannot succeed: prior (leave out "
+               "the precondition atoms that block Q_v, the prior's least plausible ones) or none "
+               "(Algorithm 1 exactly)");
+  flags.input(
+      "--prior", prior,
+      "Precondition prior of the refinement (default: data/models/precondition-prior.json)");
+}
+
+inference::RefineOptions refine_options(const std::string& mode, const std::string& prior,
+                                        const tamp::Signature& signature) {
+  inference::RefineOptions options;
+  options.enabled = mode != "none";
+  if (!options.enabled) {
+    if (!prior.empty())
+      throw InputError("--prior is used by the refinement; --refine none has none");
+    return options;
+  }
+  options.prior =
+      std::make_shared<const inference::PreconditionPrior>(inference::load_precondition_prior(
+          prior.empty() ? inference::default_precondition_prior_path() : prior, signature));
+  return options;
+}
+
 void add_all_commands(CLI::App& app, int& exit_code) {
   add_plan_command(app, exit_code);
   add_validate_command(app, exit_code);
@@ -229,6 +254,7 @@ void add_all_commands(CLI::App& app, int& exit_code) {
   add_generate_command(app, exit_code);
   add_dataset_command(app, exit_code);
   add_train_command(app, exit_code);
+  add_prior_command(app, exit_code);
   add_bc_command(app, exit_code);
   add_predict_command(app, exit_code);
   add_import_track_command(app, exit_code);

@@ -70,24 +70,6 @@ std::array<double, N> fixed_array(const JsonField& j, double lo, double hi) {
   return out;
 }
 
-void check_vocabulary(const JsonField& j, const tamp::Signature& signature) {
-  auto names = [](const std::vector<tamp::ElementSignature>& v) {
-    std::vector<std::string> out;
-    for (const auto& e : v)
-      out.push_back(e.name);
-    return out;
-  };
-  for (const auto& [key, expected] : {std::pair{"predicates", names(signature.predicates)},
-                                      std::pair{"actions", names(signature.actions)}}) {
-    std::vector<std::string> got;
-    for (const JsonField& name : j[key].elements())
-      got.push_back(name.text());
-    if (got != expected)
-      j[key].fail(fmt::format("made for another vocabulary ({}), this one has ({})",
-                              fmt::join(got, ", "), fmt::join(expected, ", ")));
-  }
-}
-
 ObjectState object_state_from(const JsonField& j, const std::string& expected_name) {
   ObjectState os;
   os.name = j["name"].text();
@@ -107,11 +89,7 @@ ObjectState object_state_from(const JsonField& j, const std::string& expected_na
 }  // namespace
 
 Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature) {
-  Json vocabulary = {{"predicates", Json::array()}, {"actions", Json::array()}};
-  for (const auto& p : signature.predicates)
-    vocabulary["predicates"].push_back(p.name);
-  for (const auto& a : signature.actions)
-    vocabulary["actions"].push_back(a.name);
+  Json vocabulary = tamp::names_json(signature);
   const DatasetOptions& o = dataset.options;
   Json problems = Json::array();
   for (const DatasetProblem& p : dataset.problems) {
@@ -163,7 +141,7 @@ Dataset parse_dataset(const Json& json, const tamp::Signature& signature,
                       const std::string& source) {
   const JsonField root(json, source);
   root.check_format("dataset", 1);
-  check_vocabulary(root["vocabulary"], signature);
+  tamp::check_names_json(root["vocabulary"], signature);
   Dataset d;
   {
     const JsonField o = root["options"];

@@ -9,5 +9,6 @@ list(FILTER _di_mujoco_includes EXCLUDE REGEX "qhull")
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
                                                 "${_di_mujoco_includes}")
 add_library(di_physics STATIC mjcf.cpp timing.cpp world.cpp)
-target_include_directories(di_physics PUBLIC ${DI_SOURCE_DIR}/src)
+target_include_directories(di_physics PUBLIC $<BUILD_INTERFACE:${DI_SOURCE_DIR}/src>
+                                             $<INSTALL_INTERFACE:${DI_INSTALL_INCLUDEDIR}>)
 target_link_libraries(di_physics PUBLIC di_motion di_world di_core PRIVATE mujoco::mujoco)

@@ -70,6 +70,7 @@ Execution::~Execution() = default;
 
 Execution::StepResult Execution::step(const std::string& action,
                                       const std::vector<std::string>& args) {
+  result_.refused.reset();  // a refused step is the last one tried, or none
   if (deadline_.expired()) {
     result_.limit_hit = true;
     return {Outcome::kTimeLimit,
@@ -85,6 +86,7 @@ Execution::StepResult Execution::step(const std::string& action,
       return {Outcome::kTimeLimit,
               fmt::format("time limit hit after {} step(s)", result_.plan.size())};
     }
+    result_.refused = RefusedStep{action, args, scene_};
     return {Outcome::kSkillFailed, fmt::format("step {} {} failed: {}", result_.plan.size() + 1,
                                                step_text(action, args), r.reason)};
   }
@@ -93,6 +95,7 @@ Execution::StepResult Execution::step(const std::string& action,
   if (options_.keep_trajectory)
     result_.steps.push_back({action, args, scene_, r.trajectory, r.scene, {}});
   result_.plan.push_back(step_text(action, args));
+  world::Scene before = std::move(scene_);
   scene_ = r.scene;
   return rules_kept();
 }
@@ -128,6 +131,7 @@ Execution::StepResult Execution::physical_step(const std::string& action,
 Execution::StepResult Execution::rules_kept() const {
   for (const TaskRule& rule : problem_.rules) {
     if (auto broken = rule.violated(scene_)) {
+      result_.refused = RefusedStep{action, args, std::move(before)};
       return {Outcome::kRuleBroken, fmt::format("step {} {} breaks the rule: {}",
                                                 result_.plan.size(), result_.plan.back(), *broken)};
     }

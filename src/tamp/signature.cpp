@@ -1,6 +1,35 @@
 #include "tamp/signature.h"
 
+#include <fmt/format.h>
+
 namespace di::tamp {
+
+namespace {
+
+std::vector<std::string> names_of(const std::vector<ElementSignature>& elements) {
+  std::vector<std::string> out;
+  for (const ElementSignature& e : elements)
+    out.push_back(e.name);
+  return out;
+}
+
+}  // namespace
+
+Json names_json(const Signature& signature) {
+  return {{"predicates", names_of(signature.predicates)}, {"actions", names_of(signature.actions)}};
+}
+
+void check_names_json(const JsonField& json, const Signature& signature) {
+  for (const auto& [key, expected] : {std::pair{"predicates", names_of(signature.predicates)},
+                                      std::pair{"actions", names_of(signature.actions)}}) {
+    std::vector<std::string> got;
+    for (const JsonField& name : json[key].elements())
+      got.push_back(name.text());
+    if (got != expected)
+      json[key].fail(fmt::format("made for another vocabulary ({}), this one has ({})",
+                                 fmt::join(got, ", "), fmt::join(expected, ", ")));
+  }
+}
 
 bool Signature::is_a(std::string_view type, std::string_view parameter) const {
   const auto a = types.find_type(type);

@@ -20,19 +20,6 @@ using namespace di::cli_test;
 namespace fs = std::filesystem;
 
 // A scratch directory of its own per test.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name) : dir_(temp_path(name)) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Scratch() { fs::remove_all(dir_); }
-  std::string operator/(const std::string& file) const { return dir_ + "/" + file; }
-
- private:
-  std::string dir_;
-};
-
 std::string infer_with(const std::string& demo, const std::string& rest) {
   return "infer --demo " + demo + " " + rest;  // scores: the shipped estimators
 }
@@ -154,7 +141,7 @@ TEST(Hardening, LimitsExitThreeAndSayWhichLimit) {
 
 // 7 and 8. One validator for every value flag of every subcommand: the same message for the same
 // kind of flag, out-of-range integers refused (never wrapped), and every default in --help.
-TEST(Hardening, OneValidatorForEveryValueFlag) {
+TEST(HardeningSlow, OneValidatorForEveryValueFlag) {
   const std::string plan =
       "plan " + data("blocksworld/domain.pddl") + " " + data("blocksworld/p5.pddl");
   const std::string demo = shipped("demos/stacking-n3-s0.json");
@@ -234,7 +221,7 @@ TEST(Hardening, OneValidatorForEveryValueFlag) {
 
 // 8, continued: the learning and pose-track subcommands check their value flags with the same
 // validator (exit 2 and the FlagSet's message, before any file is read or written).
-TEST(Hardening, LearningAndTrackSubcommandsUseTheOneValidator) {
+TEST(HardeningSlow, LearningAndTrackSubcommandsUseTheOneValidator) {
   const std::string never = temp_path("never-written");
   const std::string dataset = "dataset -o " + never;
   const std::string train = "train --dataset missing.json -o " + never;
