@@ -54,6 +54,7 @@ struct EvaluateFlags {
   int demos_fresh = 2;
   std::string refine = "prior";
   std::string prior;
+  bool physics = false;
   int threads = 0;
   bool resume = false;
   bool json = false;
@@ -133,6 +134,7 @@ int run_evaluate(const EvaluateFlags& f, experiments::MpiChannel* channel) {
   options.refine =
       refine_options(f.refine, f.prior, tamp::Vocabulary::standard().signature()).enabled;
   options.prior_path = f.prior;
+  options.physics = f.physics;
   const experiments::Evaluation evaluation(options);
   const int threads = f.threads > 0 ? f.threads : default_threads();
   const int rank = channel ? channel->rank() : 0;
@@ -353,6 +355,9 @@ void add_evaluate_command(CLI::App& app, int& exit_code) {
   add_refine_options(*flags, f->refine, f->prior);
   flags->count("--threads", f->threads, 0, 1024,
                "Threads per process (0: the cores, divided among the processes of this machine)");
+  cmd->add_flag("--physics", f->physics,
+                "fig4 and table1: solve ours' problems in the physical world (MuJoCo) too, as "
+                "method ours-physics beside the kinematic solves");
   cmd->add_flag("--resume", f->resume, "Go on with DIR/results.json: skip the cells it has");
   flags->json(f->json);
   cmd->callback([f, flags, &exit_code] {

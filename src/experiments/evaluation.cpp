@@ -27,6 +27,8 @@ namespace di::experiments {
 namespace {
 
 constexpr int kDemoObjects = 3;
+// The physical solve of ours' domain (EvaluationOptions::physics).
+constexpr const char* kOursPhysics = "ours-physics";
 constexpr std::uint64_t kDemoSeedOffset = 500;
 constexpr std::uint64_t kValidationSeedOffset = 600;
 // demos: the demonstration of size n, repetition k is seed + 700 + 10 n + k; its fresh problems
@@ -172,7 +174,7 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
       c.method = method;
       c.objects = objects;
       c.seed = o.seed + static_cast<std::uint64_t>(i);
-      if (method == "ours") {
+      if (method == "ours" || method == kOursPhysics) {
         c.validation = q;
         c.depends_on = ours_search(t.name, q);
       }
@@ -183,8 +185,11 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
     }
   };
   if (wanted("fig4")) {
+    std::vector<std::string> methods = {"ours", "bc-logical", "bc-continuous", "bc-hybrid"};
+    if (o.physics)
+      methods.push_back(kOursPhysics);
     for (const auto* t : basic)
-      for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid"})
+      for (const std::string& m : methods)
         for (int n = std::max(o.min_objects, t->min_objects);
              n <= std::min(o.max_objects, t->max_objects); ++n)
           solves("fig4", *t, m, n, o.validation);
@@ -198,9 +203,11 @@ std::vector<EvaluationCell> make_cells(const EvaluationOptions& o,
   }
   if (wanted("table1")) {
     for (const auto* t : composed)
-      for (int n = std::max({3, o.min_objects, t->min_objects});
-           n <= std::min(o.max_objects, t->max_objects); ++n)
-        solves("table1", *t, "ours", n, o.validation);
+      for (const char* m : {"ours", kOursPhysics})
+        if (m == std::string("ours") || o.physics)
+          for (int n = std::max({3, o.min_objects, t->min_objects});
+               n <= std::min(o.max_objects, t->max_objects); ++n)
+            solves("table1", *t, m, n, o.validation);
   }
   if (wanted("demos")) {
     for (const auto* t : every)
@@ -372,6 +379,9 @@ Json EvaluationOptions::protocol_json() const {
   }
   if (!files.empty())
     protocol["task_files"] = files;
+  // Only when asked: the files of kinematic runs, older than the option, resume as they did.
+  if (physics)
+    protocol["physics"] = true;
   return protocol;
 }
 
@@ -528,7 +538,7 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
   }
   const tamp::TampProblem problem = tasks::generate(c.task, c.objects, c.seed);
   tamp::SolveResult solved;
-  if (c.method == "ours") {
+  if (c.method == "ours" || c.method == kOursPhysics) {
     if (!dependency || !(*dependency)["success"].get<bool>()) {
       row["reason"] =
           "the domain search found no domain: " +
@@ -541,6 +551,8 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
     tamp::SolveOptions so;
     so.time_limit = options_.time_limit;
     so.seed = c.seed;
+    if (c.method == kOursPhysics)
+      so.physics = physics::PhysicsOptions{};
     solved = r.solver.solve(domain, problem, so);
   } else {
     const learning::BcPolicy& policy = r.policy(c.task, c.method.substr(3));

@@ -11,6 +11,9 @@
 //          paper's count) and posed only.
 //   fig6   success on fresh problems of the domain Algorithm 1 finds with |Q_v| = 1 … 5.
 //   table1 the composed tasks at 3–9 objects, ours from one demonstration each.
+//   With `physics`, fig4 and table1 also solve each of ours' test problems in the physical world
+//   (method "ours-physics": the same domain, the same problem, every step run in MuJoCo and the
+//   goal read off the settled scene; tamp/physical_check.h), beside the kinematic solve.
 //   scale  ours and the best BC baseline at 10, 12, 15 and 20 objects (within each task's range).
 //   demos  (issue 23) one demonstration of every size of `min_objects`–`max_objects` (within each
 //          task's paper range), `demos_per_size` seeds each, on every task: the domain found, then
@@ -69,6 +72,7 @@ struct EvaluationOptions {
   int demos_per_size = 5;            // demos: seeds per demonstration size, 1–10
   int demos_fresh = 2;               // demos: fresh problems per run and size, 0–10
   bool refine = true;                // the precondition refinement of `ours`
+  bool physics = false;              // fig4 and table1: ours' problems solved physically too
   std::string model_path;            // empty: the shipped relevance estimators
   std::string policy_dir;            // empty: data/models/bc
   std::string prior_path;            // empty: the shipped precondition prior

@@ -120,7 +120,9 @@ PlotPanel rate_panel(const std::string& title, const std::set<int>& xs,
   return p;
 }
 
-const std::vector<std::string> kFig4Methods = {"ours", "bc-logical", "bc-continuous", "bc-hybrid"};
+// ours-physics: ours' domain and problems solved in the physical world (evaluate --physics).
+const std::vector<std::string> kFig4Methods = {"ours", "bc-logical", "bc-continuous", "bc-hybrid",
+                                               "ours-physics"};
 const std::vector<std::string> kFig5Methods = {"ours", "contraction", "hill-climbing", "rib"};
 
 int method_color(const std::string& m) {
@@ -333,8 +335,12 @@ std::vector<EvaluationFigure> evaluation_figures(const std::vector<Json>& rows) 
     const std::set<int> ns = values_of(tallies, "table1", false);
     for (const std::string& task : names) {
       PlotPanel p = rate_panel(task, ns, "objects");
-      p.series.push_back(rate_series(tallies, {"table1", task, "ours", 0, 0}, ns, false, "ours",
-                                     method_color("ours")));
+      for (const char* m : {"ours", "ours-physics"}) {
+        PlotSeries s =
+            rate_series(tallies, {"table1", task, m, 0, 0}, ns, false, m, method_color(m));
+        if (!s.x.empty())
+          p.series.push_back(std::move(s));
+      }
       for (const PaperTable1Row& paper : paper_table1()) {
         if (paper.task != task)
           continue;
@@ -437,7 +443,9 @@ std::string evaluation_report_html(const ResultsFile& results,
     }
     body += "<h2>Fig. 4 — planning success, ours against behaviour cloning</h2>" + figure("fig4") +
             "<p>Success (%) per basic task and object count. The paper gives Fig. 4 as a plot; "
-            "its text claims ours stays above 90 % up to nine objects.</p>" +
+            "its text claims ours stays above 90 % up to nine objects. ours-physics (evaluate "
+            "--physics): the same domains and problems, every step run in MuJoCo and the goal "
+            "read off the settled scene.</p>" +
             table(head, cells);
   }
 
@@ -525,8 +533,14 @@ std::string evaluation_report_html(const ResultsFile& results,
       head.push_back(std::to_string(n));
     std::vector<std::vector<std::string>> cells;
     for (const std::string& task : names) {
-      std::vector<std::string> ours = {task, "ours"}, paper = {"", "paper"};
+      std::vector<std::string> ours = {task, "ours"}, paper = {"", "paper"},
+                               physical = {"", "ours-physics"};
+      bool any_physical = false;
       for (const int n : ns) {
+        const auto physical_it = tallies.find({"table1", task, "ours-physics", 0, n});
+        any_physical = any_physical || physical_it != tallies.end();
+        physical.push_back(physical_it == tallies.end() ? "–"
+                                                        : percent(physical_it->second.rate()));
         const auto it = tallies.find({"table1", task, "ours", 0, n});
         const double rate = it == tallies.end() ? kNaN : it->second.rate();
         ours.push_back(percent(rate));
@@ -542,6 +556,8 @@ std::string evaluation_report_html(const ResultsFile& results,
                           task, n, rate, published, rate - published));
       }
       cells.push_back(std::move(ours));
+      if (any_physical)
+        cells.push_back(std::move(physical));
       // A task the paper does not have (a task file) has no published row.
       if (std::any_of(paper_table1().begin(), paper_table1().end(),
                       [&](const PaperTable1Row& p) { return p.task == task; }))
@@ -583,7 +599,7 @@ std::string evaluation_report_html(const ResultsFile& results,
     double best_rate = -1;
     for (const std::string& m : kFig4Methods) {
       const Tally total = sum_matching(tallies, [&](const Key& k) {
-        return std::get<0>(k) == "fig4" && std::get<2>(k) == m && m != "ours";
+        return std::get<0>(k) == "fig4" && std::get<2>(k) == m && m.rfind("bc-", 0) == 0;
       });
       if (total.tried > 0 && total.rate() > best_rate) {
         best = m;

@@ -15,8 +15,9 @@ constexpr const char* kDroppedPreconditions = "dropped_preconditions";
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = {
-      "ours", "bc-logical", "bc-continuous", "bc-hybrid", "rib", "contraction", "hill-climbing"};
+  static const std::vector<std::string> names = {"ours",          "bc-logical",  "bc-continuous",
+                                                 "bc-hybrid",     "rib",         "contraction",
+                                                 "hill-climbing", "ours-physics"};
   return names;
 }
 

@@ -1,5 +1,7 @@
 #include "tamp/execution.h"
 
+#include <utility>
+
 #include <fmt/format.h>
 
 #include "core/timer.h"
@@ -97,7 +99,7 @@ Execution::StepResult Execution::step(const std::string& action,
   result_.plan.push_back(step_text(action, args));
   world::Scene before = std::move(scene_);
   scene_ = r.scene;
-  return rules_kept();
+  return rules_kept(action, args, std::move(before));
 }
 
 Execution::StepResult Execution::physical_step(const std::string& action,
@@ -118,17 +120,20 @@ Execution::StepResult Execution::physical_step(const std::string& action,
   if (options_.keep_trajectory)
     result_.steps.push_back({action, args, scene_, skill.trajectory, settled, std::move(frames)});
   result_.plan.push_back(step_text(action, args));
-  scene_ = std::move(settled);
+  world::Scene before = std::exchange(scene_, std::move(settled));
   if (!verdict.ok()) {
     result_.physical_failure = std::string(to_string(verdict.failure));
+    result_.refused = RefusedStep{action, args, std::move(before)};
     return {Outcome::kPhysicsFailed,
             fmt::format("step {} {} failed in the physical world: {}", result_.plan.size(),
                         result_.plan.back(), verdict.reason)};
   }
-  return rules_kept();
+  return rules_kept(action, args, std::move(before));
 }
 
-Execution::StepResult Execution::rules_kept() const {
+Execution::StepResult Execution::rules_kept(const std::string& action,
+                                            const std::vector<std::string>& args,
+                                            world::Scene before) {
   for (const TaskRule& rule : problem_.rules) {
     if (auto broken = rule.violated(scene_)) {
       result_.refused = RefusedStep{action, args, std::move(before)};

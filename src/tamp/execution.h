@@ -74,8 +74,10 @@ class Execution {
   // The skill's trajectory run in the physical world, the bodies settled, and the step checked.
   StepResult physical_step(const std::string& action, const std::vector<std::string>& args,
                            const motion::SkillResult& skill);
-  // kRuleBroken when the scene breaks one of the problem's rules, else kDone.
-  StepResult rules_kept() const;
+  // kRuleBroken when the scene the step (action, args) left breaks one of the problem's rules
+  // (the step, with the scene `before` it, is then the refused one), else kDone.
+  StepResult rules_kept(const std::string& action, const std::vector<std::string>& args,
+                        world::Scene before);
 
   const Vocabulary& vocabulary_;
   const TampProblem& problem_;

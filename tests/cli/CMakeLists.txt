@@ -18,3 +18,7 @@ add_dependencies(evaluate_cli_test domain-infer)
 # Every subcommand's declared path flags walked: each input as each output is refused before work.
 di_add_test(io_plan_cli_test SOURCES io_plan_cli_test.cpp LIBS di_cli)
 add_dependencies(io_plan_cli_test domain-infer)
+# The physical world from the command line (solve/record --physics, bench physics): seconds of
+# simulation through the executable, Release only.
+di_add_test(physics_cli_test SOURCES physics_cli_test.cpp LIBS di_core LABEL slow)
+add_dependencies(physics_cli_test domain-infer)

@@ -26,9 +26,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Every experiment and every method, ours-physics included (--physics: fig4's and Table I's
+// problems of ours solved in MuJoCo too).
 const std::string kSmall =
     "evaluate --experiments fig4,fig5,fig6,table1,scale --tasks stacking,cook-and-plate "
-    "--objects 3-4 --problems-per-count 2 --validation-sizes 1,2 --rib-seeds 2 --scale-objects 10";
+    "--objects 3-4 --problems-per-count 2 --validation-sizes 1,2 --rib-seeds 2 --scale-objects 10 "
+    "--physics";
 
 std::string fresh_dir(const std::string& name) {
   const std::string dir = temp_path("evaluate-" + name);

@@ -233,6 +233,60 @@ TEST(EvaluationRun, AnOursSolveWithoutADomainFailsWithTheSearchsReason) {
   FAIL() << "no ours solve";
 }
 
+TEST(EvaluationCells, PhysicsSolvesOursProblemsOfFig4AndTable1AgainWithTheSameDomain) {
+  EvaluationOptions o = small_options();
+  o.experiments = {"fig4", "table1", "fig6"};
+  const Evaluation kinematic(o);
+  for (const EvaluationCell& c : kinematic.cells())
+    EXPECT_NE(c.method, "ours-physics") << c.key;
+  EXPECT_FALSE(o.protocol_json().contains("physics"));  // older results files resume as before
+  o.physics = true;
+  const Evaluation physical(o);
+  EXPECT_EQ(physical.options().protocol_json()["physics"], true);
+  std::map<std::string, const EvaluationCell*> ours;  // experiment/task/n/i -> the kinematic solve
+  for (const EvaluationCell& c : physical.cells())
+    if (c.method == "ours" && !c.is_search())
+      ours[fmt::format("{}/{}/{}/{}", c.experiment, c.task, c.objects, c.seed)] = &c;
+  int twins = 0;
+  for (const EvaluationCell& c : physical.cells()) {
+    if (c.method != "ours-physics")
+      continue;
+    ++twins;
+    EXPECT_TRUE(c.experiment == "fig4" || c.experiment == "table1") << c.key;
+    const auto it = ours.find(fmt::format("{}/{}/{}/{}", c.experiment, c.task, c.objects, c.seed));
+    ASSERT_NE(it, ours.end()) << c.key;
+    EXPECT_EQ(c.depends_on, it->second->depends_on) << c.key;  // the same search's domain
+  }
+  // fig4's stacking and table1's cook-and-plate at 3 and 4 objects, two problems each.
+  EXPECT_EQ(twins, 8);
+  EXPECT_EQ(physical.cells().size(), kinematic.cells().size() + 8);
+}
+
+TEST(EvaluationRun, APhysicsSolveWithTheOracleDomainSucceeds) {
+  EvaluationOptions o = small_options();
+  o.experiments = {"fig4"};
+  o.tasks = {"stacking"};
+  o.physics = true;
+  const Evaluation e(o);
+  for (std::size_t c = 0; c < e.cells().size(); ++c) {
+    const EvaluationCell& cell = e.cells()[c];
+    if (cell.method != "ours-physics")
+      continue;
+    // The search's row stands in for Algorithm 1's: the oracle domain, which it finds.
+    Json search = {{"cell", "search"},
+                   {"success", true},
+                   {"reason", ""},
+                   {"domain_set", "oracle"},
+                   {"domain", read_file(DI_SOURCE_DIR "/data/domains/stacking.pddl")}};
+    const Json row = e.run(c, &search);
+    EXPECT_TRUE(row["success"].get<bool>()) << row.dump();
+    EXPECT_EQ(row["method"], "ours-physics");
+    EXPECT_GT(row["motion_queries"].get<int>(), 0);
+    return;
+  }
+  FAIL() << "no ours-physics solve";
+}
+
 // The MPI job's stand-in: ranks as threads of this process, exchanging messages through queues.
 class LoopbackHub {
  public:
@@ -504,10 +558,12 @@ TEST(ResultsFiles, EveryMutationOfAFileLoadsOrIsAnInputError) {
 TEST(EvaluationFigures, EachExperimentWithRowsHasAFigureAndTheReportShowsThemAll) {
   std::vector<Json> rows;
   for (int n = 3; n <= 4; ++n) {
-    for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid"})
+    for (const char* m : {"ours", "bc-logical", "bc-continuous", "bc-hybrid", "ours-physics"})
       rows.push_back(sample_row(fmt::format("fig4/{}/{}", m, n), "fig4", "stacking", m, n, true));
     rows.push_back(
         sample_row(fmt::format("t/{}", n), "table1", "cook-and-plate", "ours", 8, n == 3));
+    rows.push_back(
+        sample_row(fmt::format("tp/{}", n), "table1", "cook-and-plate", "ours-physics", 8, false));
     rows.push_back(
         sample_row(fmt::format("scale/{}", n), "scale", "stacking", "ours", 10 + n, true));
     Json f6 = sample_row(fmt::format("fig6/{}", n), "fig6", "stacking", "ours", 3, true);
@@ -538,6 +594,9 @@ TEST(EvaluationFigures, EachExperimentWithRowsHasAFigureAndTheReportShowsThemAll
   EXPECT_NE(html.find("cook-and-plate at 8 objects: 50 % against the paper's 40 % (+10 points)"),
             std::string::npos);
   EXPECT_NE(html.find("data-figures-loaded"), std::string::npos);
+  // The physical rows beside the kinematic ones: fig4's line and Table I's row of ours-physics.
+  EXPECT_NE(html.find("<td>stacking</td><td>ours-physics</td><td>100</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td></td><td>ours-physics</td><td>0</td>"), std::string::npos);
 }
 
 RC_GTEST_PROP(WilsonInterval, HoldsTheObservedRateWithinZeroAndOne, ()) {
