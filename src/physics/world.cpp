@@ -202,6 +202,7 @@ struct PhysicsWorld::Impl {
     Stopwatch clock;
     const double cpu0 = thread_cpu_seconds();
     m->opt.noslip_iterations = gripping ? options.noslip_iterations : 0;
+    const double started_at = d->time;  // MuJoCo resets the time with the state when it diverges
     mj_step1(m, d);
     control();
     mj_step2(m, d);
@@ -213,8 +214,8 @@ struct PhysicsWorld::Impl {
       drop_off_table();
     if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
         d->warning[mjWARN_BADQVEL].number > 0)
-      throw std::runtime_error(
-          fmt::format("physics: the simulation diverged at {:.3f} s (MuJoCo reset it)", d->time));
+      throw std::runtime_error(fmt::format(
+          "physics: the simulation diverged at {:.3f} s (MuJoCo reset it)", started_at));
     if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0)
       throw std::runtime_error("physics: MuJoCo's contact or constraint buffer is full");
   }

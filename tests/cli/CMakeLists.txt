@@ -21,4 +21,6 @@ add_dependencies(io_plan_cli_test domain-infer)
 # The physical world from the command line (solve/record --physics, bench physics): seconds of
 # simulation through the executable, Release only.
 di_add_test(physics_cli_test SOURCES physics_cli_test.cpp LIBS di_core LABEL slow)
-add_dependencies(physics_cli_test domain-infer)
+if(TARGET physics_cli_test)  # not in the sanitized build, which builds unit tests only
+  add_dependencies(physics_cli_test domain-infer)
+endif()
