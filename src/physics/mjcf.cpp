@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace {
 // body that leaves the table can stop meeting it alone (and meet the floor instead: until then
 // the floor, a plane, would cost a contact test per body geom in every step).
 constexpr int kRobot = 1, kTable = kTableBit, kFloor = kFloorBit, kSupport = 8, kWall = 16,
-              kBox = 32, kCylinder = 64, kPad = 128;
+              kBox = 32, kCylinder = 64, kPad = 128, kGrip = 256;
 // Not the table: the arm's links stay well above it (its base stands on it, welded), and each
 // would cost a contact test against the plane in every step.
 constexpr int kRobotMeets = kSupport | kWall;
@@ -23,8 +24,11 @@ constexpr int kRobotMeets = kSupport | kWall;
 // (cylinder_pads): MuJoCo 2.2.2 collides a cylinder with a box or another cylinder by MPR, one
 // contact point per pair, on which a cylinder standing on a flat face rocks, and with a plane
 // through a triangle of three points on its rim (the pads meet the table too). The cylinder itself
-// meets the robot, the walls and the table (lying on its side, it rolls).
-constexpr int kCylinderMeets = kRobot | kTable | kWall;
+// meets the walls and the table (lying on its side, it rolls), and the robot through its grip
+// slabs (cylinder_grip_slabs): with the cylinder itself, MPR's one point per finger wandered along
+// the line each finger touches it on, and light discs and pens turned and slid out of the fingers.
+constexpr int kCylinderMeets = kTable | kWall;
+constexpr int kGripMeets = kRobot;
 constexpr int kPadMeets = kTable | kSupport | kWall | kPad;
 constexpr int kBoxMeets = kRobot | kTable | kSupport | kWall | kBox | kPad;
 
@@ -93,8 +97,9 @@ struct RobotWriter {
     if (j.kind != world::RobotJoint::Kind::Fixed) {
       const bool slide = j.kind == world::RobotJoint::Kind::Prismatic;
       // Finger joints: damped so that a finger pushed with the grip force moves at finger_speed
-      // (MuJoCo's Euler integrator takes joint damping implicitly), with a reflected inertia that
-      // keeps the stiff finger servo stable at the timestep.
+      // (MuJoCo's Euler integrator takes joint damping implicitly; PhysicsWorld scales it with the
+      // force of each grasp), with a reflected inertia that keeps the stiff finger servo stable at
+      // the timestep.
       const double damping = slide ? options.grip_force / options.finger_speed : 0.0;
       const double armature = slide ? 1.0 : 0.1;
       out += fmt::format(
@@ -137,6 +142,18 @@ std::vector<world::PlacedShape> cylinder_pads(const world::Body& body) {
   return out;
 }
 
+std::vector<world::PlacedShape> cylinder_grip_slabs(const world::Body& body) {
+  const double r = body.radius(), h = body.height();
+  const double thickness = std::min(kGripSlabThickness, r / 2);
+  // Corners on the circle: the slabs lie within the cylinder.
+  const double length = 2 * std::sqrt(r * r - thickness * thickness / 4);
+  std::vector<world::PlacedShape> out;
+  for (int k = 0; k < kGripSlabs; ++k)
+    out.push_back({world::Shape::box(length, thickness, h),
+                   world::make_pose(0, 0, 0, k * std::numbers::pi / kGripSlabs)});
+  return out;
+}
+
 std::string body_element(int body) {
   return fmt::format("b{}", body);
 }
@@ -156,6 +173,11 @@ double body_mass(const world::Body& body, const PhysicsOptions& options) {
 
 double body_friction(const world::Body& body, const PhysicsOptions& options) {
   return positive_property(body, "friction", options.body_friction);
+}
+
+double grip_force(const world::Body& body, const PhysicsOptions& options) {
+  constexpr double kGravity = 9.81;  // m/s^2, MuJoCo's default
+  return std::min(options.grip_force, options.grip_weights * kGravity * body_mass(body, options));
 }
 
 std::string scene_mjcf(const world::Robot& robot, const world::Scene& scene,
@@ -228,6 +250,12 @@ std::string scene_mjcf(const world::Robot& robot, const world::Scene& scene,
             "conaffinity=\"{}\"/>\n",
             body_element(b), k++, shape_attributes(pad.shape), frame_attributes(pad.origin),
             friction, kPad, kPadMeets);
+      for (const world::PlacedShape& slab : cylinder_grip_slabs(body))
+        x += fmt::format(
+            "      <geom name=\"{}_{}\" {} {} mass=\"1e-6\" friction=\"{}\" contype=\"{}\" "
+            "conaffinity=\"{}\"/>\n",
+            body_element(b), k++, shape_attributes(slab.shape), frame_attributes(slab.origin),
+            friction, kGrip, kGripMeets);
     }
     x += "    </body>\n";
   }

@@ -6,7 +6,8 @@
 //
 // Contacts: the robot does not collide with itself (the motion planner keeps its links apart); the
 // table and fixtures collide with the robot and the bodies; bodies collide with everything, a
-// cylinder through pads where it stands (cylinder_pads); a floor 0.75 m below the table's top
+// cylinder through pads where it stands (cylinder_pads) and through slabs where the robot touches
+// it (cylinder_grip_slabs); a floor 0.75 m below the table's top
 // catches what falls off it.
 #pragma once
 
@@ -38,10 +39,23 @@ inline constexpr int kTableBit = 2, kFloorBit = 4;
 std::vector<world::PlacedShape> cylinder_pads(const world::Body& body);
 inline constexpr double kPadThickness = 0.002;  // metres
 
+// The grip slabs of a cylinder: kGripSlabs thin boxes across its diameter, its full height, turned
+// by 180 / kGripSlabs degrees from one to the next (a star within it, its corners on its circle),
+// through which it meets the robot: MuJoCo collides a box with a box by faces and edges, several
+// points per pair, so that a finger holds a disc or a pen along the whole line it touches it on.
+// At any yaw the fingers close to within 2 % of the cylinder's diameter (cos 11.25 degrees).
+std::vector<world::PlacedShape> cylinder_grip_slabs(const world::Body& body);
+inline constexpr int kGripSlabs = 8;
+inline constexpr double kGripSlabThickness = 0.004;  // metres, at most half the radius
+
 // A body's mass: its "mass" property when positive, else options.body_density times its volume.
 double body_mass(const world::Body& body, const PhysicsOptions& options);
 // A body's sliding friction: its "friction" property when positive, else options.body_friction.
 double body_friction(const world::Body& body, const PhysicsOptions& options);
+
+// The force (N) each finger grips `body` with: options.grip_weights times its weight, at most
+// options.grip_force.
+double grip_force(const world::Body& body, const PhysicsOptions& options);
 
 // The model's MJCF. The robot stands at scene.robot.base; joint values are not part of the model.
 std::string scene_mjcf(const world::Robot& robot, const world::Scene& scene,

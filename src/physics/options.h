@@ -40,9 +40,17 @@ struct PhysicsOptions {
   double acceleration_scale = 1.0;
   double carry_velocity_scale = 0.5;
   double carry_acceleration_scale = 0.5;
-  // The gripper: each finger pushes with at most grip_force (N) and moves at most finger_speed
-  // (m/s, set by the fingers' damping).
+  // The gripper: each finger pushes with grip_weights times the weight of the body it closes on,
+  // at most grip_force (N), and moves at most finger_speed (m/s, set by the fingers' damping).
+  // Not the full force on everything: MuJoCo's contacts are soft in proportion to the masses they
+  // act on (solref is mass-normalised), so 30 N pushed the fingers 3.5 mm into each side of a
+  // 10.8 g pen (7.3 mm between them, for 14 mm), and the one contact point MuJoCo 2.2.2 found
+  // between a finger and the pen's side wandered along the line they touch on, spinning the pen
+  // in the fingers at 50-100 rad/s until the simulation diverged (issue 26: labeling n=5 seed 2).
+  // The grip slabs of round bodies (physics/mjcf.h) fix the wandering point; either fix alone
+  // keeps that pen held.
   double grip_force = 30.0;
+  double grip_weights = 30.0;
   double finger_speed = 0.08;
   // Settled: every free body slower than these (m/s, rad/s) for settle_quiet seconds; at least
   // settle_min, at most settle_cap simulated seconds. The fingers have closed (or opened) when

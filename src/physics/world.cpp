@@ -131,6 +131,7 @@ struct PhysicsWorld::Impl {
   double finger_kp = 0.0;
   JointReference reference;
   bool gripping = false;        // the fingers push closed with the grip force
+  double grip = 0.0;            // the force of the fingers (N): the grasp's, else the most
   double finger_target = 0.04;  // else each finger's opening (m)
 
   // The body the fingers closed on and its pose in the tool frame then.
@@ -191,11 +192,21 @@ struct PhysicsWorld::Impl {
     for (int i = 0; i < world::kArmDof; ++i)
       d->ctrl[arm[i].actuator] =
           force[static_cast<std::size_t>(arm[i].dof)] + d->qfrc_bias[arm[i].dof];
-    for (const Joint& f : fingers) {
-      const double g = options.grip_force;
-      d->ctrl[f.actuator] =
-          gripping ? -g : std::clamp(finger_kp * (finger_target - d->qpos[f.qpos]), -g, g);
-    }
+    for (const Joint& f : fingers)
+      d->ctrl[f.actuator] = gripping ? -grip
+                                     : std::clamp(finger_kp * (finger_target - d->qpos[f.qpos]),
+                                                  -options.grip_force, options.grip_force);
+  }
+
+  // Grips `body` (-1: nothing in particular) with its grip force, the fingers damped to close at
+  // finger_speed under it; or opens them (the full force).
+  void set_grip(bool closed, int body) {
+    gripping = closed;
+    grip = closed && body >= 0
+               ? grip_force(scene.bodies.at(static_cast<std::size_t>(body)), options)
+               : options.grip_force;
+    for (const Joint& f : fingers)
+      m->dof_damping[f.dof] = grip / options.finger_speed;
   }
 
   void step() {
@@ -405,8 +416,9 @@ PhysicsWorld::PhysicsWorld(const world::Robot& robot, const world::Scene& scene,
     w.d->qpos[f.qpos] = scene.robot.gripper / 2;
   w.reference.q = scene.robot.joints;
   w.finger_target = scene.robot.gripper / 2;
+  w.set_grip(false, -1);
   if (scene.robot.attached) {
-    w.gripping = true;
+    w.set_grip(true, scene.robot.attached->body);
     w.grasped = scene.robot.attached->body;
     w.grasped_in_tcp = scene.robot.attached->tcp_to_body;
   }
@@ -477,7 +489,7 @@ ExecutionReport PhysicsWorld::execute(const motion::Trajectory& trajectory,
         break;
       }
       case motion::TrajectorySegment::Kind::Grasp: {
-        w.gripping = true;
+        w.set_grip(true, seg.body);
         const double t0 = w.d->time;
         double quiet = 0.0;
         while (w.d->time - t0 < w.options.gripper_cap && quiet < w.options.settle_quiet) {
@@ -495,7 +507,7 @@ ExecutionReport PhysicsWorld::execute(const motion::Trajectory& trajectory,
       case motion::TrajectorySegment::Kind::Release: {
         if (w.grasped >= 0 && w.held() != w.grasped && report.lost < 0)
           report.lost = w.grasped;
-        w.gripping = false;
+        w.set_grip(false, -1);
         w.grasped = -1;
         w.finger_target = seg.gripper / 2;
         const double t0 = w.d->time;

@@ -101,7 +101,9 @@ TEST(PhysicsGeometry, TheModelHasTheCollisionCheckersShapesAtTheirPoses) {
           ++seen["body"];
           break;
         }
-        // A cylinder's pads lie within it, flush with its bottom and top faces.
+        // A cylinder's pads (shapes 1 and 2) and grip slabs (the others) lie within it, the pads
+        // flush with its bottom and top faces, the slabs its full height with their corners on
+        // its circle.
         ASSERT_NE(b.kind, Body::Kind::Box);
         const world::Pose local = b.pose.inverse() * g.pose;
         for (int corner = 0; corner < 8; ++corner) {
@@ -113,7 +115,13 @@ TEST(PhysicsGeometry, TheModelHasTheCollisionCheckersShapesAtTheirPoses) {
           EXPECT_LE(std::abs(c.z()), b.height() / 2 + 1e-9) << b.name;
         }
         EXPECT_NEAR(std::abs(local.translation().z()) + g.shape.size.z() / 2, b.height() / 2, 1e-9);
-        ++seen["pad"];
+        if (k > 2) {
+          EXPECT_NEAR(g.shape.size.z(), b.height(), 1e-9) << b.name;
+          EXPECT_NEAR(std::hypot(g.shape.size.x(), g.shape.size.y()) / 2, b.radius(), 1e-9);
+          ++seen["slab"];
+        } else {
+          ++seen["pad"];
+        }
         break;
       }
       case GeomOwner::Kind::Robot: {
@@ -137,6 +145,7 @@ TEST(PhysicsGeometry, TheModelHasTheCollisionCheckersShapesAtTheirPoses) {
   EXPECT_EQ(seen["fixture"], fixture_shapes);  // 5 + 1 + 1 + 0 + 5
   EXPECT_EQ(seen["body"], 3);
   EXPECT_EQ(seen["pad"], 4);  // two per cylinder
+  EXPECT_EQ(seen["slab"], 2 * kGripSlabs);
   EXPECT_EQ(seen["robot"], robot_shapes);
 }
 

@@ -1,8 +1,15 @@
 // Execution in the physical world (SolveOptions::physics): a plan is solved on settled physical
 // states, and a step whose settled state lacks its effects fails with what happened.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "core/rng.h"
 #include "motion/grasp.h"
+#include "physics/mjcf.h"
 #include "tamp/physical_check.h"
 #include "tamp/solver.h"
 #include "tasks/tasks.h"
@@ -127,6 +134,72 @@ TEST(PhysicalExecution, AGraspThatSlipsFailsThePickWithSlipped) {
       << r.reason;
   // What failed is recorded as having run: the world moved on.
   EXPECT_EQ(r.plan.size(), 1u);
+}
+
+// The lightest and the thinnest body each task's generator makes (over its sizes and a few
+// seeds): picked, carried 30 cm and put down on an empty table, every one is held without
+// slipping, and lands where it was put, upright. (A 10.8 g pen squeezed by the full grip force
+// made the simulation diverge: issue 26, labeling n=5 seed 2.)
+TEST(PhysicalExecution, TheLightestAndThinnestBodiesOfEveryGeneratorAreHeldCarriedAndReleased) {
+  const physics::PhysicsOptions options;
+  std::vector<Body> extremes;
+  const auto add = [&](const Body& b) {
+    for (const Body& e : extremes)
+      if (e.kind == b.kind && e.extents.isApprox(b.extents, 1e-9) &&
+          std::abs(physics::body_mass(e, options) - physics::body_mass(b, options)) < 1e-9)
+        return;
+    extremes.push_back(b);
+  };
+  for (const tasks::TaskInfo& t : tasks::task_list()) {
+    std::optional<Body> lightest, thinnest;
+    for (const int n : {t.min_objects, std::min(9, t.max_objects)}) {
+      for (std::uint64_t seed = 0; seed < 3; ++seed) {
+        for (const Body& b : tasks::generate(t.name, n, seed).scene.bodies) {
+          if (!lightest || physics::body_mass(b, options) < physics::body_mass(*lightest, options))
+            lightest = b;
+          if (!thinnest || b.extents.minCoeff() < thinnest->extents.minCoeff())
+            thinnest = b;
+        }
+      }
+    }
+    ASSERT_TRUE(lightest && thinnest) << t.name;
+    add(*lightest);
+    add(*thinnest);
+  }
+  // The pen (10.8 g, 1.4 cm across) and the smallest disc (8.6 g) among them.
+  EXPECT_GE(extremes.size(), 3u);
+  const world::Robot robot = world::Robot::panda();
+  for (Body b : extremes) {
+    SCOPED_TRACE(fmt::format("{} ({:.1f} g, {:.1f} x {:.1f} cm)", b.name,
+                             1000 * physics::body_mass(b, options), 100 * b.extents.x(),
+                             100 * b.extents.z()));
+    Scene s = world::make_empty_scene(robot.home());
+    b.pose = world::make_pose(0.45, -0.15, s.table.top() + b.height() / 2, 0.3);
+    s.bodies = {b};
+    Rng rng(3);
+    motion::MotionPlanner planner;
+    motion::SkillContext context{robot, planner, rng};
+    physics::PhysicsWorld world(robot, s, options);
+    ASSERT_TRUE(world.settle().settled);
+    const motion::SkillResult pick = motion::pick(world.scene(), b.name, context);
+    ASSERT_TRUE(pick.ok()) << pick.reason;
+    const physics::ExecutionReport picked = world.execute(pick.trajectory);
+    world.settle();
+    ASSERT_TRUE(picked.grasp_held);
+    ASSERT_EQ(world.held_body(), 0);
+    const motion::SkillResult place =
+        motion::place_on_table(world.scene(), 0.45, 0.15, 0.0, context);
+    ASSERT_TRUE(place.ok()) << place.reason;
+    const physics::ExecutionReport carried = world.execute(place.trajectory);
+    EXPECT_TRUE(world.settle().settled);
+    EXPECT_LT(carried.slip, 0.005);
+    EXPECT_EQ(carried.lost, -1);
+    const Body& end = world.scene().bodies[0];
+    const Body& meant = place.scene.bodies[0];
+    EXPECT_EQ(world.held_body(), -1);
+    EXPECT_LT((end.pose.translation() - meant.pose.translation()).norm(), 0.005);
+    EXPECT_GT(end.pose.linear()(2, 2), std::cos(5.0 * std::numbers::pi / 180));
+  }
 }
 
 TEST(PhysicalExecution, TheCheckFindsEffectsMissingAndGoalsBroken) {
