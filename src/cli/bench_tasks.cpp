@@ -21,18 +21,21 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
   options.replans = flags.replans;
   if (flags.physics)
     options.physics = physics::PhysicsOptions{};
-  int failures = 0;
-  // Failures by what happened: a physical failure's reason (tamp::PhysicalFailure), a limit, or
-  // "not physical" (a skill or the task planner failed, or the goal was false at the end).
+  int failures = 0, internal_errors = 0;
+  // Failures by what happened: an internal error (a bug, the problem's row says which), a physical
+  // failure's reason (tamp::PhysicalFailure), a limit, or "not physical" (a skill or the task
+  // planner failed, or the goal was false at the end).
   std::map<std::string, int> failures_by_reason;
   Json failed = Json::array();
   const tasks::TasksBenchResult r = tasks::run_tasks_benchmark(
       tamp::Vocabulary::standard(), options, [&](const tasks::ProblemOutcome& o) {
         if (!(o.success && o.valid_plan)) {
           ++failures;
-          const std::string kind = o.physical_failure.empty()
-                                       ? (o.limit_hit ? "limit" : "not physical")
-                                       : o.physical_failure;
+          const std::string kind = o.internal_error              ? "internal error"
+                                   : !o.physical_failure.empty() ? o.physical_failure
+                                   : o.limit_hit                 ? "limit"
+                                                                 : "not physical";
+          internal_errors += o.internal_error ? 1 : 0;
           ++failures_by_reason[kind];
           failed.push_back({{"task", o.task},
                             {"objects", o.objects},
@@ -81,7 +84,7 @@ int run_tasks_bench(const TasksBenchFlags& flags) {
     for (const auto& [kind, count] : failures_by_reason)
       fmt::print("  {} failed: {}\n", count, kind);
   }
-  return failures == 0 ? kExitSuccess : kExitNegative;
+  return internal_errors > 0 ? kExitInternalError : failures == 0 ? kExitSuccess : kExitNegative;
 }
 
 }  // namespace di::cli

@@ -19,7 +19,8 @@ struct TasksBenchFlags {
   bool physics = false;
 };
 
-// Runs the grid; exit 0 when every problem is solved, 1 otherwise.
+// Runs the grid; exit 0 when every problem is solved, 4 when a problem stopped on an internal
+// error (after the whole grid, that problem counted as failed), else 1.
 int run_tasks_bench(const TasksBenchFlags& flags);
 
 }  // namespace di::cli

@@ -1,7 +1,11 @@
 #include "tasks/benchmark.h"
 
-#include <algorithm>
+#include <fmt/format.h>
 
+#include <algorithm>
+#include <exception>
+
+#include "core/error.h"
 #include "core/timer.h"
 #include "pddl/validator.h"
 #include "tamp/solver.h"
@@ -17,6 +21,27 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+ProblemOutcome outcome_or_internal_error(const tamp::TampSolver& solver, const std::string& task,
+                                         int objects, std::uint64_t seed,
+                                         const TasksBenchOptions& options) {
+  Stopwatch clock;
+  try {
+    return run_oracle_problem(solver, task, objects, seed, options.time_limit, options.replans,
+                              options.physics);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    ProblemOutcome out;
+    out.task = task;
+    out.objects = objects;
+    out.seed = seed;
+    out.time_s = clock.seconds();
+    out.internal_error = true;
+    out.reason = fmt::format("internal error (a bug in domain-infer): {}", e.what());
+    return out;
+  }
 }
 
 }  // namespace
@@ -80,8 +105,8 @@ TasksBenchResult run_tasks_benchmark(const tamp::Vocabulary& vocabulary,
     for (int n = std::max(options.min_objects, info.min_objects);
          n <= std::min(options.max_objects, info.max_objects); ++n) {
       for (int s = 0; s < options.problems; ++s) {
-        ProblemOutcome o = run_oracle_problem(solver, info.name, n, static_cast<std::uint64_t>(s),
-                                              options.time_limit, options.replans, options.physics);
+        ProblemOutcome o =
+            outcome_or_internal_error(solver, info.name, n, static_cast<std::uint64_t>(s), options);
         ++summary.problems;
         if (o.success && o.valid_plan)
           ++summary.solved;

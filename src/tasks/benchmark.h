@@ -43,6 +43,9 @@ struct ProblemOutcome {
   std::string reason;
   std::string physical_failure;  // tamp::SolveResult's, with physics
   double simulated_s = 0.0;
+  // The solve stopped on an error of domain-infer's own (a bug: the reason says which), not on
+  // the problem: run_tasks_benchmark counts it as this problem's failure and goes on.
+  bool internal_error = false;
 };
 
 struct TaskSummary {
@@ -68,7 +71,9 @@ ProblemOutcome run_oracle_problem(const tamp::TampSolver& solver, const std::str
                                   int replans = 0,
                                   const std::optional<physics::PhysicsOptions>& physics = {});
 
-// The grid, solved with `vocabulary`'s classifiers and skills and the shipped Panda.
+// The grid, solved with `vocabulary`'s classifiers and skills and the shipped Panda. A problem
+// whose solve throws (but for an InputError: the task itself is wrong) is that problem's failure,
+// with internal_error and the error as its reason; the grid goes on.
 TasksBenchResult run_tasks_benchmark(
     const tamp::Vocabulary& vocabulary, const TasksBenchOptions& options,
     const std::function<void(const ProblemOutcome&)>& progress = {});

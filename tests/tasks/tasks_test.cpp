@@ -242,6 +242,42 @@ constexpr int kSeedsPerCount = 3;
 constexpr int kSeedsPerCount = 10;
 #endif
 
+// A problem that stops on an error of domain-infer's own (here the simulation diverging, with a
+// negative timestep, in every problem) is that problem's failed row, with the error as its
+// reason, and the grid goes on to the next.
+TEST(TasksBenchmark, AProblemsInternalErrorIsItsFailedRowAndTheGridGoesOn) {
+  TasksBenchOptions options;
+  options.tasks = {"stacking"};
+  options.min_objects = options.max_objects = 2;
+  options.problems = 2;
+  options.physics = physics::PhysicsOptions{};
+  options.physics->timestep = -0.005;
+  int reported = 0;
+  const TasksBenchResult r = run_tasks_benchmark(tamp::Vocabulary::standard(), options,
+                                                 [&](const ProblemOutcome&) { ++reported; });
+  EXPECT_EQ(reported, 2);
+  ASSERT_EQ(r.problems.size(), 2u);
+  for (const ProblemOutcome& o : r.problems) {
+    EXPECT_TRUE(o.internal_error);
+    EXPECT_FALSE(o.success);
+    EXPECT_EQ(o.task, "stacking");
+    EXPECT_EQ(o.objects, 2);
+    EXPECT_NE(
+        o.reason.find("internal error (a bug in domain-infer): physics: the simulation diverged"),
+        std::string::npos)
+        << o.reason;
+  }
+  EXPECT_EQ(r.problems[1].seed, 1u);
+  ASSERT_EQ(r.tasks.size(), 1u);
+  EXPECT_EQ(r.tasks[0].problems, 2);
+  EXPECT_EQ(r.tasks[0].solved, 0);
+  // The same grid without the fault solves both.
+  options.physics->timestep = physics::PhysicsOptions{}.timestep;
+  const TasksBenchResult fine = run_tasks_benchmark(tamp::Vocabulary::standard(), options);
+  EXPECT_EQ(fine.tasks[0].solved, 2);
+  EXPECT_FALSE(fine.problems[0].internal_error);
+}
+
 class OracleGrid : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OracleGrid, SolvesTenProblemsAtEveryObjectCount) {
