@@ -62,6 +62,13 @@ class Deadline {
   }
   bool expired() const { return interruption_signal() != 0 || (finite_ && Clock::now() >= end_); }
   bool finite() const { return finite_; }
+  // This deadline `s` seconds later (never stays never).
+  Deadline later_by(double s) const {
+    Deadline d = *this;
+    if (finite_)
+      d.end_ += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+    return d;
+  }
   // The earlier of two deadlines.
   static Deadline earliest(const Deadline& a, const Deadline& b) {
     if (!a.finite_)

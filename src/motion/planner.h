@@ -77,6 +77,8 @@ class MotionPlanner {
   const QueryStats& stats() const { return stats_; }
   void reset_stats() { stats_ = {}; }
   const PlannerOptions& options() const { return options_; }
+  // Moves the deadline of the queries to come (PlannerOptions::deadline).
+  void set_deadline(const Deadline& deadline) { options_.deadline = deadline; }
 
  private:
   PlannerOptions options_;

@@ -48,7 +48,8 @@ Execution::Execution(const Vocabulary& vocabulary, const world::Robot& robot,
     : vocabulary_(vocabulary),
       problem_(problem),
       options_(options),
-      deadline_(Deadline::earliest(Deadline::after_seconds(options.time_limit), options.deadline)),
+      limit_(Deadline::after_seconds(options.time_limit)),
+      deadline_(Deadline::earliest(limit_, options.deadline)),
       rng_(options.seed),
       motion_planner_([&] {
         motion::PlannerOptions m = options.motion;
@@ -65,7 +66,13 @@ Execution::Execution(const Vocabulary& vocabulary, const world::Robot& robot,
     result_.physics_s += clock.seconds();
     result_.simulated_s = physics_->simulated_seconds();
     result_.slept_s = physics_->slept_seconds();
+    discount_simulation();
   }
+}
+
+void Execution::discount_simulation() {
+  deadline_ = Deadline::earliest(limit_.later_by(result_.physics_s), options_.deadline);
+  motion_planner_.set_deadline(Deadline::earliest(options_.motion.deadline, deadline_));
 }
 
 Execution::~Execution() = default;
@@ -115,6 +122,7 @@ Execution::StepResult Execution::physical_step(const std::string& action,
   result_.physics_s += clock.seconds();
   result_.simulated_s = physics_->simulated_seconds();
   result_.slept_s = physics_->slept_seconds();
+  discount_simulation();
   const PhysicalVerdict verdict =
       check_physical_step(vocabulary_, problem_, {scene_, skill.scene, settled, report});
   if (options_.keep_trajectory)

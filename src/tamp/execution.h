@@ -82,8 +82,12 @@ class Execution {
   const Vocabulary& vocabulary_;
   const TampProblem& problem_;
   const SolveOptions& options_;
+  // After a simulation: the time limit moved on by the time simulating took (SolveOptions).
+  void discount_simulation();
+
   Stopwatch clock_;
-  Deadline deadline_;
+  Deadline limit_;     // options.time_limit from the start
+  Deadline deadline_;  // the earlier of limit_ (moved on by the simulations) and options.deadline
   Rng rng_;
   motion::MotionPlanner motion_planner_;
   motion::SkillContext context_;

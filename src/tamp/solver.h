@@ -30,7 +30,10 @@ namespace di::tamp {
 
 struct SolveOptions {
   int replans = 0;
-  double time_limit = 30.0;  // seconds for the whole solve: planning and execution
+  // Seconds for the whole solve: planning and execution. With physics, the simulation's own time
+  // is not counted (it grows with the plan's length, each step's bounded by its trajectory and the
+  // settle and gripper caps): the limit bounds the deciding, as it does kinematically.
+  double time_limit = 30.0;
   // The caller's deadline (a domain search's budget, a command's): the solve stops there as at its
   // own time limit, also inside the task planner and the motion planner.
   Deadline deadline = Deadline::never();
