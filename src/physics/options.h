@@ -40,6 +40,13 @@ struct PhysicsOptions {
   double acceleration_scale = 1.0;
   double carry_velocity_scale = 0.5;
   double carry_acceleration_scale = 0.5;
+  // While carrying, the tool turns at most this fast (rad/s, on average along each straight
+  // joint-space segment). A body held by friction alone creeps in
+  // the fingers when they turn: the contacts hold velocities, not positions, and each step's
+  // integration moves the body along a chord of the fingers' arc, some omega * v * timestep per
+  // second (issue 26: Hanoi's largest discs and cooking's food crept 1-2.5 cm down and across the
+  // fingers while the hand swung at 2.8 rad/s, and fell out).
+  double carry_turn_rate = 1.0;
   // The gripper: each finger pushes with grip_weights times the weight of the body it closes on,
   // at most grip_force (N), and moves at most finger_speed (m/s, set by the fingers' damping).
   // Not the full force on everything: MuJoCo's contacts are soft in proportion to the masses they

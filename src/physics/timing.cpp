@@ -21,9 +21,12 @@ JointLimits scaled_limits(const world::Robot& robot, double velocity_scale,
   return out;
 }
 
-TimedPath::TimedPath(const motion::Path& path, const JointLimits& limits) {
+TimedPath::TimedPath(const motion::Path& path, const JointLimits& limits,
+                     std::span<const double> turns, double max_turn_rate) {
   if (path.empty())
     throw std::invalid_argument("TimedPath: empty path");
+  if (!turns.empty() && turns.size() + 1 != path.size())
+    throw std::invalid_argument("TimedPath: not one turn per segment");
   if (!((limits.velocity.array() > 0).all() && (limits.acceleration.array() > 0).all()))
     throw std::invalid_argument("TimedPath: every velocity and acceleration limit must be > 0");
   last_ = path.back();
@@ -44,6 +47,8 @@ TimedPath::TimedPath(const motion::Path& path, const JointLimits& limits) {
     }
     if (!std::isfinite(v))
       continue;  // a segment of zero length
+    if (!turns.empty() && turns[i] > 1e-12)
+      v = std::min(v, max_turn_rate / turns[i]);
     p.accel = a;
     if (v * v / a >= 1.0) {
       // Triangular: accelerate over half the segment, decelerate over the other half.

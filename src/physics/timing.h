@@ -5,6 +5,8 @@
 // blending that would cut corners).
 #pragma once
 
+#include <limits>
+#include <span>
 #include <vector>
 
 #include "motion/planner.h"
@@ -36,8 +38,11 @@ struct JointReference {
 
 class TimedPath {
  public:
-  // Throws std::invalid_argument for an empty path or limits that are not all > 0.
-  TimedPath(const motion::Path& path, const JointLimits& limits);
+  // Throws std::invalid_argument for an empty path or limits that are not all > 0. With `turns`
+  // (one per segment: how far the tool turns along it, radians), no segment turns the tool faster
+  // than max_turn_rate (rad/s) on average.
+  TimedPath(const motion::Path& path, const JointLimits& limits, std::span<const double> turns = {},
+            double max_turn_rate = std::numeric_limits<double>::infinity());
   double duration() const { return end_times_.empty() ? 0.0 : end_times_.back(); }
   // The reference at time t (clamped to [0, duration()]: at rest at either end).
   JointReference at(double t) const;

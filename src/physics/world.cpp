@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -348,6 +349,26 @@ struct PhysicsWorld::Impl {
     reference = {q, world::JointVector::Zero(), world::JointVector::Zero()};
   }
 
+  // How far the tool turns along each segment of `path` (radians: the sum of the turns between
+  // kTurnSamples + 1 evenly spaced configurations along it, so that a segment that turns the tool
+  // one way and back, or about the base, counts).
+  std::vector<double> tool_turns(const motion::Path& path) const {
+    constexpr int kTurnSamples = 16;
+    std::vector<double> out;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      double turn = 0.0;
+      Eigen::Matrix3d last = robot.tcp_pose(path[i]).linear();
+      for (int k = 1; k <= kTurnSamples; ++k) {
+        const world::JointVector q = path[i] + (path[i + 1] - path[i]) * k / kTurnSamples;
+        const Eigen::Matrix3d now = robot.tcp_pose(q).linear();
+        turn += Eigen::AngleAxisd(last.transpose() * now).angle();
+        last = now;
+      }
+      out.push_back(turn);
+    }
+    return out;
+  }
+
   void hold_still() {
     reference.qd.setZero();
     reference.qdd.setZero();
@@ -464,7 +485,10 @@ ExecutionReport PhysicsWorld::execute(const motion::Trajectory& trajectory,
       case motion::TrajectorySegment::Kind::Move: {
         if (seg.path.empty())
           break;
-        const TimedPath timed(seg.path, w.gripping ? w.carry_limits : w.limits);
+        const std::vector<double> turns =
+            w.gripping ? w.tool_turns(seg.path) : std::vector<double>{};
+        const TimedPath timed(seg.path, w.gripping ? w.carry_limits : w.limits, turns,
+                              w.options.carry_turn_rate);
         const double t0 = w.d->time;
         if (w.can_sleep_through(seg.path)) {
           // Nothing can touch anything: the bodies rest while the arm goes (drawn on its way).

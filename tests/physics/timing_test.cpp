@@ -63,6 +63,22 @@ TEST(TimedPath, TakesTheTimeOfTheSlowestJoint) {
   EXPECT_NEAR(TimedPath({a, a, b, b}, unit_limits()).duration(), 2 * std::sqrt(0.125), 1e-12);
 }
 
+// A segment that turns the tool by 2 rad takes at least 2 s at 1 rad/s; one that turns it by
+// nothing keeps the joints' own pace.
+TEST(TimedPath, KeepsTheToolsTurnWithinItsRate) {
+  const JointVector a = JointVector::Zero(), b = JointVector::Constant(0.5), c = b * 2;
+  const TimedPath free({a, b, c}, unit_limits());
+  const double turns[] = {2.0, 0.0};
+  const TimedPath slow({a, b, c}, unit_limits(), turns, 1.0);
+  EXPECT_LT(free.duration(), 3.0);
+  EXPECT_NEAR(slow.duration() - free.duration(), 2.0 - free.duration() / 2, 0.3);
+  EXPECT_GE(slow.duration(), 2.0 + free.duration() / 2 - 1e-9);
+  // At its cruise, the first segment's parameter moves at 1/2 per second: the tool at 1 rad/s.
+  EXPECT_NEAR(slow.at(1.2).qd.norm() / (b - a).norm(), 0.5, 1e-9);
+  const double one[] = {1.0};
+  EXPECT_THROW(TimedPath({a, b, c}, unit_limits(), one, 1.0), std::invalid_argument);
+}
+
 TEST(TimedPath, RefusesAnEmptyPathAndLimitsThatAreNotPositive) {
   EXPECT_THROW(TimedPath({}, unit_limits()), std::invalid_argument);
   JointLimits zero = unit_limits();
