@@ -119,10 +119,11 @@ struct PhysicsWorld::Impl {
   };
   Joint arm[world::kArmDof];
   std::vector<Joint> fingers;
-  std::vector<int> body_ids;    // MuJoCo body of each scene body
-  std::vector<int> body_dofs;   // first dof of its free joint
-  std::vector<int> body_qpos;   // and its first position
-  std::vector<char> off_table;  // its centre has left the table's footprint
+  std::vector<int> body_ids;        // MuJoCo body of each scene body
+  std::vector<int> body_dofs;       // first dof of its free joint
+  std::vector<int> body_qpos;       // and its first position
+  std::vector<char> off_table;      // its centre has left the table's footprint
+  std::vector<int> table_affinity;  // each geom's conaffinity as the model has it
   std::vector<GeomOwner> geom_owner;
   std::vector<int> geom_body;    // scene body of each MuJoCo geom, -1 for others
   std::vector<int> geom_finger;  // finger (index into fingers) of each geom, -1 for others
@@ -233,20 +234,25 @@ struct PhysicsWorld::Impl {
   }
 
   // The table's top is a plane without edges: a body whose centre has left its footprint no longer
-  // meets it, and falls.
+  // meets it, and falls; one whose centre is back over it, above its top (carried out over the
+  // edge and back: labeling n=9 seed 1's pen fell through the table where it was put down), meets
+  // it again.
   void drop_off_table() {
     const world::Pose to_table = scene.table.pose.inverse();
     for (std::size_t b = 0; b < body_ids.size(); ++b) {
-      if (off_table[b])
-        continue;
       const Eigen::Vector3d local = to_table * body_pose(static_cast<int>(b)).translation();
-      if (std::abs(local.x()) <= scene.table.extents.x() / 2 &&
-          std::abs(local.y()) <= scene.table.extents.y() / 2)
+      const bool over = std::abs(local.x()) <= scene.table.extents.x() / 2 &&
+                        std::abs(local.y()) <= scene.table.extents.y() / 2;
+      const bool off = off_table[b] ? !(over && local.z() > 0) : !over;
+      if (off == static_cast<bool>(off_table[b]))
         continue;
-      off_table[b] = 1;
+      off_table[b] = off ? 1 : 0;
       const int first = m->body_geomadr[body_ids[b]], count = m->body_geomnum[body_ids[b]];
-      for (int g = first; g < first + count; ++g)
-        m->geom_conaffinity[g] = (m->geom_conaffinity[g] & ~kTableBit) | kFloorBit;
+      for (int g = first; g < first + count; ++g) {
+        const int model = table_affinity[static_cast<std::size_t>(g)];
+        if (model & kTableBit)
+          m->geom_conaffinity[g] = off ? (model & ~kTableBit) | kFloorBit : model;
+      }
     }
   }
 
@@ -396,6 +402,7 @@ PhysicsWorld::PhysicsWorld(const world::Robot& robot, const world::Scene& scene,
       w.geom_body[static_cast<std::size_t>(g)] = w.geom_owner.back().index;
   }
   w.geom_finger.assign(static_cast<std::size_t>(w.m->ngeom), -1);
+  w.table_affinity.assign(w.m->geom_conaffinity, w.m->geom_conaffinity + w.m->ngeom);
   int arm = 0;
   for (std::size_t l = 0; l < robot.links().size(); ++l) {
     const world::RobotLink& link = robot.links()[l];

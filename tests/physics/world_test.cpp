@@ -80,6 +80,36 @@ TEST_F(PhysicsWorldTest, ABodyThatLeavesTheTableFallsToTheFloor) {
   EXPECT_LT(world.scene().bodies[0].pose.translation().z(), s.table.top() - 0.5);
 }
 
+// Carried out beyond the table's edge and back, a body meets the table again where it is put
+// down (labeling n=9 seed 1: the pen, swung behind the robot, fell through the table).
+TEST_F(PhysicsWorldTest, ABodyCarriedBeyondTheTablesEdgeAndBackIsPutDownOnIt) {
+  Scene s = empty;
+  s.bodies.push_back(block("b0", 0.45, -0.15, 0.0, 0.3));
+  PhysicsWorld world(robot, s);
+  world.settle();
+  const Scene grasped = run(world, motion::pick(world.scene(), "b0", context));
+  ASSERT_TRUE(grasped.holding(0));
+  // Behind the robot's base, past the table's back edge (x = -0.25).
+  world::Pose behind = world::tcp_world(grasped, robot, grasped.robot.joints);
+  behind.translation() = Eigen::Vector3d(-0.4, 0.0, 0.35);
+  world::CollisionChecker& checker = context.checker_for(grasped);
+  const auto q =
+      motion::solve_ik(context, checker, grasped, behind, grasped.robot.joints, nullptr, 30);
+  ASSERT_TRUE(q);
+  motion::SkillBuilder out(grasped, context);
+  ASSERT_TRUE(out.move_to(*q, "out")) << out.last_problem();
+  const Scene beyond = run(world, out.succeed());
+  ASSERT_TRUE(beyond.holding(0));
+  ASSERT_LT(beyond.bodies[0].pose.translation().x(),
+            s.table.pose.translation().x() - s.table.extents.x() / 2);
+  const motion::SkillResult put = motion::place_on_table(beyond, 0.45, 0.15, 0.0, context);
+  const Scene down = run(world, put);
+  EXPECT_FALSE(down.holding(0));
+  EXPECT_NEAR(world::bottom_z(down.bodies[0]), s.table.top(), 0.003);
+  EXPECT_LT((down.bodies[0].pose.translation() - put.scene.bodies[0].pose.translation()).norm(),
+            0.005);
+}
+
 TEST_F(PhysicsWorldTest, ATowerOfFivePlacedByTheSkillsStillStandsAfterFiveSeconds) {
   Scene s = empty;
   const double spots[5][2] = {{0.45, 0.0}, {0.45, 0.2}, {0.55, -0.2}, {0.35, -0.25}, {0.6, 0.2}};
