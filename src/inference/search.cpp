@@ -86,7 +86,9 @@ class Run {
   std::string plus(Element e) const { return "+" + describe(signature(), e); }
   std::string minus(Element e) const { return "-" + describe(signature(), e); }
 
-  // The contraction stage: D_optm = d; try removing each element in `order` once.
+  // The contraction stage: D_optm = d; try removing each element in `order` once. Taking a
+  // predicate out may loosen preconditions: that test also runs the plans only the looser domain
+  // admits (TestOptions::loosened_from).
   void contract(DomainSet d, const std::vector<Element>& order) {
     current = d;
     current_solved = true;
@@ -94,7 +96,13 @@ class Run {
       if (!current.contains(e))
         continue;
       DomainSet perturbed = current.without(e);
-      if (test(perturbed, "contract", minus(e)).solved)
+      std::optional<BuiltDomain> tighter;
+      TestOptions test_options;
+      if (e.is_predicate()) {
+        tighter = builder_.build(current, dropped);
+        test_options.loosened_from = &tighter->domain;
+      }
+      if (test(perturbed, "contract", minus(e), test_options).solved)
         current = std::move(perturbed);
     }
   }
@@ -159,9 +167,20 @@ void run_ours(Run& run, const Scores& scores, const RefineOptions& refine) {
       run.dropped = std::move(*found);
     return found.has_value();
   };
-  run.current = d;
-  TestOutcome outcome = run.test(d, "initial", "");
+  // A domain of the expansion is tested with the plans that the expansion's last domain (every
+  // element still to come added) rejects: a solve that relies on a precondition D lacks yet.
   std::size_t next = 0;
+  const auto expansion_test = [&](const std::string& stage, const std::string& change) {
+    DomainSet last = d;
+    for (std::size_t k = next; k < priority.size(); ++k)
+      last.insert(priority[k]);
+    const BuiltDomain tighter = run.builder().build(last, run.dropped);
+    TestOptions test_options;
+    test_options.loosened_from = &tighter.domain;
+    return run.test(d, stage, change, test_options);
+  };
+  run.current = d;
+  TestOutcome outcome = expansion_test("initial", "");
   while (!outcome.solved) {
     if (refiner && refiner->should_refine(d, outcome) && refined(d))
       break;
@@ -177,7 +196,7 @@ void run_ours(Run& run, const Scores& scores, const RefineOptions& refine) {
     Element e = priority[next++];
     d.insert(e);
     run.current = d;
-    outcome = run.test(d, "expand", run.plus(e));
+    outcome = expansion_test("expand", run.plus(e));
     element_list.push_back(e);
   }
   run.contract(d, element_list);

@@ -21,6 +21,12 @@
 //     bound to fail because a validation problem has no task plan that any domain of the
 //     expansion could give it, the precondition atoms that block it are found and left out; with
 //     options.refine.enabled = false the search is Algorithm 1 exactly.
+//     Loosening plans (beyond the paper; tamp_tester.h): each domain of the expansion is tested
+//     against the expansion's last domain (D with every element of L added), so that the TAMP
+//     tester also runs, per problem, one plan of another order of the grounding that the last
+//     domain rejects: with three items, the planner's first plan need not use what D lacks.
+//   Every method's contraction tests the removal of a predicate against the domain it is taken
+//     out of in the same way.
 //   kRib (random initial, blind): ω = each element of P ∪ A independently with probability
 //     `rib_inclusion` (seeded); while not solved, add a uniformly random element outside ω; then
 //     contract over ω's elements in a random (seeded) order. Scores are not used.

@@ -1,6 +1,7 @@
 #include "inference/tamp_tester.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -20,6 +21,36 @@ void add_costs(const tamp::SolveResult& r, TestOutcome& outcome) {
 
 bool contains(const std::vector<pddl::Plan>& plans, const pddl::Plan& plan) {
   return std::find(plans.begin(), plans.end(), plan) != plans.end();
+}
+
+// Whether `tighter` admits `plan` (of `domain`, for `problem`) from `problem`'s initial scene to
+// its goal: the plan is carried over by action and object names.
+bool admits(const tamp::Vocabulary& vocabulary, const pddl::Domain& tighter,
+            const pddl::Domain& domain, const tamp::TampProblem& problem, const pddl::Problem& task,
+            const pddl::Plan& plan) {
+  const std::optional<pddl::Problem> tight_task =
+      tamp::initial_planning_problem(vocabulary, tighter, problem);
+  if (!tight_task)
+    return false;
+  std::unordered_map<std::string, pddl::ObjectId> objects;
+  for (int o = 0; o < pddl::object_count(tighter, *tight_task); ++o)
+    objects.emplace(pddl::object_at(tighter, *tight_task, o).name, o);
+  pddl::Plan carried;
+  for (const pddl::PlanStep& step : plan) {
+    const std::optional<pddl::ActionId> action =
+        tighter.find_action(domain.actions[static_cast<std::size_t>(step.action)].name);
+    if (!action)
+      return false;
+    pddl::PlanStep out{*action, {}};
+    for (const pddl::ObjectId o : step.args) {
+      const auto it = objects.find(pddl::object_at(domain, task, o).name);
+      if (it == objects.end())
+        return false;
+      out.args.push_back(it->second);
+    }
+    carried.push_back(std::move(out));
+  }
+  return pddl::validate(tighter, *tight_task, carried).valid;
 }
 
 }  // namespace
@@ -75,35 +106,7 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
   strict.deadline = options.deadline;
   // Per problem, the plans executed successfully so far in this test; the first is the planner's.
   std::vector<std::vector<pddl::Plan>> executed(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (options.deadline.expired()) {
-      outcome.timed_out = true;
-      break;
-    }
-    const tamp::TampProblem& problem = problems_[i];
-    tamp::SolveResult r = solver_.solve(domain, problem, strict);
-    ++outcome.problems_tried;
-    add_costs(r, outcome);
-    if (r.success) {
-      ++outcome.problems_solved;
-      executed[i].push_back(std::move(r.executed));
-      continue;
-    }
-    if (options.deadline.expired()) {  // the search's budget, not this problem, ended the solve
-      outcome.timed_out = true;
-      break;
-    }
-    outcome.limit_hit = outcome.limit_hit || r.limit_hit;
-    if (outcome.failure.empty()) {
-      outcome.failure = problem.name + ": " + r.reason;
-      note_failure(outcome, i, r);
-    }
-    if (options.stop_at_first_failure)
-      break;
-  }
-
-  // The further plans, only for a candidate that solved all of Q_v with the planner's first.
-  bool stop = outcome.timed_out || outcome.problems_solved < problem_count();
+  bool stop = false;
   std::vector<char> failed(n, 0);
   // Executes `plan` on problem i (without one, solves it under `solve`), unless it was executed
   // already; a failure fails the problem.
@@ -137,6 +140,67 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
       outcome.timed_out = stop = true;
     return stop;
   };
+
+  // In a test against a tighter domain (TestOptions::loosened_from), right after problem i's first
+  // plan: the first plan of a further order that the tighter domain rejects, if any.
+  auto loosening_plan = [&](std::size_t i) {
+    std::optional<pddl::Problem> task;
+    for (int k = options_.tie_breakings; k < kLooseningOrders; ++k) {
+      if (time_is_up() || failed[i])
+        return;
+      tamp::SolveOptions tie_broken = strict;
+      tie_broken.planner_tie_breaking_seed =
+          options_.tie_breaking_seed + static_cast<std::uint64_t>(k - 1);
+      ++outcome.planner_calls;
+      const std::optional<pddl::Plan> plan =
+          tamp::initial_task_plan(solver_.vocabulary(), domain, problems_[i], tie_broken);
+      if (!plan)
+        continue;  // the first plan ran: the problem has one, this order did not find it in time
+      if (!task)
+        task = tamp::initial_planning_problem(solver_.vocabulary(), domain, problems_[i]);
+      if (admits(solver_.vocabulary(), *options.loosened_from, domain, problems_[i], *task, *plan))
+        continue;
+      run(i, plan, tie_broken,
+          fmt::format("under tie-breaking {} (seed {}), a plan a domain with more preconditions "
+                      "rejects",
+                      k + 1, *tie_broken.planner_tie_breaking_seed));
+      return;
+    }
+  };
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (options.deadline.expired()) {
+      outcome.timed_out = true;
+      break;
+    }
+    const tamp::TampProblem& problem = problems_[i];
+    tamp::SolveResult r = solver_.solve(domain, problem, strict);
+    ++outcome.problems_tried;
+    add_costs(r, outcome);
+    if (r.success) {
+      ++outcome.problems_solved;
+      executed[i].push_back(std::move(r.executed));
+      if (options.loosened_from)
+        loosening_plan(i);
+      if (outcome.timed_out || (failed[i] && options.stop_at_first_failure))
+        break;
+      continue;
+    }
+    if (options.deadline.expired()) {  // the search's budget, not this problem, ended the solve
+      outcome.timed_out = true;
+      break;
+    }
+    outcome.limit_hit = outcome.limit_hit || r.limit_hit;
+    if (outcome.failure.empty()) {
+      outcome.failure = problem.name + ": " + r.reason;
+      note_failure(outcome, i, r);
+    }
+    if (options.stop_at_first_failure)
+      break;
+  }
+
+  // The further plans, only for a candidate that solved all of Q_v with the planner's first.
+  stop = stop || outcome.timed_out || outcome.problems_solved < problem_count();
 
   for (int k = 1; k < options_.tie_breakings; ++k) {
     tamp::SolveOptions tie_broken = strict;

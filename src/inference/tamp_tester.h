@@ -20,10 +20,22 @@
 //     (unstack b1 b2) instead of (unstack b1 b0) is refused ("it is not on it").
 //   - tie-breakings (`tie_breakings` K, default 1: off): the planner's plans under K − 1 seeded
 //     random orders of the successors (planner::Options::tie_breaking_seed).
-// The further plans run only when the planner's first plans solved all of Q_v, so a candidate that
-// fails costs exactly what it cost before; a plan already executed on the problem is not executed
-// again (execution is a function of the plan, the scene and the skills' seed, which all plans
-// share); a domain that binds every parameter has no rebound plan and pays nothing extra.
+//   - a loosening plan (only in a test with TestOptions::loosened_from: a contraction step that
+//     took a predicate out, or a domain of the expansion tested against the expansion's last one):
+//     the planner's plans under the seeded orders up to kLooseningOrders that K does not run, in
+//     turn, until one that the tighter domain rejects; that one is executed, right after the
+//     problem's first plan (at most one per problem). The planner's first plan often does not use
+//     what a missing precondition allows: in cook-and-plate without `clear`, three items are
+//     stacked in the order the grounding lists them, and only another order stacks onto an item
+//     still on the stove, which the world refuses. A plan the tighter domain admits is not
+//     executed (it costs no query): the missing preconditions did not make it possible. The
+//     tighter domain's own test need not have run it either, so this is a targeted check, not a
+//     proof that the looser domain is right.
+// The tie-breakings and rebound plans run only when the planner's first plans solved all of Q_v, so
+// a candidate that fails costs what it cost before (but for the loosening plans of the problems
+// before the one it fails); a plan already executed on the problem is not executed again
+// (execution is a function of the plan, the scene and the skills' seed, which all plans share); a
+// domain that binds every parameter has no rebound plan and pays nothing extra.
 //
 // Why these defaults (measured with `bench generalisation`, README): on the unstacking domain
 // without `on` and 3-block validation towers, the planner names the right ?y under every
@@ -46,6 +58,9 @@ namespace di::inference {
 // What `infer` and the benchmarks use (see above).
 inline constexpr int kDefaultTieBreakings = 1;
 inline constexpr int kDefaultReboundPlans = 1;
+// The orders of the grounding (the planner's own first) a test with TestOptions::loosened_from
+// draws plans from.
+inline constexpr int kLooseningOrders = 3;
 
 // The plans valid under `domain` from `problem`'s initial state to its goal that differ from
 // `plan` in exactly one argument of one step, an argument of a parameter that no precondition of

@@ -35,6 +35,12 @@ struct TestOptions {
   // The search's wall-time budget: a tester checks it between problems (and may inside one) and,
   // when it has passed, stops with timed_out set. Its answer is then unknown, not a failure.
   Deadline deadline = Deadline::never();
+  // A domain with more preconditions than the candidate's, which the search could have chosen
+  // instead: the set a contraction step took a predicate out of, or the last domain of the
+  // expansion. The TAMP tester then also executes the plans that further orders of the grounding
+  // give and that this domain rejects: a looser precondition the planner's first plan did not use
+  // is untested (tamp_tester.h). Null: none.
+  const pddl::Domain* loosened_from = nullptr;
 };
 
 // A step of a validation problem's execution that the world refused (a skill failed on it, or it

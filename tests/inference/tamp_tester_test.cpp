@@ -2,6 +2,8 @@
 // candidate domains tested by strict TAMP solves.
 #include "inference/tamp_tester.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "core/data_dir.h"
@@ -320,6 +322,82 @@ TEST(TampSearch, ATwoBlockStackingDemonstrationIsRefinedToADomainThatBuildsTallT
   ASSERT_EQ(result.refinement.dropped.size(), 1u);
   EXPECT_EQ(result.refinement.dropped[0].atom, on_table);
   TampTester fresh(vocabulary(), tasks::generate_many("stacking", 9, 2, 5000));
+  const TestOutcome outcome = fresh.test(result.domain_set, result.domain);
+  EXPECT_TRUE(outcome.solved) << outcome.failure << "\n"
+                              << to_string(signature(), result.domain_set);
+}
+
+// Cook-and-plate without `clear`: the planner's plan for three items stacks them in the order the
+// grounding lists them and passes; another order stacks onto an item still on the stove, which the
+// world refuses (at 18 items the first plan does that too). A test against the domain with `clear`
+// runs the plans of further orders that it rejects, and fails; a test against a domain that rejects
+// none of them costs what the plain test costs, but for the planner calls.
+TEST(TampTester, ATestAgainstATighterDomainRunsThePlansOnlyTheLooserOneAdmits) {
+  DomainBuilder builder(signature(), {recorded("cook-and-plate", 3, 0)});
+  const DomainSet with_clear = domain_set_of(signature(), tasks::oracle_domain("cook-and-plate"));
+  const DomainSet without_clear =
+      with_clear.without(Element::predicate(*signature().find_predicate("clear")));
+  ASSERT_NE(with_clear, without_clear);
+  const pddl::Domain tight = builder.build(with_clear).domain;
+  const pddl::Domain loose = builder.build(without_clear).domain;
+  const auto validation = tasks::generate_many(
+      "cook-and-plate", tasks::default_validation_objects("cook-and-plate"), 3, 1000);
+  const TestOutcome lucky =
+      TampTester(vocabulary(), validation, {.memoize = true}).test(without_clear, loose);
+  EXPECT_TRUE(lucky.solved) << lucky.failure;
+
+  TestOptions against_tight;
+  against_tight.loosened_from = &tight;
+  const TestOutcome caught = TampTester(vocabulary(), validation, {.memoize = true})
+                                 .test(without_clear, loose, against_tight);
+  EXPECT_FALSE(caught.solved);
+  EXPECT_NE(caught.failure.find("a domain with more preconditions rejects"), std::string::npos)
+      << caught.failure;
+  EXPECT_NE(caught.failure.find("covered"), std::string::npos) << caught.failure;
+  ASSERT_TRUE(caught.refused);
+  EXPECT_EQ(caught.refused->action, "take-out");
+
+  // Against itself: no plan of another order is rejected, so none runs.
+  const TestOutcome plain =
+      TampTester(vocabulary(), validation, {.memoize = true}).test(with_clear, tight);
+  TestOptions against_itself;
+  against_itself.loosened_from = &tight;
+  const TestOutcome same = TampTester(vocabulary(), validation, {.memoize = true})
+                               .test(with_clear, tight, against_itself);
+  ASSERT_TRUE(plain.solved) << plain.failure;
+  EXPECT_TRUE(same.solved) << same.failure;
+  EXPECT_EQ(same.motion_queries, plain.motion_queries);
+  EXPECT_EQ(same.memoized_motion_queries, plain.memoized_motion_queries);
+  EXPECT_EQ(same.planner_calls,
+            plain.planner_calls + (kLooseningOrders - 1) * static_cast<int>(validation.size()));
+}
+
+// The search on the same demonstration, with scores that leave `clear` out of the first domain and
+// put it first among the rest: that domain solves Q_v under the planner's plans, and a plan of
+// another order that the expansion's last domain rejects fails it in the world; the search goes on
+// to add `clear` and keeps it through the contraction. The domain stacks 18 items.
+TEST(TampSearch, CookAndPlateKeepsClearWhichOnlyAnotherOrderOfThreeItemsShowsIsNeeded) {
+  DomainBuilder builder(signature(), {recorded("cook-and-plate", 3, 0)});
+  const DomainSet oracle = domain_set_of(signature(), tasks::oracle_domain("cook-and-plate"));
+  const int clear = *signature().find_predicate("clear");
+  Scores scores =
+      scores_around(signature(), oracle.without(Element::predicate(clear)), 0.85, 0.15, 0, 0);
+  scores.predicates[static_cast<std::size_t>(clear)] = 0.3;
+  const auto validation = tasks::generate_many(
+      "cook-and-plate", tasks::default_validation_objects("cook-and-plate"), 3, 1000);
+  TampTester tester(vocabulary(), validation, {.memoize = true});
+  const SearchResult result = search(builder, &scores, tester);
+  ASSERT_TRUE(result.solved) << result.failure;
+  EXPECT_TRUE(result.domain_set.contains_predicate(clear))
+      << to_string(signature(), result.domain_set);
+  const bool first_solve_lacked_clear =
+      std::any_of(result.trace.begin(), result.trace.end(), [&](const TraceEntry& t) {
+        return (t.stage == "initial" || t.stage == "expand") && !t.set.contains_predicate(clear) &&
+               t.outcome.failure.find("a domain with more preconditions rejects") !=
+                   std::string::npos;
+      });
+  EXPECT_TRUE(first_solve_lacked_clear);
+  TampTester fresh(vocabulary(), tasks::generate_many("cook-and-plate", 18, 1, 5000));
   const TestOutcome outcome = fresh.test(result.domain_set, result.domain);
   EXPECT_TRUE(outcome.solved) << outcome.failure << "\n"
                               << to_string(signature(), result.domain_set);
