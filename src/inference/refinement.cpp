@@ -126,16 +126,41 @@ int Refiner::first_unplannable(const DomainSet& set, const std::vector<Precondit
   return -1;
 }
 
+std::vector<PreconditionAtom> Refiner::candidates(const DomainSet& set) const {
+  std::vector<PreconditionAtom> out;
+  for (const int a : set.actions())
+    for (const LiftedAtom& l : builder_.precondition(a))
+      if (set.contains_predicate(l.predicate) && !builder_.deletes({a, l}))
+        out.push_back({a, l});
+  return out;
+}
+
+bool Refiner::plannable_without_candidates(const DomainSet& set) {
+  std::vector<PreconditionAtom> open;
+  for (const PreconditionAtom& c : candidates(set))
+    if (set.predicates() != needed_predicates_ || !find_atom(needed_, c))
+      open.push_back(c);
+  return first_unplannable(set, open) < 0;
+}
+
+std::optional<int> Refiner::action_that_unblocks(const DomainSet& set,
+                                                 std::span<const Element> later) {
+  if (!lacks_an_action_ || !tried(set))
+    return std::nullopt;
+  for (const Element e : later)
+    if (!e.is_predicate() && !set.contains(e) && builder_.instance_count(e.index) > 0 &&
+        plannable_without_candidates(set.with(e)))
+      return e.index;
+  return std::nullopt;
+}
+
 std::optional<std::vector<PreconditionAtom>> Refiner::refine(const DomainSet& set) {
   const tamp::Signature& sig = builder_.signature();
   tried_.push_back(set);
   report_.ran = true;
   ++report_.attempts;
-  std::vector<PreconditionAtom> candidates;
-  for (const int a : set.actions())
-    for (const LiftedAtom& l : builder_.precondition(a))
-      if (set.contains_predicate(l.predicate) && !builder_.deletes({a, l}))
-        candidates.push_back({a, l});
+  lacks_an_action_ = false;
+  const std::vector<PreconditionAtom> candidates = this->candidates(set);
 
   // What the world showed to be needed holds while the predicates stay the same: a predicate
   // added since may be what the refused step really lacked.
@@ -167,6 +192,7 @@ std::optional<std::vector<PreconditionAtom>> Refiner::refine(const DomainSet& se
       if (!find_atom(needed, c))
         open.push_back(c);
     if (open.empty()) {
+      lacks_an_action_ = needed.empty();  // D itself has no plan (the trigger): as at step 2
       return fail(needed.empty()
                       ? "no precondition atom of the domain can be dropped (every one is made "
                         "false by its action)"
@@ -174,6 +200,7 @@ std::optional<std::vector<PreconditionAtom>> Refiner::refine(const DomainSet& se
                         "the world refused a step without it");
     }
     if (const int p = first_unplannable(set, open); p >= 0) {
+      lacks_an_action_ = true;
       return fail(fmt::format(
           "validation problem {} has no task plan even without all {} precondition atom(s) "
           "that their actions keep true, so none of them is what blocks it",

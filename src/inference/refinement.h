@@ -42,6 +42,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,16 @@ class Refiner {
   // One attempt at `set`: the dropped atoms of a domain that solves Q_v, or nullopt.
   std::optional<std::vector<PreconditionAtom>> refine(const DomainSet& set);
 
+  // When the attempt at `set` failed at step 2 (some problem of Q_v has no task plan even without
+  // every candidate atom, or there is no candidate at all): the first action of `later` (the rest
+  // of the priority list) that `set` with it added gives every problem a task plan once the
+  // candidates are dropped, by task- planner calls only. Adding a predicate cannot do that (it adds
+  // preconditions only, and its own kept-true atoms are candidates), so the expansion, bound to
+  // fail without the refinement, can add that action next rather than every element before it,
+  // which the contraction would then have to test out one by one (search.h). nullopt: no attempt at
+  // `set`, or it failed otherwise, or no single action does it.
+  std::optional<int> action_that_unblocks(const DomainSet& set, std::span<const Element> later);
+
   double plausibility(const PreconditionAtom& atom) const;
   const RefinementReport& report() const { return report_; }
 
@@ -147,6 +158,10 @@ class Refiner {
   // The first problem of Q_v (checked from the last one found without a plan) for which `set`
   // without `dropped` has no task plan, or -1 when all have one.
   int first_unplannable(const DomainSet& set, const std::vector<PreconditionAtom>& dropped);
+  // Step 1's candidates at `set` (before the needed atoms are taken out).
+  std::vector<PreconditionAtom> candidates(const DomainSet& set) const;
+  // Whether every problem of Q_v has a task plan with `set` without its open candidates.
+  bool plannable_without_candidates(const DomainSet& set);
 
   const DomainBuilder& builder_;
   Tester& tester_;
@@ -159,6 +174,7 @@ class Refiner {
   std::vector<NeededPrecondition> needed_;
   std::vector<int> needed_predicates_;
   int hint_ = 0;
+  bool lacks_an_action_ = false;  // the last attempt failed at step 2 or had no candidate
 };
 
 }  // namespace di::inference

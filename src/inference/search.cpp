@@ -193,6 +193,16 @@ void run_ours(Run& run, const Scores& scores, const RefineOptions& refine) {
         run.result.failure += "; precondition refinement: " + refiner->report().failure;
       return;
     }
+    // Bound to fail without the refinement, and its attempt at d lacked an action: that action
+    // comes next (refinement.h, Refiner::action_that_unblocks).
+    if (refiner) {
+      if (const std::optional<int> a =
+              refiner->action_that_unblocks(d, std::span(priority).subspan(next))) {
+        const auto it = std::find(priority.begin() + static_cast<std::ptrdiff_t>(next),
+                                  priority.end(), Element::action(*a));
+        std::rotate(priority.begin() + static_cast<std::ptrdiff_t>(next), it, it + 1);
+      }
+    }
     Element e = priority[next++];
     d.insert(e);
     run.current = d;

@@ -189,6 +189,46 @@ TEST_F(RefinementTest, ACoincidentalAtomOfANeededPredicateInAnyRoleOfAnyActionIs
   EXPECT_EQ(refined_actions, (std::set<std::string>{"pick-up", "put-down", "stack", "unstack"}));
 }
 
+// Bound to fail without the refinement, and lacking the action it needs: the expansion adds that
+// action next (Refiner::action_that_unblocks) rather than every better-scored distractor before
+// it, which the contraction would then test out one by one.
+TEST_F(RefinementTest, TheActionARefinementLacksComesBeforeTheDistractorsScoredAboveIt) {
+  Scores scores = oracle_scores(sig, 0.85, 0.15, 0.0, 0);
+  set_score(sig, scores, "unstack", 0.2);
+  const std::vector<std::string> distractors = {"painted", "paint", "dry", "wet", "push"};
+  for (std::size_t k = 0; k < distractors.size(); ++k)
+    set_score(sig, scores, distractors[k], 0.45 - 0.03 * static_cast<double>(k));
+  const PreconditionAtom coincidence = atom_of(sig, "unstack", "ontable", {1});
+  const std::optional<demo::LogicalTrajectory> demo =
+      with_coincidence(demonstration(world), sig, coincidence);
+  ASSERT_TRUE(demo);
+  const SearchResult plain = run({*demo}, scores, false);
+  ASSERT_FALSE(plain.solved);
+  const SearchResult with = run({*demo}, scores, true);
+  ASSERT_TRUE(with.solved) << with.failure;
+  EXPECT_EQ(with.domain_set, oracle) << to_string(sig, with.domain_set);
+  ASSERT_EQ(with.refinement.dropped.size(), 1u);
+  EXPECT_EQ(with.refinement.dropped[0].atom, coincidence);
+  EXPECT_TRUE(solves_fresh(with));
+  const auto first_expansion =
+      std::find_if(with.trace.begin(), with.trace.end(),
+                   [](const TraceEntry& t) { return t.stage == "expand"; });
+  ASSERT_NE(first_expansion, with.trace.end());
+  EXPECT_EQ(first_expansion->change, "+action unstack");
+  const auto element = [&](const std::string& name) {
+    const std::optional<int> p = sig.find_predicate(name);
+    return p ? Element::predicate(*p) : Element::action(*sig.find_action(name));
+  };
+  for (const TraceEntry& t : with.trace)
+    for (const std::string& name : distractors)
+      EXPECT_FALSE(t.set.contains(element(name))) << name << " in " << to_string(sig, t.set);
+  // Algorithm 1's order added every distractor first: each was in some test of the plain search.
+  for (const std::string& name : distractors)
+    EXPECT_TRUE(std::any_of(plain.trace.begin(), plain.trace.end(), [&](const TraceEntry& t) {
+      return t.set.contains(element(name));
+    })) << name;
+}
+
 // Each kept and each dropped atom names the demonstrated steps it came from; a dropped one names
 // the validation problem it blocked, and the trace holds the refinement's tests.
 TEST_F(RefinementTest, ProvenanceNamesTheStepsAndWhyAnAtomWasDropped) {
