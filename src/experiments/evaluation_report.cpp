@@ -628,6 +628,9 @@ std::string evaluation_report_html(const ResultsFile& results,
     std::vector<std::vector<std::string>> cells;
     int all_runs = 0, all_found = 0;
     Tally at_paper_max, at_largest;
+    const auto rate = [](const Tally& t) {
+      return t.tried ? fmt::format("{}/{} ({} %)", t.solved, t.tried, percent(t.rate())) : "–";
+    };
     for (const std::string& task : names) {
       const std::vector<const Json*>& runs = by_task[task];
       int found = 0, refined = 0;
@@ -658,9 +661,6 @@ std::string evaluation_report_html(const ResultsFile& results,
       at_paper_max.solved += nine.solved;
       at_largest.tried += largest.tried;
       at_largest.solved += largest.solved;
-      const auto rate = [](const Tally& t) {
-        return t.tried ? fmt::format("{}/{} ({})", t.solved, t.tried, percent(t.rate())) : "–";
-      };
       double queries = 0;
       for (const Json* r : runs)
         queries += (*r)["motion_queries"].get<double>();
@@ -672,12 +672,8 @@ std::string evaluation_report_html(const ResultsFile& results,
                ? fmt::format("{:.2f}", (q_refined / n_refined) / (q_plain / n_plain))
                : "–"});
     }
-    cells.push_back(
-        {"all", fmt::format("{}/{}", all_found, all_runs), "",
-         fmt::format("{}/{} ({})", at_paper_max.solved, at_paper_max.tried,
-                     percent(at_paper_max.rate())),
-         fmt::format("{}/{} ({})", at_largest.solved, at_largest.tried, percent(at_largest.rate())),
-         "", ""});
+    cells.push_back({"all", fmt::format("{}/{}", all_found, all_runs), "", rate(at_paper_max),
+                     rate(at_largest), "", ""});
     std::vector<std::string> size_head = {"demonstration size"};
     std::vector<std::string> size_line = {"domains found"};
     for (const auto& [n, fr] : by_size) {

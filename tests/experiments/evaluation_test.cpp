@@ -540,6 +540,49 @@ TEST(EvaluationFigures, EachExperimentWithRowsHasAFigureAndTheReportShowsThemAll
   EXPECT_NE(html.find("data-figures-loaded"), std::string::npos);
 }
 
+// The demos experiment's section: per task, the domains found from one demonstration of each
+// size, how many were refined, the fresh problems at 9 and at the task's largest size, and the
+// refined runs' queries over the unrefined ones'; and the domains found per demonstration size.
+TEST(EvaluationReport, TheDemosSectionTabulatesEachTaskAndEachDemonstrationSize) {
+  std::vector<Json> rows;
+  const auto search = [&](int n, int k, bool found, bool refined, int queries) {
+    Json r = sample_row(fmt::format("search/stacking/ours/q3/n{}/r{}", n, k), "search", "stacking",
+                        "ours", n, found);
+    if (!refined)
+      r["dropped_preconditions"] = Json::array();
+    r["motion_queries"] = queries;
+    rows.push_back(std::move(r));
+  };
+  search(2, 0, true, true, 30);
+  search(3, 0, true, false, 20);
+  search(3, 1, false, false, 50);
+  const auto solve = [&](int n, int k, int objects, int i, bool solved) {
+    rows.push_back(sample_row(fmt::format("demos/stacking/ours/d{}/r{}/n{}/i{}", n, k, objects, i),
+                              "demos", "stacking", "ours", objects, solved));
+  };
+  solve(2, 0, 9, 0, true);
+  solve(3, 0, 9, 0, true);
+  solve(2, 0, 17, 0, true);
+  solve(3, 0, 17, 0, false);
+  ResultsFile file;
+  file.protocol = {{"demos_per_size", 2}, {"refine", "prior"}};
+  file.rows = rows;
+  const std::string html =
+      evaluation_report_html(file, evaluation_figures(rows), {"0.1", "here", "gcc", "cmd"});
+  const std::size_t at = html.find("<h2>Demos — one demonstration of every size</h2>");
+  ASSERT_NE(at, std::string::npos);
+  const std::string section = html.substr(at, html.find("<h2>", at + 4) - at);
+  EXPECT_NE(section.find("2 seeds per size"), std::string::npos) << section;
+  EXPECT_NE(section.find("refine = prior"), std::string::npos) << section;
+  // stacking: 2 of 3 found, 1 refined, 2/2 at 9, 1/2 at 17, (30 + 20 + 50) / 3 queries, 30 / 20.
+  for (const char* cell :
+       {"<td>2/3</td>", "<td>1</td>", "<td>2/2 (100 %)</td>", "<td>1/2 (50 %) at 17</td>",
+        "<td>1/2 (50 %)</td>", "<td>33</td>", "<td>1.50</td>"})
+    EXPECT_NE(section.find(cell), std::string::npos) << cell << "\n" << section;
+  // Per demonstration size: 1/1 at 2 objects, 1/2 at 3.
+  EXPECT_NE(section.find("<td>1/1</td><td>1/2</td>"), std::string::npos) << section;
+}
+
 RC_GTEST_PROP(WilsonInterval, HoldsTheObservedRateWithinZeroAndOne, ()) {
   const int n = *rc::gen::inRange(1, 2000);
   const int k = *rc::gen::inRange(0, n + 1);
