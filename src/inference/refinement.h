@@ -34,6 +34,9 @@
 //      resumes at step 1. A refusal that no dropped atom explains, or any other failure, ends the
 //      attempt. What was found needed holds for later attempts until a predicate is added (which
 //      may have been what the refused step really lacked).
+// When an attempt fails at step 2 (or D has no candidate), what D lacks is an action: the expansion
+// adds next the first action of L that gives every problem a task plan once the candidates are
+// dropped (action_that_unblocks), not every better-scored element before it.
 // After a refined domain solves Q_v, Algorithm 1's contraction runs as usual, with the dropped
 // atoms left out of every domain it tests.
 #pragma once
