@@ -146,12 +146,12 @@ class Refiner {
 
   // When the attempt at `set` failed at step 2 (some problem of Q_v has no task plan even without
   // every candidate atom, or there is no candidate at all): the first action of `later` (the rest
-  // of the priority list) that `set` with it added gives every problem a task plan once the
-  // candidates are dropped, by task- planner calls only. Adding a predicate cannot do that (it adds
+  // of the priority list) with which every problem has a task plan once the candidates are
+  // dropped, found by task-planner calls only. Adding a predicate cannot do that (it adds
   // preconditions only, and its own kept-true atoms are candidates), so the expansion, bound to
   // fail without the refinement, can add that action next rather than every element before it,
-  // which the contraction would then have to test out one by one (search.h). nullopt: no attempt at
-  // `set`, or it failed otherwise, or no single action does it.
+  // which the contraction would then have to test out one by one (search.h). nullopt: no attempt
+  // at `set`, or it failed otherwise, or no single action does it.
   std::optional<int> action_that_unblocks(const DomainSet& set, std::span<const Element> later);
 
   double plausibility(const PreconditionAtom& atom) const;
