@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The layer check: every `#include "layer/..."` in src/ must name a layer its own layer may use.
 
-The table below is the one place the rule lives; it quotes the "uses" column of the layer table in
-../shared/DESIGN.md ("A layer may use only the layers above it in this list"):
+The table below is the one place the rule lives; docs/architecture.md's layer table shows the same
+"uses" column ("A layer may use only the layers above it in this list"):
 
   | layer       | uses                                                       |
   | core        | fmt, spdlog, nlohmann_json                                 |
@@ -20,8 +20,9 @@ The table below is the one place the rule lives; it quotes the "uses" column of 
   | python      | all                                                        |
 
 A layer may use what the layers it uses may use (tamp uses pddl, so it may include core/), so the
-allowed set is the transitive closure of that column. Third-party libraries are kept where DESIGN.md
-keeps them: libtorch inside learning, OMPL inside motion, FCL and KDL inside world.
+allowed set is the transitive closure of that column. Third-party libraries are kept where
+docs/architecture.md keeps them: libtorch inside learning, OMPL inside motion, FCL and KDL inside
+world.
 
 Usage: check_layers.py [SRC_DIR]       check a tree (default: the src/ beside this script)
        check_layers.py --self-test     check that the check refuses a bad include (a temporary tree)
@@ -84,7 +85,7 @@ def check(src_dir):
             continue
         if layer not in USES:
             errors.append(f"{layer_dir}: folder '{layer}' is no layer of the table in "
-                          "scripts/check_layers.py (add it there, quoting DESIGN.md)")
+                          "scripts/check_layers.py (add it there and to docs/architecture.md)")
             continue
         ok = allowed(layer)
         for root, _, files in os.walk(layer_dir):

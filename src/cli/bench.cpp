@@ -1,4 +1,5 @@
-// domain-infer bench SCENARIO: measured figures (not tests) for the README and for regressions.
+// domain-infer bench SCENARIO: measured figures (not tests) for docs/results.md and for
+// regressions.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -36,7 +37,7 @@ struct PlannerBenchFlags {
   double budget = 0.5;
 };
 
-// How closely time limits hold on problems too large for them (README: the limits table).
+// How closely time limits hold on problems too large for them (docs/usage.md: the limits table).
 int run_limits_bench(const PlannerBenchFlags& flags) {
   Json cases = Json::array();
   int missed = 0;

@@ -25,8 +25,8 @@
 // again (execution is a function of the plan, the scene and the skills' seed, which all plans
 // share); a domain that binds every parameter has no rebound plan and pays nothing extra.
 //
-// Why these defaults (measured with `bench generalisation`, README): on the unstacking domain
-// without `on` and 3-block validation towers, the planner names the right ?y under every
+// Why these defaults (measured with `bench generalisation`, docs/results.md): on the unstacking
+// domain without `on` and 3-block validation towers, the planner names the right ?y under every
 // tie-breaking (the FF heuristic, not a tie, picks the only block worth clearing), so K = 2 or 3
 // does not reject it while it doubles the queries of every task whose plans can be reordered
 // (sorting, washing, …); one rebound plan rejects it and costs nothing on the tasks whose found

@@ -17,8 +17,8 @@
 // Two batched forms compute the same function: `forward` over concatenated graphs with an edge
 // index (PyG's own form: gather, then index_add by target), and `forward_dense` over graphs padded
 // to one size with an adjacency mask (masked softmax over a [B, H, N, N] tensor). bench/
-// learning_bench.cpp measures both; the estimators use `forward` (the faster one here, see the
-// README).
+// learning_bench.cpp measures both; the estimators use `forward` (the faster one here, see
+// docs/results.md).
 #pragma once
 
 #include <torch/nn/module.h>

@@ -1,5 +1,5 @@
-// The shipped precondition prior is what the documented commands make (README, "Precondition
-// refinement"): the estimators' training set, counted again, gives the file byte for byte.
+// The shipped precondition prior is what the documented commands make (docs/refinement.md): the
+// estimators' training set, counted again, gives the file byte for byte.
 #include <gtest/gtest.h>
 
 #include "core/files.h"

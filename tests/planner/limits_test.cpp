@@ -1,6 +1,6 @@
-// Limits hold inside grounding and search (README: bench planner --limits measures how closely):
-// blocksworld with 200 and 400 blocks outlasts every limit tried here in grounding (400) or in
-// search (200), and each call must come back close to its limit with the limit as its status.
+// Limits hold inside grounding and search (docs/usage.md: bench planner --limits measures how
+// closely): blocksworld with 200 and 400 blocks outlasts every limit tried here in grounding (400)
+// or in search (200), and each call must come back close to its limit with the limit as its status.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
