@@ -46,6 +46,7 @@ struct InferFlags {
   bool memoize = false;
   int tie_breakings = inference::kDefaultTieBreakings;
   int rebound_plans = inference::kDefaultReboundPlans;
+  int loosening_orders = inference::kDefaultLooseningOrders;
   bool other_tasks = false;  // demonstrations of another task than Q_v's are intended
   std::string refine = "prior";
   std::string prior;  // precondition-prior@1; default: the shipped one
@@ -238,6 +239,7 @@ int run_infer(const InferFlags& flags) {
   tester_options.memoize = flags.memoize;
   tester_options.tie_breakings = flags.tie_breakings;
   tester_options.rebound_plans = flags.rebound_plans;
+  tester_options.loosening_orders = flags.loosening_orders;
   inference::TampTester tester(vocabulary, std::move(problems), tester_options);
 
   options.seed = flags.seed;
@@ -376,6 +378,10 @@ void add_infer_command(CLI::App& app, int& exit_code) {
                 "Answer steps asked again in an identical situation from a memo (exact; counted "
                 "as memoized_motion_queries)");
   add_tester_options(*flags, f->tie_breakings, f->rebound_plans);
+  flags->count("--loosening-orders", f->loosening_orders, 1, 100,
+               "A domain tested against a tighter one (a precondition fewer) also runs one plan, "
+               "of up to this many orders of the grounding, that the tighter domain rejects; 1: "
+               "none, the tester of the paper's Algorithm 1");
   add_refine_options(*flags, f->refine, f->prior);
   flags->json(f->json);
   cmd->callback([f, traces, flags, generator, &exit_code] {

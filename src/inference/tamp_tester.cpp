@@ -145,7 +145,7 @@ TestOutcome TampTester::test(const DomainSet& /*set*/, const pddl::Domain& domai
   // plan: the first plan of a further order that the tighter domain rejects, if any.
   auto loosening_plan = [&](std::size_t i) {
     std::optional<pddl::Problem> task;
-    for (int k = options_.tie_breakings; k < kLooseningOrders; ++k) {
+    for (int k = options_.tie_breakings; k < options_.loosening_orders; ++k) {
       if (time_is_up() || failed[i])
         return;
       tamp::SolveOptions tie_broken = strict;

@@ -22,7 +22,7 @@
 //     random orders of the successors (planner::Options::tie_breaking_seed).
 //   - a loosening plan (only in a test with TestOptions::loosened_from: a contraction step that
 //     took a predicate out, or a domain of the expansion tested against the expansion's last one):
-//     the planner's plans under the seeded orders up to kLooseningOrders that K does not run, in
+//     the planner's plans under the seeded orders up to `loosening_orders` that K does not run, in
 //     turn, until one that the tighter domain rejects; that one is executed, right after the
 //     problem's first plan (at most one per problem). The planner's first plan often does not use
 //     what a missing precondition allows: in cook-and-plate without `clear`, three items are
@@ -59,8 +59,8 @@ namespace di::inference {
 inline constexpr int kDefaultTieBreakings = 1;
 inline constexpr int kDefaultReboundPlans = 1;
 // The orders of the grounding (the planner's own first) a test with TestOptions::loosened_from
-// draws plans from.
-inline constexpr int kLooseningOrders = 3;
+// draws plans from by default.
+inline constexpr int kDefaultLooseningOrders = 3;
 
 // The plans valid under `domain` from `problem`'s initial state to its goal that differ from
 // `plan` in exactly one argument of one step, an argument of a parameter that no precondition of
@@ -75,6 +75,9 @@ struct TampTesterOptions {
   // Rebound plans tried per problem (R ≥ 0): plans D admits as well as the planner's, which differ
   // from it in one argument that no precondition of its action mentions.
   int rebound_plans = kDefaultReboundPlans;
+  // Orders of the grounding (≥ 1, the planner's own first) a test against a tighter domain draws
+  // its loosening plan from; at most tie_breakings: none (the tester of the paper's Algorithm 1).
+  int loosening_orders = kDefaultLooseningOrders;
   // The seeded tie-breakings use seeds tie_breaking_seed, tie_breaking_seed + 1, …; rebound plans
   // of problem i are drawn with seed tie_breaking_seed + i.
   std::uint64_t tie_breaking_seed = 1;

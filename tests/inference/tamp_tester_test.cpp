@@ -368,8 +368,17 @@ TEST(TampTester, ATestAgainstATighterDomainRunsThePlansOnlyTheLooserOneAdmits) {
   EXPECT_TRUE(same.solved) << same.failure;
   EXPECT_EQ(same.motion_queries, plain.motion_queries);
   EXPECT_EQ(same.memoized_motion_queries, plain.memoized_motion_queries);
-  EXPECT_EQ(same.planner_calls,
-            plain.planner_calls + (kLooseningOrders - 1) * static_cast<int>(validation.size()));
+  EXPECT_EQ(same.planner_calls, plain.planner_calls + (kDefaultLooseningOrders - 1) *
+                                                          static_cast<int>(validation.size()));
+
+  // With one order (--loosening-orders 1) there is no loosening plan: the loose domain passes, as
+  // it does without a tighter one, at the same cost.
+  const TestOutcome off =
+      TampTester(vocabulary(), validation, {.memoize = true, .loosening_orders = 1})
+          .test(without_clear, loose, against_tight);
+  EXPECT_TRUE(off.solved) << off.failure;
+  EXPECT_EQ(off.motion_queries, lucky.motion_queries);
+  EXPECT_EQ(off.planner_calls, lucky.planner_calls);
 }
 
 // The search on the same demonstration, with scores that leave `clear` out of the first domain and
