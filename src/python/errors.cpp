@@ -1,11 +1,16 @@
 #include "python/errors.h"
 
 #include <Python.h>
+#include <pthread.h>
 #include <pythread.h>
 #include <signal.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <exception>
+#include <mutex>
+#include <thread>
 
 #include "cli/exit_status.h"
 #include "core/timer.h"
@@ -111,6 +116,61 @@ extern "C" void interrupt_work(int signal) {
     chained(signal);
 }
 
+// Chains interrupt_work onto SIGINT's handler unless it is there already. A disposition that is
+// no function (SIG_DFL, SIG_IGN) or takes siginfo is not Python's and is left alone.
+void ensure_handler_chained() {
+  struct sigaction current {};
+  if (::sigaction(SIGINT, nullptr, &current) != 0 || current.sa_handler == &interrupt_work)
+    return;
+  if ((current.sa_flags & SA_SIGINFO) != 0 || current.sa_handler == SIG_DFL ||
+      current.sa_handler == SIG_IGN)
+    return;
+  // Python put its handler back (signal.signal) or this is the first long call: chain onto it.
+  g_chained_handler.store(current.sa_handler, std::memory_order_relaxed);
+  struct sigaction ours = current;
+  ours.sa_handler = &interrupt_work;
+  (void)::sigaction(SIGINT, &ours, nullptr);
+}
+
+// The main thread's call in progress (1) or none (0), and a count of its calls. Checking the
+// handler costs a system call (1 us here, up to 4 us when the machine is loaded: 2-8 % of a 52 us
+// plan), so calls do not check it themselves: a watchdog thread checks it for each call that
+// lasts longer than kWatchdogTick. A SIGINT during a shorter call, or during the first tick of the
+// first long one, is Python's alone: the call returns and Python raises KeyboardInterrupt after it.
+std::atomic<int> g_call_running{0};
+std::atomic<std::uint64_t> g_call_serial{0};
+// Held while the watchdog changes the handler and while a call ends, so that the handler never
+// changes after a call has returned (when Python code may be changing it with signal.signal).
+std::mutex g_handler_mutex;
+std::atomic<bool> g_watchdog_started{false};
+constexpr std::chrono::milliseconds kWatchdogTick{5};
+
+void watchdog() {
+  for (;;) {
+    g_call_running.wait(0);  // blocks while no call runs
+    const std::uint64_t serial = g_call_serial.load(std::memory_order_relaxed);
+    std::this_thread::sleep_for(kWatchdogTick);
+    const std::lock_guard lock(g_handler_mutex);
+    if (g_call_running.load() != 0 && g_call_serial.load(std::memory_order_relaxed) == serial)
+      ensure_handler_chained();
+  }
+}
+
+void start_watchdog_once() {
+  if (g_watchdog_started.load(std::memory_order_relaxed))
+    return;
+  g_watchdog_started.store(true, std::memory_order_relaxed);
+  static const bool registered = [] {
+    // A child of fork has no watchdog: its first call starts one.
+    ::pthread_atfork(nullptr, nullptr, [] { g_watchdog_started.store(false); });
+    return true;
+  }();
+  (void)registered;
+  // Detached: it touches only the atomics above and the signal disposition, never Python, so it
+  // may outlive the interpreter.
+  std::thread(watchdog).detach();
+}
+
 }  // namespace
 
 void register_errors(py::module_& m) {
@@ -130,31 +190,30 @@ void register_errors(py::module_& m) {
                                py::make_tuple(py::handle(g_error), py::handle(PyExc_RuntimeError)),
                                "A bug in domain-infer (exit 4).");
   py::register_exception_translator(&translate);
+  // For the tests: whether SIGINT's handler is the module's (chained onto Python's).
+  m.def("_sigint_handler_chained", [] {
+    struct sigaction current {};
+    return ::sigaction(SIGINT, nullptr, &current) == 0 && current.sa_handler == &interrupt_work;
+  });
 }
 
 InterruptionScope::InterruptionScope() {
   if (PyThread_get_thread_ident() != g_main_thread)
     return;
-  // One query per call, no change: ours stays installed once it is (changing the disposition on
-  // every call cost two system calls, 5 us of a 55 us plan on this machine). A disposition that is
-  // no function (SIG_DFL, SIG_IGN) or takes siginfo is not Python's and is left alone.
-  struct sigaction current {};
-  if (::sigaction(SIGINT, nullptr, &current) != 0)
-    return;
-  if (current.sa_handler != &interrupt_work) {
-    if ((current.sa_flags & SA_SIGINFO) != 0 || current.sa_handler == SIG_DFL ||
-        current.sa_handler == SIG_IGN)
-      return;
-    // Python put its handler back (signal.signal) or this is the first call: chain onto it.
-    g_chained_handler.store(current.sa_handler, std::memory_order_relaxed);
-    struct sigaction ours = current;
-    ours.sa_handler = &interrupt_work;
-    if (::sigaction(SIGINT, &ours, nullptr) != 0)
-      return;
-  }
   active_ = true;
   // A SIGINT between calls went to Python's handler as well; it does not stop this call.
   di::g_interruption_signal.store(0, std::memory_order_relaxed);
+  start_watchdog_once();
+  g_call_serial.fetch_add(1, std::memory_order_relaxed);
+  g_call_running.store(1);
+  g_call_running.notify_one();  // a system call only if the watchdog is blocked, waiting for a call
+}
+
+InterruptionScope::~InterruptionScope() {
+  if (!active_)
+    return;
+  const std::lock_guard lock(g_handler_mutex);
+  g_call_running.store(0);
 }
 
 void InterruptionScope::raise_if_interrupted() {

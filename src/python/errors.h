@@ -39,13 +39,14 @@ class NotSolved : public std::runtime_error {
 void register_errors(py::module_& m);
 
 // Makes a SIGINT during a long call reach di::request_interruption (on the main thread only:
-// Python's handler is process-wide). The first scope chains a handler onto Python's SIGINT
-// handler and leaves it installed: it asks the work to stop, then runs Python's, so Python's
-// handling of Ctrl-C between calls is unchanged. A later scope installs it again only if Python's
-// signal.signal put its own back.
+// Python's handler is process-wide). Once a call has lasted a few milliseconds, a watchdog thread
+// chains a handler onto Python's SIGINT handler and leaves it installed: it asks the work to stop,
+// then runs Python's, so Python's handling of Ctrl-C between calls is unchanged. It is installed
+// again only when Python's signal.signal put its own back. The scope itself makes no system call.
 class InterruptionScope {
  public:
   InterruptionScope();
+  ~InterruptionScope();
   InterruptionScope(const InterruptionScope&) = delete;
   InterruptionScope& operator=(const InterruptionScope&) = delete;
   // After the call, with the GIL: when a SIGINT came during it, runs Python's signal handlers

@@ -168,6 +168,36 @@ def test_ctrl_c_stops_a_long_call_and_the_next_call_runs():
     assert di.infer([hanoi], validation=1, method="rib", max_tests=1).limit is not None
 
 
+def test_ctrl_c_stops_a_long_call_in_a_child_of_fork():
+    # The thread that chains the module's handler during long calls does not survive fork: the
+    # child's first long call starts its own, so the handler is chained again during the child's
+    # long call even when the child has put Python's handler back (the parent's is inherited).
+    from domain_infer import _core
+    hanoi = DATA / "demos" / "hanoi-n3-s0.json"
+    assert di.infer([hanoi], validation=1, method="rib", max_tests=1).limit is not None
+    pid = os.fork()
+    if pid == 0:
+        status = 1
+        try:
+            signal.signal(signal.SIGINT, signal.default_int_handler)
+            chained = []
+
+            def interrupt():
+                chained.append(_core._sigint_handler_chained())
+                os.kill(os.getpid(), signal.SIGINT)
+            timer = threading.Timer(0.3, interrupt)
+            timer.start()
+            try:
+                di.infer([hanoi], validation=10, method="rib")
+            except KeyboardInterrupt:
+                status = 0 if chained == [True] else 2
+            timer.join()
+        finally:
+            os._exit(status)
+    _, status = os.waitpid(pid, 0)
+    assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
+
+
 def test_ctrl_c_between_calls_is_pythons_keyboard_interrupt_and_does_not_stop_the_next_call():
     # After a long call the module's handler stays chained onto Python's: a SIGINT in Python code
     # is Python's KeyboardInterrupt as before, and the next long call is not stopped by it.
