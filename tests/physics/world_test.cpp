@@ -45,6 +45,20 @@ Scene run(PhysicsWorld& world, const motion::SkillResult& skill,
 
 class PhysicsWorldTest : public ::testing::Test {
  protected:
+  // Moves the hand, holding what it holds in `from`, to the tool pose `tcp` (one joint-space
+  // move) in the world, and lets it settle.
+  Scene move_hand(PhysicsWorld& world, const Scene& from, const world::Pose& tcp,
+                  ExecutionReport* report = nullptr) {
+    world::CollisionChecker& checker = context.checker_for(from);
+    const auto q = motion::solve_ik(context, checker, from, tcp, from.robot.joints, nullptr, 30);
+    EXPECT_TRUE(q);
+    if (!q)
+      return from;
+    motion::SkillBuilder move(from, context);
+    EXPECT_TRUE(move.move_to(*q, "carry")) << move.last_problem();
+    return run(world, move.succeed(), report);
+  }
+
   const world::Robot robot = world::Robot::panda();
   Rng rng{7};
   motion::MotionPlanner planner;
@@ -92,13 +106,7 @@ TEST_F(PhysicsWorldTest, ABodyCarriedBeyondTheTablesEdgeAndBackIsPutDownOnIt) {
   // Behind the robot's base, past the table's back edge (x = -0.25).
   world::Pose behind = world::tcp_world(grasped, robot, grasped.robot.joints);
   behind.translation() = Eigen::Vector3d(-0.4, 0.0, 0.35);
-  world::CollisionChecker& checker = context.checker_for(grasped);
-  const auto q =
-      motion::solve_ik(context, checker, grasped, behind, grasped.robot.joints, nullptr, 30);
-  ASSERT_TRUE(q);
-  motion::SkillBuilder out(grasped, context);
-  ASSERT_TRUE(out.move_to(*q, "out")) << out.last_problem();
-  const Scene beyond = run(world, out.succeed());
+  const Scene beyond = move_hand(world, grasped, behind);
   ASSERT_TRUE(beyond.holding(0));
   ASSERT_LT(beyond.bodies[0].pose.translation().x(),
             s.table.pose.translation().x() - s.table.extents.x() / 2);
@@ -160,13 +168,7 @@ TEST_F(PhysicsWorldTest,
   // 30 cm across the table at the same height, the fingers still pointing down.
   world::Pose target = tcp0;
   target.translation().y() += 0.30;
-  world::CollisionChecker& checker = context.checker_for(grasped);
-  const auto q =
-      motion::solve_ik(context, checker, grasped, target, grasped.robot.joints, nullptr, 30);
-  ASSERT_TRUE(q);
-  motion::SkillBuilder carry(grasped, context);
-  ASSERT_TRUE(carry.move_to(*q, "carry")) << carry.last_problem();
-  const Scene carried = run(world, carry.succeed(), &report);
+  const Scene carried = move_hand(world, grasped, target, &report);
   ASSERT_TRUE(carried.holding(0));
   const world::Pose tcp1 = world::tcp_world(carried, robot, carried.robot.joints);
   EXPECT_NEAR((tcp1.translation() - tcp0.translation()).norm(), 0.30, 0.002);
