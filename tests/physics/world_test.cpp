@@ -75,7 +75,7 @@ TEST_F(PhysicsWorldTest, ABodyReleasedAboveTheTableLandsOnIt) {
   // A fall of 10 cm takes 0.14 s; it comes to rest soon after.
   EXPECT_GT(settled.seconds, 0.14);
   EXPECT_LT(settled.seconds, 1.0);
-  const Body& b = world.scene().bodies[0];
+  const Body b = world.scene().bodies[0];
   EXPECT_NEAR(world::bottom_z(b), s.table.top(), 0.002);
   EXPECT_NEAR(b.pose.translation().x(), 0.5, 0.002);
   EXPECT_NEAR(b.pose.translation().y(), 0.1, 0.002);

@@ -194,7 +194,7 @@ TEST(PhysicalExecution, TheLightestAndThinnestBodiesOfEveryGeneratorAreHeldCarri
     EXPECT_TRUE(world.settle().settled);
     EXPECT_LT(carried.slip, 0.005);
     EXPECT_EQ(carried.lost, -1);
-    const Body& end = world.scene().bodies[0];
+    const Body end = world.scene().bodies[0];
     const Body& meant = place.scene.bodies[0];
     EXPECT_EQ(world.held_body(), -1);
     EXPECT_LT((end.pose.translation() - meant.pose.translation()).norm(), 0.005);
