@@ -11,9 +11,7 @@
 #include "core/data_dir.h"
 #include "core/files.h"
 #include "demo/demonstration.h"
-#include "inference/domain_builder.h"
-#include "inference/search.h"
-#include "inference/tamp_tester.h"
+#include "inference/domain_inference.h"
 #include "learning/relevance_model.h"
 #include "pddl/parser.h"
 #include "pddl/writer.h"
@@ -53,15 +51,17 @@ void BM_InferStacking(benchmark::State& state) {
     di::demo::Demonstration demo = di::demo::load_demonstration(path);
     std::vector<di::tamp::TampProblem> problems = di::tasks::generate_many(
         demo.task, di::tasks::default_validation_objects(demo.task), 3, 1000);
-    std::vector<di::demo::LogicalTrajectory> trajectories{
-        di::demo::logical_trajectory(vocabulary, demo)};
-    const di::inference::Scores scores =
-        di::learning::RelevanceModel::load(di::learning::default_model_path(),
-                                           vocabulary.signature())
-            .predict(trajectories);
-    di::inference::DomainBuilder builder(vocabulary.signature(), std::move(trajectories), {}, path);
-    di::inference::TampTester tester(vocabulary, std::move(problems));
-    const di::inference::SearchResult r = di::inference::search(builder, &scores, tester);
+    di::inference::DomainInference inference(
+        vocabulary, {di::demo::logical_trajectory(vocabulary, demo)}, std::move(problems),
+        [&](const std::vector<di::demo::LogicalTrajectory>& trajectories) {
+          return di::learning::RelevanceModel::load(di::learning::default_model_path(),
+                                                    vocabulary.signature())
+              .predict(trajectories);
+        },
+        {}, path);
+    const di::inference::InferenceResult inferred = inference.run();
+    const di::inference::SearchResult& r = inferred.search;
+    const di::inference::Scores& scores = *inferred.scores;
     di::Json report = di::inference::to_json(vocabulary.signature(), r);
     report["scores"] = di::inference::scores_to_json(vocabulary.signature(), scores);
     report["domain"] = di::pddl::write_domain(r.domain);

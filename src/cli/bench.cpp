@@ -135,7 +135,7 @@ struct InferenceBenchFlags {
 int run_inference_bench(InferenceBenchFlags& flags) {
   flags.options.tasks = flags.tasks;
   flags.options.scores = scores_provider(flags.scores);
-  flags.options.refine =
+  flags.options.inference.search.refine =
       refine_options(flags.refine, flags.prior, tamp::Vocabulary::standard().signature());
   flags.options.methods.clear();
   for (const auto& m : flags.methods)
@@ -213,8 +213,8 @@ int run_generalisation_bench(GeneralisationBenchFlags& flags) {
     flags.options.demo_objects.push_back(n);
   flags.options.scores = scores_provider(flags.scores);
   flags.options.validation_objects = flags.validation_objects.value_or(0);
-  flags.options.memoize = !flags.no_memoize;
-  flags.options.refine =
+  flags.options.inference.tester.memoize = !flags.no_memoize;
+  flags.options.inference.search.refine =
       refine_options(flags.refine, flags.prior, tamp::Vocabulary::standard().signature());
   const auto rows = experiments::run_generalisation_benchmark(flags.options);
   const Json out = experiments::to_json(flags.options, rows);
@@ -226,8 +226,8 @@ int run_generalisation_bench(GeneralisationBenchFlags& flags) {
       "scores from {}; one demonstration of {} objects per seed ({}); |Q_v| = {}; {} "
       "tie-breaking(s), {} rebound plan(s); {} fresh problems per size; refinement: {}\n",
       flags.options.scores.name, flags.demo_objects, fmt::join(flags.options.demo_seeds, " "),
-      flags.options.validation, flags.options.tie_breakings, flags.options.rebound_plans,
-      flags.options.fresh, flags.refine);
+      flags.options.validation, flags.options.inference.tester.tie_breakings,
+      flags.options.inference.tester.rebound_plans, flags.options.fresh, flags.refine);
   fmt::print("{:<16} {:>4} {:>8} {:>14} {:>14} {:>8} {:>8} {:>8} {:>7}\n", "task", "Q_v", "found",
              "fresh (max)", "fresh (2nd)", "domains", "queries", "refined", "ratio");
   for (const auto& row : rows) {
@@ -362,10 +362,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   inference_checked->count("--validation", inference_flags->options.validation, 1, 1000, "|Q_v|");
   add_scores_options(*inference_cmd, *inference_checked, inference_flags->scores);
   inference_checked->seed("--seed", inference_flags->options.seed, "Seed");
-  inference_cmd->add_flag("--memoize", inference_flags->options.memoize,
+  inference_cmd->add_flag("--memoize", inference_flags->options.inference.tester.memoize,
                           "Answer steps asked again in an identical situation from a memo");
-  add_tester_options(*inference_checked, inference_flags->options.tie_breakings,
-                     inference_flags->options.rebound_plans);
+  add_tester_options(*inference_checked, inference_flags->options.inference.tester.tie_breakings,
+                     inference_flags->options.inference.tester.rebound_plans);
   inference_checked->count("--demo-seed-sets", inference_flags->options.demo_seed_sets, 0, 100,
                            "Demonstration sets Algorithm 1 is also run from (fresh success at "
                            "the largest size)");
@@ -421,7 +421,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                     "Seed of the first validation problem");
   gen_checked->count("--fresh", gen->options.fresh, 0, 1000, "Fresh problems per size and run");
   gen_checked->seed("--fresh-seed", gen->options.fresh_seed, "Seed of the first fresh problem");
-  add_tester_options(*gen_checked, gen->options.tie_breakings, gen->options.rebound_plans);
+  add_tester_options(*gen_checked, gen->options.inference.tester.tie_breakings,
+                     gen->options.inference.tester.rebound_plans);
   add_scores_options(*gen_cmd, *gen_checked, gen->scores);
   gen_cmd->add_flag("--no-memoize", gen->no_memoize,
                     "Pose every query (the counts reported are the paper's either way)");

@@ -12,10 +12,9 @@
 #include "core/json.h"
 #include "core/timer.h"
 #include "demo/demonstration.h"
-#include "inference/domain_builder.h"
+#include "inference/domain_inference.h"
 #include "inference/scores.h"
 #include "inference/search.h"
-#include "inference/tamp_tester.h"
 #include "learning/relevance_model.h"
 #include "pddl/writer.h"
 #include "tamp/vocabulary.h"
@@ -35,18 +34,12 @@ struct InferFlags {
   std::uint64_t validation_seed = 1000;
   std::string scores;
   std::string model;
-  std::string method = "ours";
-  std::uint64_t seed = 0;
+  std::string method = "ours";  // options.search.method, by name
   std::string output;
-  std::string failure_output;  // where the best domain of a failed search goes
-  std::int64_t max_tests = -1;
-  std::int64_t max_queries = -1;
-  std::optional<double> time_limit;  // none by default
-  double problem_time_limit = 30;
-  bool memoize = false;
-  int tie_breakings = inference::kDefaultTieBreakings;
-  int rebound_plans = inference::kDefaultReboundPlans;
-  int loosening_orders = inference::kDefaultLooseningOrders;
+  std::string failure_output;        // where the best domain of a failed search goes
+  std::optional<double> time_limit;  // none by default: the whole command's deadline
+  // The search's seed and budget, the tester's knobs (--problem-time-limit is tester.solve's).
+  inference::InferenceOptions options;
   bool other_tasks = false;  // demonstrations of another task than Q_v's are intended
   std::string refine = "prior";
   std::string prior;  // precondition-prior@1; default: the shipped one
@@ -112,9 +105,11 @@ demo::Demonstration load_demo(const std::string& path, const std::string& task, 
 // Which limit stopped the search, in the terms of the flag that set it.
 std::string budget_text(const inference::SearchResult& r, const InferFlags& f) {
   if (r.budget_reason == "max tests")
-    return fmt::format("the test budget ran out (--max-tests {})", f.max_tests);
+    return fmt::format("the test budget ran out (--max-tests {})",
+                       f.options.search.budget.max_tests);
   if (r.budget_reason == "max motion queries")
-    return fmt::format("the query budget ran out (--max-queries {})", f.max_queries);
+    return fmt::format("the query budget ran out (--max-queries {})",
+                       f.options.search.budget.max_motion_queries);
   if (r.budget_reason == "time limit")
     return fmt::format("the time limit passed (--time-limit {} s)", f.time_limit.value_or(0));
   if (r.budget_reason == "interrupted")
@@ -126,7 +121,7 @@ std::string limited_text(const inference::SearchResult& r, const InferFlags& f) 
   return fmt::format(
       "{} of {} tests stopped on a problem's limit (--problem-time-limit {} s, or the task "
       "planner's), so whether a domain set solves Q_v is unknown",
-      r.limited_tests, r.tests, f.problem_time_limit);
+      r.limited_tests, r.tests, f.options.tester.solve.time_limit);
 }
 
 // At most this many demonstrated steps per atom in the text output (--json lists them all).
@@ -164,8 +159,8 @@ void print_preconditions(const tamp::Signature& signature, const inference::Sear
 // flags are refused there.
 TraceInferFlags with_shared_flags(const InferFlags& f, TraceInferFlags t, const FlagSet& flags) {
   if (!f.demos.empty() || !f.task.empty() || !f.validation_files.empty() || !f.model.empty() ||
-      f.generator_flags_given || f.memoize || f.other_tasks || flags.given("--refine") ||
-      flags.given("--prior")) {
+      f.generator_flags_given || f.options.tester.memoize || f.other_tasks ||
+      flags.given("--refine") || flags.given("--prior")) {
     throw InputError(
         "--traces learns from symbolic traces: --demo, --task, --validation*, --model, --memoize, "
         "--allow-other-task, --refine and --prior belong to learning from demonstrations");
@@ -175,9 +170,9 @@ TraceInferFlags with_shared_flags(const InferFlags& f, TraceInferFlags t, const 
   t.json = f.json;
   t.method = f.method;
   t.scores = f.scores;
-  t.seed = f.seed;
-  t.max_tests = f.max_tests;
-  t.max_queries = f.max_queries;
+  t.seed = f.options.search.seed;
+  t.max_tests = f.options.search.budget.max_tests;
+  t.max_queries = f.options.search.budget.max_motion_queries;
   t.time_limit = f.time_limit;
   t.search_flags_given = !f.scores.empty();
   for (const char* name : {"--method", "--seed", "--max-tests", "--max-queries", "--time-limit"})
@@ -193,14 +188,15 @@ int run_infer(const InferFlags& flags) {
   // --time-limit bounds the whole command: reading, predicting and searching.
   const Deadline deadline =
       flags.time_limit ? Deadline::after_seconds(*flags.time_limit) : Deadline::never();
-  inference::SearchOptions options;
-  options.method = inference::parse_method(flags.method);
-  const bool predicts = flags.scores.empty() && options.method == inference::Method::kOurs;
+  inference::InferenceOptions options = flags.options;
+  options.search.method = inference::parse_method(flags.method);
+  const bool predicts =
+      flags.scores.empty() && inference::method_info(options.search.method).uses_scores;
   if (predicts)
     learning::start_loading_networks();  // about a second, while the inputs are read
   const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
   const tamp::Signature& signature = vocabulary.signature();
-  options.refine = refine_options(flags.refine, flags.prior, signature);
+  options.search.refine = refine_options(flags.refine, flags.prior, signature);
 
   std::vector<tamp::TampProblem> problems = validation_problems(flags);
   const std::string task = validation_task(flags, problems);
@@ -211,56 +207,45 @@ int run_infer(const InferFlags& flags) {
 
   // Relevance scores: a scores@1 file when given, else the estimators' prediction from the
   // demonstrations (the blind baselines need none).
-  std::optional<inference::Scores> scores;
+  inference::ScoresProvider scores;
   Json scores_source = nullptr;
   if (!flags.scores.empty()) {
     if (!flags.model.empty())
       throw InputError("give either --scores F or --model F, not both");
-    scores = inference::load_scores(flags.scores, signature);
+    scores = [file = inference::load_scores(flags.scores, signature)](const auto&) { return file; };
     scores_source = {{"kind", "file"}, {"path", flags.scores}};
   } else if (predicts) {
     const std::string path = flags.model.empty() ? learning::default_model_path() : flags.model;
-    if (!learning::wait_for_networks(deadline)) {
-      throw LimitError(interruption_signal() != 0
-                           ? "interrupted while the estimators were loading"
-                           : fmt::format("time limit: --time-limit {} s passed while the "
-                                         "estimators were loading",
-                                         *flags.time_limit));
-    }
-    scores = learning::RelevanceModel::load(path, signature).predict(trajectories);
+    scores = [&, path](const std::vector<demo::LogicalTrajectory>& demonstrations) {
+      if (!learning::wait_for_networks(deadline)) {
+        throw LimitError(interruption_signal() != 0
+                             ? "interrupted while the estimators were loading"
+                             : fmt::format("time limit: --time-limit {} s passed while the "
+                                           "estimators were loading",
+                                           *flags.time_limit));
+      }
+      return learning::RelevanceModel::load(path, signature).predict(demonstrations);
+    };
     scores_source = {{"kind", "model"}, {"path", path}};
   }
-
-  inference::DomainBuilder builder(signature, std::move(trajectories), {},
-                                   fmt::format("{}", fmt::join(flags.demos, ", ")));
-
-  inference::TampTesterOptions tester_options;
-  tester_options.solve.time_limit = flags.problem_time_limit;
-  tester_options.memoize = flags.memoize;
-  tester_options.tie_breakings = flags.tie_breakings;
-  tester_options.rebound_plans = flags.rebound_plans;
-  tester_options.loosening_orders = flags.loosening_orders;
-  inference::TampTester tester(vocabulary, std::move(problems), tester_options);
-
-  options.seed = flags.seed;
-  options.budget.max_tests = flags.max_tests;
-  options.budget.max_motion_queries = flags.max_queries;
-  if (flags.time_limit)
-    options.budget.time_s = deadline.seconds_left();
   if (verbosity() > 0) {
-    options.on_test = [&](const inference::TraceEntry& t) {
+    options.search.on_test = [&](const inference::TraceEntry& t) {
       fmt::print(stderr, "infer: {} {} {}: {} ({} of {} problems, {:.2f} s)\n", t.stage, t.change,
                  inference::to_string(signature, t.set), t.outcome.solved ? "solves" : "fails",
                  t.outcome.problems_solved, t.outcome.problems_tried, t.time_s);
     };
   }
-  const inference::SearchResult result =
-      inference::search(builder, scores ? &*scores : nullptr, tester, options);
+  inference::DomainInference inference(vocabulary, std::move(trajectories), std::move(problems),
+                                       std::move(scores), std::move(options),
+                                       fmt::format("{}", fmt::join(flags.demos, ", ")));
+  const inference::InferenceResult inferred = inference.run(deadline);
+  const inference::SearchResult& result = inferred.search;
+  const std::optional<inference::Scores>& scores_used = inferred.scores;
 
   // Only a finished search's domain that solves Q_v replaces -o. A failed search's best one, or
   // that of a search a limit stopped (its domain may solve Q_v without being minimal), goes to
   // --failure-output when asked, and nowhere else.
-  const bool answered = result.solved && !result.budget_exhausted;
+  const bool answered = inferred.answered();
   const std::string domain_text = pddl::write_domain(result.domain);
   std::string written;
   if (answered && !flags.output.empty())
@@ -278,8 +263,8 @@ int run_infer(const InferFlags& flags) {
   if (flags.json) {
     Json out = inference::to_json(signature, result);
     out["scores_source"] = scores_source;
-    if (scores)
-      out["scores"] = inference::scores_to_json(signature, *scores);
+    if (scores_used)
+      out["scores"] = inference::scores_to_json(signature, *scores_used);
     out["output"] = written.empty() ? Json(nullptr) : Json(written);
     out["limit"] = stopped.empty() ? Json(nullptr) : Json(stopped);
     if (answered && flags.output.empty())
@@ -287,13 +272,13 @@ int run_infer(const InferFlags& flags) {
     fmt::print("{}\n", out.dump());
   } else {
     // PDDL comments, so that without -o the whole output is the domain file.
-    if (scores) {
-      const inference::DomainSet top = inference::top_domain_set(signature, *scores);
+    if (scores_used) {
+      const inference::DomainSet top = inference::top_domain_set(signature, *scores_used);
       fmt::print("; scores from the {} {}; omega_top:", scores_source["kind"].get<std::string>(),
                  scores_source["path"].get<std::string>());
       for (const inference::Element e :
-           inference::by_descending_score(signature, *scores, top.elements()))
-        fmt::print(" {} {:.2f}", inference::element_name(signature, e), scores->of(e));
+           inference::by_descending_score(signature, *scores_used, top.elements()))
+        fmt::print(" {} {:.2f}", inference::element_name(signature, e), scores_used->of(e));
       fmt::print("\n");
     }
     if (!result.goal_support.empty()) {
@@ -307,7 +292,7 @@ int run_infer(const InferFlags& flags) {
                inference::to_string(signature, result.domain_set));
     fmt::print(";   {} tests, {} motion-planner queries, {} planner calls, {:.2f} s\n",
                result.tests, result.motion_queries, result.planner_calls, result.time_s);
-    if (flags.memoize)
+    if (flags.options.tester.memoize)
       fmt::print(";   {} motion-planner queries answered from the memo\n",
                  result.memoized_motion_queries);
     for (const inference::FreeParameter& free : result.free_parameters)
@@ -362,23 +347,24 @@ void add_infer_command(CLI::App& app, int& exit_code) {
   flags->input("--model", f->model,
                "Estimators that predict the scores from the demonstrations (default: "
                "data/models/relevance.pt)");
-  flags->choice("--method", f->method, {"ours", "rib", "contraction", "hill-climbing"},
-                "Search method");
-  flags->seed("--seed", f->seed, "Seed of the randomized baselines");
+  flags->choice("--method", f->method, inference::method_names(), "Search method");
+  flags->seed("--seed", f->options.search.seed, "Seed of the randomized baselines");
   flags->output("-o,--output", f->output,
                 "Write the inferred domain here when it solves Q_v (- for standard output); "
                 "without it the domain is printed after the summary");
   flags->output("--failure-output", f->failure_output,
                 "Write the best domain of a failed search here (by default it is not written)");
-  flags->limit("--max-tests", f->max_tests, "Budget: domain tests");
-  flags->limit("--max-queries", f->max_queries, "Budget: motion-planner queries");
+  flags->limit("--max-tests", f->options.search.budget.max_tests, "Budget: domain tests");
+  flags->limit("--max-queries", f->options.search.budget.max_motion_queries,
+               "Budget: motion-planner queries");
   flags->seconds("--time-limit", f->time_limit, "Budget: seconds of search");
-  flags->seconds("--problem-time-limit", f->problem_time_limit, "Seconds per validation problem");
-  cmd->add_flag("--memoize", f->memoize,
+  flags->seconds("--problem-time-limit", f->options.tester.solve.time_limit,
+                 "Seconds per validation problem");
+  cmd->add_flag("--memoize", f->options.tester.memoize,
                 "Answer steps asked again in an identical situation from a memo (exact; counted "
                 "as memoized_motion_queries)");
-  add_tester_options(*flags, f->tie_breakings, f->rebound_plans);
-  flags->count("--loosening-orders", f->loosening_orders, 1, 100,
+  add_tester_options(*flags, f->options.tester.tie_breakings, f->options.tester.rebound_plans);
+  flags->count("--loosening-orders", f->options.tester.loosening_orders, 1, 100,
                "A domain tested against a tighter one (a precondition fewer) also runs one plan, "
                "of up to this many orders of the grounding, that the tighter domain rejects; 1: "
                "none, the tester of the paper's Algorithm 1");

@@ -1,4 +1,4 @@
-add_library(di_core STATIC data_dir.cpp error.cpp files.cpp input_limits.cpp io_plan.cpp json.cpp names.cpp logging.cpp)
+add_library(di_core STATIC data_dir.cpp error.cpp files.cpp input_limits.cpp io_plan.cpp json.cpp names.cpp enum_names.cpp logging.cpp)
 target_include_directories(di_core PUBLIC $<BUILD_INTERFACE:${DI_SOURCE_DIR}/src>
                                           $<INSTALL_INTERFACE:${DI_INSTALL_INCLUDEDIR}>)
 target_link_libraries(di_core PUBLIC fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)

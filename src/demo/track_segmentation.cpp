@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "demo/support.h"
 #include "tamp/vocabulary.h"
@@ -189,18 +190,17 @@ std::string names(const std::vector<ActionSegment>& c) {
 
 }  // namespace
 
+namespace {
+
+constexpr EnumName<EventKind> kEventKindNames[] = {{EventKind::kGrasp, "grasp"},
+                                                   {EventKind::kRelease, "release"},
+                                                   {EventKind::kTransfer, "transfer"},
+                                                   {EventKind::kEffect, "effect"}};
+
+}  // namespace
+
 std::string to_string(EventKind kind) {
-  switch (kind) {
-    case EventKind::kGrasp:
-      return "grasp";
-    case EventKind::kRelease:
-      return "release";
-    case EventKind::kTransfer:
-      return "transfer";
-    case EventKind::kEffect:
-      return "effect";
-  }
-  return "?";
+  return std::string(enum_name<EventKind>(kEventKindNames, kind));
 }
 
 const std::vector<std::string>& segmentation_predicates() {

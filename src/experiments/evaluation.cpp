@@ -10,10 +10,9 @@
 #include "core/error.h"
 #include "experiments/bc_benchmark.h"
 #include "experiments/protocol.h"
-#include "inference/domain_builder.h"
+#include "inference/domain_inference.h"
 #include "inference/precondition_prior.h"
 #include "inference/search.h"
-#include "inference/tamp_tester.h"
 #include "learning/bc_policy.h"
 #include "learning/policy_rollout.h"
 #include "pddl/parser.h"
@@ -484,34 +483,29 @@ Json Evaluation::run(std::size_t index, const Json* dependency) const {
   if (c.is_search()) {
     const tamp::Signature& signature = r.vocabulary.signature();
     std::vector<demo::Demonstration> demos;
-    std::vector<demo::LogicalTrajectory> trajectories;
-    for (int i = 0; i < c.demonstrations; ++i) {
+    for (int i = 0; i < c.demonstrations; ++i)
       demos.push_back(record_oracle_demonstration(c.task, c.objects,
                                                   c.demo_seed + static_cast<std::uint64_t>(i)));
-      trajectories.push_back(demo::logical_trajectory(r.vocabulary, demos.back()));
-    }
-    const std::vector<tamp::TampProblem> validation =
-        tasks::generate_many(c.task, tasks::default_validation_objects(c.task), c.validation,
-                             options_.seed + kValidationSeedOffset);
-    const inference::DomainBuilder builder(signature, std::move(trajectories), {},
-                                           c.task + " demonstrations");
-    inference::TampTesterOptions tester_options;
-    tester_options.memoize = true;  // exact; the paper's count adds the memoized queries back
-    tester_options.solve.time_limit = options_.time_limit;
-    inference::TampTester tester(r.vocabulary, validation, tester_options);
-    inference::SearchOptions search_options;
-    search_options.method = inference::parse_method(c.method);
-    search_options.seed = c.seed;
+    std::vector<demo::LogicalTrajectory> trajectories =
+        inference::logical_trajectories(r.vocabulary, demos);
+    inference::InferenceOptions options;
+    options.tester.memoize = true;  // exact; the paper's count adds the memoized queries back
+    options.tester.solve.time_limit = options_.time_limit;
+    options.search.method = inference::parse_method(c.method);
+    options.search.seed = c.seed;
     // Failing tests of the blind baselines are cheap (most find no plan, with no motion query),
     // and hill-climbing needs several hundred of them.
-    search_options.budget = {.max_tests = 5000, .max_motion_queries = -1, .time_s = 300};
-    search_options.refine = r.refine;
-    inference::Scores scores;
-    if (search_options.method == inference::Method::kOurs)
-      scores = r.predict(c.task, demos);
-    const inference::SearchResult s = inference::search(
-        builder, search_options.method == inference::Method::kOurs ? &scores : nullptr, tester,
-        search_options);
+    options.search.budget = {.max_tests = 5000, .max_motion_queries = -1, .time_s = 300};
+    options.search.refine = r.refine;
+    inference::ScoresProvider scores;  // the blind baselines need none
+    if (inference::method_info(options.search.method).uses_scores)
+      scores = [&](const auto&) { return r.predict(c.task, demos); };
+    inference::DomainInference inference(
+        r.vocabulary, std::move(trajectories),
+        tasks::generate_many(c.task, tasks::default_validation_objects(c.task), c.validation,
+                             options_.seed + kValidationSeedOffset),
+        std::move(scores), std::move(options), c.task + " demonstrations");
+    const inference::SearchResult s = inference.run().search;
     row["success"] = s.solved;
     row["reason"] = s.solved ? "" : (s.failure.empty() ? s.budget_reason : s.failure);
     row["motion_queries"] = s.motion_queries + s.memoized_motion_queries;

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "inference/tamp_tester.h"
+#include "core/error.h"
+#include "inference/domain_inference.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
 
@@ -62,6 +63,9 @@ double GeneralisationRow::refinement_query_ratio() const {
 }
 
 std::vector<GeneralisationRow> run_generalisation_benchmark(const GeneralisationOptions& options) {
+  if (!options.scores.provide)
+    throw InputError(
+        "bench generalisation: no scores provider (model_scores() or oracle_scores())");
   const tamp::Signature& signature = tamp::Vocabulary::standard().signature();
   std::vector<std::string> task_names = options.tasks;
   if (task_names.empty()) {
@@ -98,21 +102,19 @@ std::vector<GeneralisationRow> run_generalisation_benchmark(const Generalisation
         info.name, row.validation_objects, options.validation, options.validation_seed);
     for (const int demo_objects : demo_sizes)
       for (const std::uint64_t seed : options.demo_seeds) {
-        const std::vector<demo::Demonstration> demos{
+        std::vector<demo::Demonstration> demos{
             record_oracle_demonstration(info.name, demo_objects, seed)};
-        DomainBuilder builder(
-            signature, {demo::logical_trajectory(tamp::Vocabulary::standard(), demos.front())}, {},
-            info.name + " demonstration");
-        const Scores scores = options.scores.provide(info.name, demos);
-        TampTester tester(tamp::Vocabulary::standard(), validation,
-                          {.memoize = options.memoize,
-                           .tie_breakings = options.tie_breakings,
-                           .rebound_plans = options.rebound_plans});
-        SearchOptions search_options;
-        search_options.method = Method::kOurs;
-        search_options.budget = options.budget;
-        search_options.refine = options.refine;
-        const SearchResult result = search(builder, &scores, tester, search_options);
+        std::vector<demo::LogicalTrajectory> trajectories =
+            logical_trajectories(tamp::Vocabulary::standard(), demos);
+        InferenceOptions inference_options = options.inference;
+        inference_options.search.method = Method::kOurs;
+        DomainInference inference(
+            tamp::Vocabulary::standard(), std::move(trajectories), validation,
+            [&, demos = std::move(demos)](const auto&) {
+              return options.scores.provide(info.name, demos);
+            },
+            std::move(inference_options), info.name + " demonstration");
+        const SearchResult result = inference.run().search;
         GeneralisationRun run;
         run.demo_seed = seed;
         run.demo_objects = demo_objects;
@@ -156,12 +158,12 @@ Json to_json(const GeneralisationOptions& options, const std::vector<Generalisat
               {"demo_seeds", options.demo_seeds},
               {"demo_objects", options.demo_objects},
               {"fresh_at_largest", options.fresh_at_largest},
-              {"refine", options.refine.enabled ? "prior" : "none"},
+              {"refine", options.inference.search.refine.enabled ? "prior" : "none"},
               {"validation", options.validation},
               {"validation_seed", options.validation_seed},
-              {"tie_breakings", options.tie_breakings},
-              {"rebound_plans", options.rebound_plans},
-              {"memoize", options.memoize},
+              {"tie_breakings", options.inference.tester.tie_breakings},
+              {"rebound_plans", options.inference.tester.rebound_plans},
+              {"memoize", options.inference.tester.memoize},
               {"fresh", options.fresh},
               {"fresh_seed", options.fresh_seed},
               {"tasks", Json::array()}};

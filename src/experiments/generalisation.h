@@ -21,8 +21,8 @@
 #include "core/json.h"
 #include "experiments/protocol.h"
 #include "inference/domain_builder.h"
+#include "inference/domain_inference.h"
 #include "inference/search.h"
-#include "inference/tamp_tester.h"
 
 namespace di::experiments {
 
@@ -39,13 +39,18 @@ struct GeneralisationOptions {
   std::uint64_t validation_seed = 1000;
   int fresh = 10;  // fresh problems per size and run
   std::uint64_t fresh_seed = 5000;
-  int tie_breakings = inference::kDefaultTieBreakings;
-  int rebound_plans = inference::kDefaultReboundPlans;
-  // Exact, and only what is posed changes: the queries reported are the paper's count either way.
-  bool memoize = true;
-  NamedScoresProvider scores = oracle_scores(0.1, 0);
-  inference::RefineOptions refine;
-  inference::Budget budget{.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
+  // Where each search's relevance scores come from (protocol.h): required, there is no default
+  // (model_scores() as `bench generalisation` does, or oracle_scores() around the oracle domain).
+  NamedScoresProvider scores;
+  // How each search runs, as `infer` does by default but for the memo and the budget
+  // (domain_inference.h); search.method is Algorithm 1's whatever it says. The memo is exact, and
+  // only what is posed changes: the queries reported are the paper's count either way.
+  inference::InferenceOptions inference = [] {
+    inference::InferenceOptions o;
+    o.search.budget = {.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
+    o.tester.memoize = true;
+    return o;
+  }();
 };
 
 struct GeneralisationRun {
@@ -90,6 +95,7 @@ struct GeneralisationRow {
   double refinement_query_ratio() const;
 };
 
+// Throws InputError when options.scores has no provider.
 std::vector<GeneralisationRow> run_generalisation_benchmark(const GeneralisationOptions& options);
 
 // {"scores_source", "demo_seeds", "demo_objects": [sizes], "validation", "tie_breakings",

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "demo/demonstration.h"
 #include "experiments/protocol.h"
+#include "inference/domain_inference.h"
 #include "inference/scores.h"
 #include "inference/tamp_tester.h"
 #include "tamp/vocabulary.h"
@@ -44,18 +45,27 @@ std::vector<demo::Demonstration> demonstrations(const tasks::TaskInfo& info,
   return demos;
 }
 
-DomainBuilder builder_of(const tasks::TaskInfo& info,
-                         const std::vector<demo::Demonstration>& demos) {
-  std::vector<demo::LogicalTrajectory> trajectories;
-  for (const demo::Demonstration& d : demos)
-    trajectories.push_back(demo::logical_trajectory(tamp::Vocabulary::standard(), d));
-  return DomainBuilder(tamp::Vocabulary::standard().signature(), std::move(trajectories), {},
-                       info.name + " demonstrations");
+// The inference of one set of demonstrations, its scores from options.scores.
+DomainInference inference_of(const tasks::TaskInfo& info, std::vector<demo::Demonstration> demos,
+                             const std::vector<tamp::TampProblem>& validation,
+                             const InferenceBenchOptions& options) {
+  const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
+  std::vector<demo::LogicalTrajectory> trajectories = logical_trajectories(vocabulary, demos);
+  inference::ScoresProvider scores = [&provider = options.scores, task = info.name,
+                                      demos = std::move(demos)](const auto&) {
+    return provider.provide(task, demos);
+  };
+  InferenceOptions inference = options.inference;
+  inference.search.seed = options.seed;
+  return DomainInference(vocabulary, std::move(trajectories), validation, std::move(scores),
+                         std::move(inference), info.name + " demonstrations");
 }
 
 }  // namespace
 
 std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options) {
+  if (!options.scores.provide)
+    throw InputError("bench inference: no scores provider (model_scores() or oracle_scores())");
   const tamp::Signature& signature = tamp::Vocabulary::standard().signature();
   std::vector<std::string> task_names = options.tasks;
   if (task_names.empty()) {
@@ -67,9 +77,6 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
   for (const auto& name : task_names) {
     const tasks::TaskInfo& info = tasks::find_task(name);
     const pddl::Domain& oracle = tasks::oracle_domain(info.name);
-    const std::vector<demo::Demonstration> demos = demonstrations(info, options, options.seed);
-    const DomainBuilder builder = builder_of(info, demos);
-    const Scores scores = options.scores.provide(info.name, demos);
     // Q_v grows in size (validation_objects, +1, +2, ...): a set of equally small problems lets
     // contraction drop elements that only larger problems need.
     std::vector<tamp::TampProblem> validation;
@@ -78,19 +85,16 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
       validation.push_back(
           tasks::generate(info.name, n, options.seed + 1000 + static_cast<std::uint64_t>(i)));
     }
-    const TampTesterOptions tester_options{.memoize = options.memoize,
-                                           .tie_breakings = options.tie_breakings,
-                                           .rebound_plans = options.rebound_plans};
+    DomainInference inference =
+        inference_of(info, demonstrations(info, options, options.seed), validation, options);
+    // The scores before anything else, as every method's search starts from them.
+    inference.scores();
     const DomainSet oracle_set = domain_set_of(signature, oracle);
-    const bool oracle_minimal = minimal_for(builder, oracle_set, validation, tester_options);
+    const bool oracle_minimal =
+        minimal_for(inference.builder(), oracle_set, validation, options.inference.tester);
     for (Method method : options.methods) {
-      TampTester tester(tamp::Vocabulary::standard(), validation, tester_options);
-      SearchOptions search_options;
-      search_options.method = method;
-      search_options.seed = options.seed;
-      search_options.budget = options.budget;
-      search_options.refine = options.refine;
-      SearchResult result = search(builder, &scores, tester, search_options);
+      inference.options().search.method = method;
+      const SearchResult result = inference.run().search;
       InferenceBenchRow row;
       row.task = info.name;
       row.method = method;
@@ -122,11 +126,12 @@ std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptio
         for (int j = 0; j < options.demo_seed_sets; ++j) {
           SearchResult other = result;
           if (j > 0) {
-            const std::vector<demo::Demonstration> set =
-                demonstrations(info, options, options.seed + 100 * static_cast<std::uint64_t>(j));
-            const Scores set_scores = options.scores.provide(info.name, set);
-            TampTester t(tamp::Vocabulary::standard(), validation, tester_options);
-            other = search(builder_of(info, set), &set_scores, t, search_options);
+            DomainInference set = inference_of(
+                info,
+                demonstrations(info, options, options.seed + 100 * static_cast<std::uint64_t>(j)),
+                validation, options);
+            set.options().search.method = method;
+            other = set.run().search;
           }
           row.fresh_max_tried += options.fresh_at_max;
           if (!other.solved) {

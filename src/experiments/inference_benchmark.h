@@ -13,8 +13,8 @@
 
 #include "core/json.h"
 #include "experiments/protocol.h"
+#include "inference/domain_inference.h"
 #include "inference/search.h"
-#include "inference/tamp_tester.h"
 
 namespace di::experiments {
 
@@ -25,23 +25,25 @@ struct InferenceBenchOptions {
   int demo_objects = 3;
   int validation = 3;          // |Q_v|
   int validation_objects = 3;  // of the first; each next one has one more object
-  // Where each search's relevance scores come from (protocol.h): informative scores around the
-  // oracle domain here; `bench inference` hands in the learned estimators' by default.
-  NamedScoresProvider scores = oracle_scores(0.1, 0);
+  // Where each search's relevance scores come from (protocol.h): required, there is no default
+  // (model_scores() as `bench inference` does, or oracle_scores() around the oracle domain).
+  NamedScoresProvider scores;
   int fresh_per_count = 2;  // fresh problems per object count for the success rate
   // Algorithm 1 from `demo_seed_sets` sets of demonstrations (set j: seeds seed + 100 j, +1, …;
   // set 0 is the one of the rows), each domain tried on `fresh_at_max` fresh problems of the
   // task's largest size.
   int demo_seed_sets = 5;
   int fresh_at_max = 5;
-  std::uint64_t seed = 0;
-  // Answer steps asked again in an identical situation from a memo (counted as memoized queries;
-  // the paper's count is without it).
-  bool memoize = false;
-  int tie_breakings = inference::kDefaultTieBreakings;  // of the TAMP tester
-  int rebound_plans = inference::kDefaultReboundPlans;
-  inference::RefineOptions refine;  // Algorithm 1's precondition refinement (search.h)
-  inference::Budget budget{.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
+  std::uint64_t seed = 0;  // of the demonstrations, Q_v, the fresh problems and each search
+  // How each search runs (domain_inference.h): the tester's knobs (memoize: answer steps asked
+  // again in an identical situation from a memo, counted as memoized queries; the paper's count is
+  // without it), the refinement and the budget. search.method and search.seed are set per row,
+  // from `methods` and `seed`.
+  inference::InferenceOptions inference = [] {
+    inference::InferenceOptions o;
+    o.search.budget = {.max_tests = 400, .max_motion_queries = -1, .time_s = 300};
+    return o;
+  }();
 };
 
 struct InferenceBenchRow {
@@ -74,6 +76,7 @@ struct InferenceBenchRow {
   std::string fresh_max_failure;
 };
 
+// Throws InputError when options.scores has no provider.
 std::vector<InferenceBenchRow> run_inference_benchmark(const InferenceBenchOptions& options);
 // {"rows": [...], "ratios": {"stacking": ours/contraction queries, ...}}; the ratios compare the
 // paper's count (queries posed plus memoized).

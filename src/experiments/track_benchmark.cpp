@@ -11,8 +11,7 @@
 #include "demo/demonstration.h"
 #include "demo/track_export.h"
 #include "demo/track_import.h"
-#include "inference/domain_builder.h"
-#include "inference/tamp_tester.h"
+#include "inference/domain_inference.h"
 #include "pddl/writer.h"
 #include "tamp/solver.h"
 #include "tamp/vocabulary.h"
@@ -113,13 +112,15 @@ Inferred infer(const std::string& task, std::vector<LogicalTrajectory> trajector
                const inference::Scores& scores, const std::vector<tamp::TampProblem>& validation,
                const TrackBenchOptions& options, std::uint64_t seed) {
   const tamp::Signature& signature = tamp::Vocabulary::standard().signature();
-  inference::DomainBuilder builder(signature, std::move(trajectories), {}, task);
-  inference::TampTester tester(tamp::Vocabulary::standard(), validation, {.memoize = true});
-  inference::SearchOptions so;
-  so.method = inference::Method::kOurs;
-  so.seed = seed;
-  so.budget = options.budget;
-  const inference::SearchResult r = inference::search(builder, &scores, tester, so);
+  inference::InferenceOptions inference_options;
+  inference_options.tester.memoize = true;
+  inference_options.search.method = inference::Method::kOurs;
+  inference_options.search.seed = seed;
+  inference_options.search.budget = options.budget;
+  inference::DomainInference inference(
+      tamp::Vocabulary::standard(), std::move(trajectories), validation,
+      [&scores](const auto&) { return scores; }, std::move(inference_options), task);
+  const inference::SearchResult r = inference.run().search;
   return {r.solved, inference::to_string(signature, r.domain_set), pddl::write_domain(r.domain)};
 }
 

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/timer.h"
@@ -353,49 +355,93 @@ GoalSupport goal_support(const DomainBuilder& builder, const Scores& scores, con
   return out;
 }
 
+namespace {
+
+// The table of the search methods (search.h): one row each.
+struct MethodRow {
+  MethodInfo info;
+  void (*run)(Run& run, const Scores* scores, Rng& rng, const SearchOptions& options);
+};
+
+const std::vector<MethodRow>& method_rows() {
+  static const std::vector<MethodRow> rows = {
+      {{Method::kOurs, "ours", true},
+       [](Run& run, const Scores* scores, Rng&, const SearchOptions& options) {
+         run_ours(run, *scores, options.refine);
+       }},
+      {{Method::kRib, "rib", false},
+       [](Run& run, const Scores*, Rng& rng, const SearchOptions& options) {
+         run_rib(run, rng, options.rib_inclusion);
+       }},
+      {{Method::kContraction, "contraction", false},
+       [](Run& run, const Scores*, Rng& rng, const SearchOptions&) { run_contraction(run, rng); }},
+      {{Method::kHillClimbing, "hill-climbing", false},
+       [](Run& run, const Scores*, Rng& rng, const SearchOptions& options) {
+         run_hill_climbing(run, rng, options.plateau_moves);
+       }},
+  };
+  return rows;
+}
+
+const MethodRow& method_row(Method method) {
+  for (const MethodRow& row : method_rows())
+    if (row.info.method == method)
+      return row;
+  throw std::logic_error("a search method without a row in search.cpp's table");
+}
+
+}  // namespace
+
+const std::vector<MethodInfo>& methods() {
+  static const std::vector<MethodInfo> infos = [] {
+    std::vector<MethodInfo> out;
+    for (const MethodRow& row : method_rows())
+      out.push_back(row.info);
+    return out;
+  }();
+  return infos;
+}
+
+const MethodInfo& method_info(Method method) {
+  return method_row(method).info;
+}
+
+namespace {
+
+// The methods' names as the enum <-> string helper (core/enum_names.h) reads them.
+std::span<const EnumName<Method>> method_name_table() {
+  static const std::vector<EnumName<Method>> table = [] {
+    std::vector<EnumName<Method>> out;
+    for (const MethodRow& row : method_rows())
+      out.push_back({row.info.method, row.info.name});
+    return out;
+  }();
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::string> method_names() {
+  return enum_names(method_name_table());
+}
+
 std::string to_string(Method method) {
-  switch (method) {
-    case Method::kOurs:
-      return "ours";
-    case Method::kRib:
-      return "rib";
-    case Method::kContraction:
-      return "contraction";
-    case Method::kHillClimbing:
-      return "hill-climbing";
-  }
-  return "?";
+  return std::string(enum_name(method_name_table(), method));
 }
 
 Method parse_method(const std::string& name) {
-  for (Method m : {Method::kOurs, Method::kRib, Method::kContraction, Method::kHillClimbing})
-    if (to_string(m) == name)
-      return m;
-  throw InputError("unknown search method '" + name +
-                   "' (expected ours, rib, contraction or hill-climbing)");
+  return parse_enum(method_name_table(), name, "search method");
 }
 
 SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
                     const SearchOptions& options) {
-  if (options.method == Method::kOurs && scores == nullptr)
-    throw InputError("the 'ours' search needs relevance scores");
+  const MethodRow& method = method_row(options.method);
+  if (method.info.uses_scores && scores == nullptr)
+    throw InputError(fmt::format("the '{}' search needs relevance scores", method.info.name));
   Run run(builder, tester, options);
   Rng rng(options.seed);
   try {
-    switch (options.method) {
-      case Method::kOurs:
-        run_ours(run, *scores, options.refine);
-        break;
-      case Method::kRib:
-        run_rib(run, rng, options.rib_inclusion);
-        break;
-      case Method::kContraction:
-        run_contraction(run, rng);
-        break;
-      case Method::kHillClimbing:
-        run_hill_climbing(run, rng, options.plateau_moves);
-        break;
-    }
+    method.run(run, scores, rng, options);
   } catch (const BudgetExhausted& b) {
     run.result.budget_exhausted = true;
     run.result.budget_reason = b.reason;

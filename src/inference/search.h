@@ -63,9 +63,23 @@
 
 namespace di::inference {
 
+// The search methods. Each is declared once, by its row in the table of search.cpp (name, whether
+// it starts from the scores, the function that runs it); everything else (to_string,
+// parse_method, method_names, the CLI's --method choices, the Python module, the results file's
+// method column) reads that table. Adding a method: its constant here and its row there.
 enum class Method { kOurs, kRib, kContraction, kHillClimbing };
 
-std::string to_string(Method method);  // "ours", "rib", "contraction", "hill-climbing"
+struct MethodInfo {
+  Method method;
+  const char* name;  // "ours", "rib", "contraction", "hill-climbing"
+  bool uses_scores;  // kOurs; the blind baselines ignore the scores
+};
+// Every method, in the enum's order.
+const std::vector<MethodInfo>& methods();
+const MethodInfo& method_info(Method method);
+std::vector<std::string> method_names();
+
+std::string to_string(Method method);
 // Parses the names above; throws InputError otherwise.
 Method parse_method(const std::string& name);
 
@@ -140,8 +154,8 @@ struct SearchResult {
   std::vector<PreconditionRecord> preconditions;
 };
 
-// `scores` is required by kOurs and ignored by the blind baselines (nullptr allowed there).
-// Throws InputError if kOurs gets no scores.
+// `scores` is required by the methods that use them (kOurs) and ignored by the blind baselines
+// (nullptr allowed there). Throws InputError if kOurs gets no scores.
 SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
                     const SearchOptions& options = {});
 

@@ -5,28 +5,25 @@
 #include <map>
 #include <utility>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 
 namespace di::learning {
 
+namespace {
+
+constexpr EnumName<PolicyFeatures> kFeaturesNames[] = {{PolicyFeatures::kLogical, "logical"},
+                                                       {PolicyFeatures::kContinuous, "continuous"},
+                                                       {PolicyFeatures::kHybrid, "hybrid"}};
+
+}  // namespace
+
 std::string to_string(PolicyFeatures kind) {
-  switch (kind) {
-    case PolicyFeatures::kLogical:
-      return "logical";
-    case PolicyFeatures::kContinuous:
-      return "continuous";
-    case PolicyFeatures::kHybrid:
-      return "hybrid";
-  }
-  return "unknown";
+  return std::string(enum_name<PolicyFeatures>(kFeaturesNames, kind));
 }
 
 PolicyFeatures parse_policy_features(std::string_view name) {
-  for (auto kind : {PolicyFeatures::kLogical, PolicyFeatures::kContinuous, PolicyFeatures::kHybrid})
-    if (to_string(kind) == name)
-      return kind;
-  throw InputError(
-      fmt::format("unknown features '{}': expected logical, continuous or hybrid", name));
+  return parse_enum<PolicyFeatures>(kFeaturesNames, name, "features");
 }
 
 PolicyLayout::PolicyLayout(const FeatureLayout& logical, PolicyFeatures kind)

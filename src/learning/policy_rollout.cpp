@@ -1,5 +1,7 @@
 #include "learning/policy_rollout.h"
 
+#include "core/enum_names.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -71,18 +73,18 @@ std::optional<int> oracle_step_budget(const tamp::Vocabulary& vocabulary,
   return std::max(1, 3 * static_cast<int>(plan->size()));
 }
 
+namespace {
+
+constexpr EnumName<RolloutResult::Stop> kStopNames[] = {
+    {RolloutResult::Stop::kGoal, "goal"},
+    {RolloutResult::Stop::kStepBudget, "step budget"},
+    {RolloutResult::Stop::kTimeLimit, "time limit"},
+    {RolloutResult::Stop::kRuleBroken, "rule broken"}};
+
+}  // namespace
+
 std::string to_string(RolloutResult::Stop stop) {
-  switch (stop) {
-    case RolloutResult::Stop::kGoal:
-      return "goal";
-    case RolloutResult::Stop::kStepBudget:
-      return "step budget";
-    case RolloutResult::Stop::kTimeLimit:
-      return "time limit";
-    case RolloutResult::Stop::kRuleBroken:
-      return "rule broken";
-  }
-  return "unknown";
+  return std::string(enum_name<RolloutResult::Stop>(kStopNames, stop));
 }
 
 RolloutResult rollout(const tamp::Vocabulary& vocabulary, const world::Robot& robot,

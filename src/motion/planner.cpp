@@ -15,6 +15,7 @@
 #include <deque>
 #include <memory>
 
+#include "core/enum_names.h"
 #include "core/timer.h"
 
 namespace di::motion {
@@ -22,18 +23,18 @@ namespace di::motion {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+namespace {
+
+constexpr EnumName<QueryOutcome> kQueryOutcomeNames[] = {
+    {QueryOutcome::Solved, "solved"},
+    {QueryOutcome::InvalidStart, "invalid start"},
+    {QueryOutcome::InvalidGoal, "invalid goal"},
+    {QueryOutcome::NoPath, "no path"}};
+
+}  // namespace
+
 std::string_view to_string(QueryOutcome outcome) {
-  switch (outcome) {
-    case QueryOutcome::Solved:
-      return "solved";
-    case QueryOutcome::InvalidStart:
-      return "invalid start";
-    case QueryOutcome::InvalidGoal:
-      return "invalid goal";
-    case QueryOutcome::NoPath:
-      return "no path";
-  }
-  return "?";
+  return enum_name<QueryOutcome>(kQueryOutcomeNames, outcome);
 }
 
 void QueryStats::add(const QueryRecord& r) {

@@ -1,5 +1,7 @@
 #include "motion/skills.h"
 
+#include "core/enum_names.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -221,28 +223,22 @@ std::vector<double> yaw_variants(const Body& b, double yaw, bool quarter_turns) 
 
 }  // namespace
 
+namespace {
+
+constexpr EnumName<Failure> kFailureNames[] = {{Failure::None, "none"},
+                                               {Failure::BadRequest, "bad request"},
+                                               {Failure::NotHolding, "not holding"},
+                                               {Failure::AlreadyHolding, "already holding"},
+                                               {Failure::Covered, "covered"},
+                                               {Failure::NoGrasp, "no grasp"},
+                                               {Failure::NoIk, "no ik"},
+                                               {Failure::NoPath, "no path"},
+                                               {Failure::TargetOccupied, "target occupied"}};
+
+}  // namespace
+
 std::string_view to_string(Failure f) {
-  switch (f) {
-    case Failure::None:
-      return "none";
-    case Failure::BadRequest:
-      return "bad request";
-    case Failure::NotHolding:
-      return "not holding";
-    case Failure::AlreadyHolding:
-      return "already holding";
-    case Failure::Covered:
-      return "covered";
-    case Failure::NoGrasp:
-      return "no grasp";
-    case Failure::NoIk:
-      return "no ik";
-    case Failure::NoPath:
-      return "no path";
-    case Failure::TargetOccupied:
-      return "target occupied";
-  }
-  return "?";
+  return enum_name<Failure>(kFailureNames, f);
 }
 
 void Trajectory::append(const Trajectory& other) {

@@ -1,5 +1,6 @@
 #include "planner/planner.h"
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/timer.h"
 #include "planner/search.h"
@@ -56,32 +57,28 @@ Result solve(const pddl::Domain& domain, const pddl::Problem& problem, const Opt
   return result;
 }
 
+namespace {
+
+constexpr EnumName<Status> kStatusNames[] = {{Status::kSolved, "solved"},
+                                             {Status::kUnsolvable, "unsolvable"},
+                                             {Status::kTimeLimit, "time limit"},
+                                             {Status::kMemoryLimit, "memory limit"},
+                                             {Status::kExpansionLimit, "expansion limit"}};
+constexpr EnumName<SearchKind> kSearchKindNames[] = {{SearchKind::kGbfsFF, "gbfs-ff"},
+                                                     {SearchKind::kAstar, "astar"}};
+
+}  // namespace
+
 std::string to_string(Status status) {
-  switch (status) {
-    case Status::kSolved:
-      return "solved";
-    case Status::kUnsolvable:
-      return "unsolvable";
-    case Status::kTimeLimit:
-      return "time limit";
-    case Status::kMemoryLimit:
-      return "memory limit";
-    case Status::kExpansionLimit:
-      return "expansion limit";
-  }
-  return "unknown";
+  return std::string(enum_name<Status>(kStatusNames, status));
 }
 
 std::string to_string(SearchKind search) {
-  return search == SearchKind::kAstar ? "astar" : "gbfs-ff";
+  return std::string(enum_name<SearchKind>(kSearchKindNames, search));
 }
 
 SearchKind parse_search_kind(const std::string& name) {
-  if (name == "gbfs-ff")
-    return SearchKind::kGbfsFF;
-  if (name == "astar")
-    return SearchKind::kAstar;
-  throw InputError("unknown search '" + name + "': expected gbfs-ff or astar");
+  return parse_enum<SearchKind>(kSearchKindNames, name, "search");
 }
 
 }  // namespace di::planner

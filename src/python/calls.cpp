@@ -13,10 +13,9 @@
 #include "core/json.h"
 #include "core/timer.h"
 #include "demo/demonstration.h"
-#include "inference/domain_builder.h"
+#include "inference/domain_inference.h"
 #include "inference/scores.h"
 #include "inference/search.h"
-#include "inference/tamp_tester.h"
 #include "learning/relevance_model.h"
 #include "pddl/parser.h"
 #include "pddl/writer.h"
@@ -288,16 +287,15 @@ struct InferOutcome {
   Json report;          // as `domain-infer infer --json`
 };
 
+// infer's keyword arguments: the ones of the pipeline's options (search seed, tester knobs,
+// problem_time_limit as tester.solve.time_limit) are its InferenceOptions; the others are turned
+// into them (method by name, the budget's None for no limit, time_limit the call's deadline).
 struct InferOptions {
   std::string method = "ours";
-  std::uint64_t seed = 0;
   std::optional<std::int64_t> max_tests;
   std::optional<std::int64_t> max_queries;
   std::optional<double> time_limit;
-  double problem_time_limit = 30;
-  bool memoize = false;
-  int tie_breakings = inference::kDefaultTieBreakings;
-  int rebound_plans = inference::kDefaultReboundPlans;
+  inference::InferenceOptions inference;
 };
 
 // Which limit stopped the search, in the terms of the argument that set it.
@@ -344,25 +342,20 @@ InferOutcome infer(const py::object& demos, const py::object& validation,
                    const std::optional<int>& validation_objects, std::uint64_t validation_seed,
                    const py::object& scores_arg, const std::optional<std::filesystem::path>& model,
                    bool allow_other_task, const InferOptions& o) {
-  inference::SearchOptions options;
-  options.method = inference::parse_method(o.method);
-  options.seed = o.seed;
-  options.budget.max_tests = limit_or_none(o.max_tests, "max_tests");
-  options.budget.max_motion_queries = limit_or_none(o.max_queries, "max_queries");
+  inference::InferenceOptions options = o.inference;
+  options.search.method = inference::parse_method(o.method);
+  options.search.budget.max_tests = limit_or_none(o.max_tests, "max_tests");
+  options.search.budget.max_motion_queries = limit_or_none(o.max_queries, "max_queries");
   const Deadline deadline = o.time_limit
                                 ? Deadline::after_seconds(seconds(*o.time_limit, "time_limit"))
                                 : Deadline::never();
-  inference::TampTesterOptions tester_options;
-  tester_options.solve.time_limit = seconds(o.problem_time_limit, "problem_time_limit");
-  tester_options.memoize = o.memoize;
-  if (o.tie_breakings < 1 || o.tie_breakings > 100)
-    throw InputError(
-        fmt::format("tie_breakings: expected an integer from 1 to 100, got {}", o.tie_breakings));
-  if (o.rebound_plans < 0 || o.rebound_plans > 100)
-    throw InputError(
-        fmt::format("rebound_plans: expected an integer from 0 to 100, got {}", o.rebound_plans));
-  tester_options.tie_breakings = o.tie_breakings;
-  tester_options.rebound_plans = o.rebound_plans;
+  seconds(options.tester.solve.time_limit, "problem_time_limit");
+  if (options.tester.tie_breakings < 1 || options.tester.tie_breakings > 100)
+    throw InputError(fmt::format("tie_breakings: expected an integer from 1 to 100, got {}",
+                                 options.tester.tie_breakings));
+  if (options.tester.rebound_plans < 0 || options.tester.rebound_plans > 100)
+    throw InputError(fmt::format("rebound_plans: expected an integer from 0 to 100, got {}",
+                                 options.tester.rebound_plans));
 
   std::vector<std::string> sources;
   std::vector<demo::Demonstration> demonstrations = demonstrations_argument(demos, sources);
@@ -398,7 +391,8 @@ InferOutcome infer(const py::object& demos, const py::object& validation,
   // demonstrations), else the shipped estimators' prediction; the blind baselines need none.
   std::optional<inference::Scores> scores;
   Json scores_source = nullptr;
-  const bool predicts = scores_arg.is_none() && options.method == inference::Method::kOurs;
+  const bool predicts =
+      scores_arg.is_none() && inference::method_info(options.search.method).uses_scores;
   if (!scores_arg.is_none()) {
     if (model)
       throw InputError("give either scores=... or model=..., not both");
@@ -416,28 +410,30 @@ InferOutcome infer(const py::object& demos, const py::object& validation,
 
   return long_call([&] {
     const tamp::Vocabulary& vocabulary = tamp::Vocabulary::standard();
-    std::vector<demo::LogicalTrajectory> trajectories;
-    for (const demo::Demonstration& d : demonstrations)
-      trajectories.push_back(demo::logical_trajectory(vocabulary, d));
-    if (predicts) {
-      scores = learning::RelevanceModel::load(model_path(model), signature()).predict(trajectories);
-    }
-    inference::DomainBuilder builder(signature(), std::move(trajectories), {},
-                                     fmt::format("{}", fmt::join(sources, ", ")));
-    inference::TampTester tester(vocabulary, std::move(problems), tester_options);
-    if (o.time_limit)
-      options.budget.time_s = deadline.seconds_left();
+    inference::ScoresProvider provider;
+    if (scores)
+      provider = [&](const auto&) { return *scores; };
+    else if (predicts)
+      provider = [&](const std::vector<demo::LogicalTrajectory>& trajectories) {
+        return learning::RelevanceModel::load(model_path(model), signature()).predict(trajectories);
+      };
+    inference::DomainInference inference(
+        vocabulary, inference::logical_trajectories(vocabulary, demonstrations),
+        std::move(problems), std::move(provider), std::move(options),
+        fmt::format("{}", fmt::join(sources, ", ")));
+    inference::InferenceResult inferred = inference.run(deadline);
     InferOutcome out;
-    out.result = inference::search(builder, scores ? &*scores : nullptr, tester, options);
+    out.result = std::move(inferred.search);
+    out.solved = inferred.answered();
+    scores = std::move(inferred.scores);
     const inference::SearchResult& r = out.result;
-    out.solved = r.solved && !r.budget_exhausted;
     if (r.budget_exhausted)
       out.limit = budget_text(r, o);
     else if (!r.solved && r.limited_tests > 0)
       out.limit = fmt::format(
           "{} of {} tests stopped on a problem's limit (problem_time_limit={} s, or the task "
           "planner's), so whether a domain set solves Q_v is unknown",
-          r.limited_tests, r.tests, o.problem_time_limit);
+          r.limited_tests, r.tests, o.inference.tester.solve.time_limit);
     out.report = inference::to_json(signature(), r);
     out.report["scores_source"] = scores_source;
     if (scores)
@@ -585,10 +581,17 @@ void bind_calls(py::module_& m) {
          const std::optional<std::int64_t>& max_queries, const std::optional<double>& time_limit,
          double problem_time_limit, bool memoize, int tie_breakings, int rebound_plans,
          bool allow_other_task) {
+        InferOptions o{.method = method,
+                       .max_tests = max_tests,
+                       .max_queries = max_queries,
+                       .time_limit = time_limit};
+        o.inference.search.seed = seed;
+        o.inference.tester.solve.time_limit = problem_time_limit;
+        o.inference.tester.memoize = memoize;
+        o.inference.tester.tie_breakings = tie_breakings;
+        o.inference.tester.rebound_plans = rebound_plans;
         return infer(demos, validation, task, validation_objects, validation_seed, scores, model,
-                     allow_other_task,
-                     InferOptions{method, seed, max_tests, max_queries, time_limit,
-                                  problem_time_limit, memoize, tie_breakings, rebound_plans});
+                     allow_other_task, o);
       },
       py::arg("demos"), py::arg("validation") = 3, py::kw_only(), py::arg("task") = py::none(),
       py::arg("validation_objects") = py::none(), py::arg("validation_seed") = 1000,

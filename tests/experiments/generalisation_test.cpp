@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/error.h"
+
 #include "inference/domain_set.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
@@ -11,20 +13,22 @@
 namespace di::experiments {
 namespace {
 
+// On oracle-made scores (0.85 for the oracle's elements, noise 0.1).
 GeneralisationOptions unstacking(int tie_breakings, int rebound_plans) {
   GeneralisationOptions o;
+  o.scores = oracle_scores(0.1, 0);
   o.tasks = {"unstacking"};
   o.demo_seeds = {0, 1};
   o.demo_objects = {4};
   o.fresh = 3;
-  o.tie_breakings = tie_breakings;
-  o.rebound_plans = rebound_plans;
+  o.inference.tester.tie_breakings = tie_breakings;
+  o.inference.tester.rebound_plans = rebound_plans;
   return o;
 }
 
 // Issue 10: a 4-block demonstration and 3-block validation towers give an unstacking domain without
 // `on` that solves Q_v by luck and no 9-block problem; the rebound plans reject it.
-TEST(GeneralisationBenchmark, TheDefaultTesterKeepsOnAndSolvesFreshUnstackingProblems) {
+TEST(GeneralisationBenchmark, OnOracleScoresTheDefaultTesterKeepsOnAndSolvesFreshUnstacking) {
   const auto lucky = run_generalisation_benchmark(unstacking(1, 0));
   ASSERT_EQ(lucky.size(), 1u);
   EXPECT_EQ(lucky[0].fresh_total(0).solved, 0);
@@ -81,6 +85,14 @@ TEST(GeneralisationBenchmark, ScoresComeFromTheProviderAndItsNameIsReported) {
   EXPECT_EQ(to_json(options, rows)["scores_source"], "counting");
 }
 
+// The scores are a required option: no default, oracle-made or otherwise, stands in for them.
+TEST(GeneralisationBenchmark, WithoutAScoresProviderItRefusesToRun) {
+  GeneralisationOptions options;
+  options.tasks = {"painting"};
+  options.demo_seeds = {3};
+  EXPECT_THROW(run_generalisation_benchmark(options), InputError);
+}
+
 TEST(GeneralisationBenchmark, OracleScoresAreSeededByTheDemonstrations) {
   const auto provide = oracle_scores(0.1, 0).provide;
   const std::vector<demo::Demonstration> a{record_oracle_demonstration("stacking", 3, 0)};
@@ -97,15 +109,16 @@ TEST(GeneralisationBenchmark, OracleScoresAreSeededByTheDemonstrations) {
 // from, a block on the table only; Algorithm 1 alone finds nothing from them, the refinement finds
 // the domain of the larger demonstrations, and the sizes where Algorithm 1 succeeds are run as it
 // runs them.
-TEST(GeneralisationBenchmark, TheSweepRefinesTheSmallDemonstrationsAndLeavesTheOthersAlone) {
+TEST(GeneralisationBenchmark, OnOracleScoresTheSweepRefinesTheSmallDemonstrationsOnly) {
   GeneralisationOptions options;
+  options.scores = oracle_scores(0.1, 0);
   options.tasks = {"stacking", "unstacking"};
   options.demo_seeds = {20000};
   options.demo_objects = {2, 3};
   options.fresh = 2;
   options.fresh_at_largest = true;
   GeneralisationOptions plain = options;
-  plain.refine.enabled = false;
+  plain.inference.search.refine.enabled = false;
   const auto refined = run_generalisation_benchmark(options);
   const auto alone = run_generalisation_benchmark(plain);
   ASSERT_EQ(refined.size(), 2u);

@@ -4,6 +4,8 @@
 
 #include <map>
 
+#include "core/error.h"
+
 #include "inference/scores.h"
 #include "tamp/vocabulary.h"
 #include "tasks/tasks.h"
@@ -13,8 +15,9 @@ namespace {
 
 using inference::Method;
 
-TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLargerProblems) {
+TEST(InferenceBenchmark, OnOracleScoresOneDemonstrationPerBasicTaskSolvesLargerProblems) {
   InferenceBenchOptions options;
+  options.scores = oracle_scores(0.1, 0);
   options.methods = {Method::kOurs};
   options.demos = 1;
   options.fresh_per_count = 2;  // 16 fresh problems with 2..9 objects per task
@@ -47,12 +50,13 @@ TEST(InferenceBenchmark, OneDemonstrationPerBasicTaskGivesADomainThatSolvesLarge
   EXPECT_GE(oracle_minimal, 4);
 }
 
-TEST(InferenceBenchmark, ContractionFromOneDemonstrationFindsTheSameMinimalDomains) {
+TEST(InferenceBenchmark, OnOracleScoresContractionFromOneDemonstrationFindsTheSameDomains) {
   InferenceBenchOptions options;
+  options.scores = oracle_scores(0.1, 0);
   options.methods = {Method::kOurs, Method::kContraction};
   options.demos = 1;
   options.fresh_per_count = 1;
-  options.memoize = true;  // exact, and Contraction asks the same queries many times
+  options.inference.tester.memoize = true;  // exact; Contraction asks the same queries often
   options.demo_seed_sets = 1;
   const auto rows = run_inference_benchmark(options);
   std::map<std::string, const InferenceBenchRow*> ours;
@@ -76,6 +80,13 @@ TEST(InferenceBenchmark, ContractionFromOneDemonstrationFindsTheSameMinimalDomai
     EXPECT_GT(r.memoized_motion_queries, 0) << r.task;
   }
   EXPECT_GE(solved, 7);  // all but stacking and sorting
+}
+
+// The scores are a required option: no default, oracle-made or otherwise, stands in for them.
+TEST(InferenceBenchmark, WithoutAScoresProviderItRefusesToRun) {
+  InferenceBenchOptions options;
+  options.tasks = {"painting"};
+  EXPECT_THROW(run_inference_benchmark(options), InputError);
 }
 
 TEST(InferenceBenchmark, AlgorithmOneNeedsAtMostAFifthOfContractionsQueries) {
