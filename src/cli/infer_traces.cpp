@@ -18,6 +18,15 @@ namespace di::cli {
 
 namespace {
 
+// The methods that need no scores (search.h's table), in its order.
+std::vector<std::string> blind_methods() {
+  std::vector<std::string> out;
+  for (const inference::MethodInfo& m : inference::methods())
+    if (!m.uses_scores)
+      out.emplace_back(m.name);
+  return out;
+}
+
 Json instances_json(const inference::TraceSet& traces, const inference::DomainBuilder& builder) {
   Json out = Json::object();
   for (std::size_t a = 0; a < traces.signature.actions.size(); ++a)
@@ -87,11 +96,11 @@ int search(const TraceInferFlags& f, const inference::TraceSet& traces) {
   std::optional<inference::Scores> scores;
   if (!f.scores.empty())
     scores = inference::load_scores(f.scores, traces.signature);
-  else if (options.method == inference::Method::kOurs)
-    throw InputError(
-        "Algorithm 1 on traces needs relevance scores: give --scores F (scores@1 over the "
-        "signature's names), or --method contraction|rib|hill-climbing (the estimators score the "
-        "robot vocabulary only)");
+  else if (inference::method_info(options.method).uses_scores)
+    throw InputError(fmt::format(
+        "the '{}' search on traces needs relevance scores: give --scores F (scores@1 over the "
+        "signature's names), or --method {} (the estimators score the robot vocabulary only)",
+        f.method, fmt::join(blind_methods(), "|")));
   const inference::SearchResult result =
       inference::search(builder, scores ? &*scores : nullptr, tester, options);
   const std::string text = pddl::write_domain(result.domain);

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "inference/search.h"
 
 namespace di::experiments {
 
@@ -15,8 +16,13 @@ constexpr const char* kDroppedPreconditions = "dropped_preconditions";
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = {
-      "ours", "bc-logical", "bc-continuous", "bc-hybrid", "rib", "contraction", "hill-climbing"};
+  // The search methods (inference's table, search.h), with the behaviour-cloning baselines after
+  // ours: the figures' colour order.
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out = inference::method_names();
+    out.insert(out.begin() + 1, {"bc-logical", "bc-continuous", "bc-hybrid"});
+    return out;
+  }();
   return names;
 }
 
