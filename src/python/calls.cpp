@@ -581,10 +581,11 @@ void bind_calls(py::module_& m) {
          const std::optional<std::int64_t>& max_queries, const std::optional<double>& time_limit,
          double problem_time_limit, bool memoize, int tie_breakings, int rebound_plans,
          bool allow_other_task) {
-        InferOptions o{.method = method,
-                       .max_tests = max_tests,
-                       .max_queries = max_queries,
-                       .time_limit = time_limit};
+        InferOptions o;
+        o.method = method;
+        o.max_tests = max_tests;
+        o.max_queries = max_queries;
+        o.time_limit = time_limit;
         o.inference.search.seed = seed;
         o.inference.tester.solve.time_limit = problem_time_limit;
         o.inference.tester.memoize = memoize;

@@ -9,9 +9,7 @@
 #include "core/data_dir.h"
 #include "core/error.h"
 #include "demo/demonstration.h"
-#include "inference/domain_builder.h"
-#include "inference/search.h"
-#include "inference/tamp_tester.h"
+#include "inference/domain_inference.h"
 #include "learning/relevance_model.h"
 #include "pddl/parser.h"
 #include "pddl/writer.h"
@@ -33,15 +31,15 @@ int main(int argc, char** argv) {
 
     const di::tamp::Vocabulary& vocabulary = di::tamp::Vocabulary::standard();
     const di::demo::Demonstration demo = di::demo::load_demonstration(argv[2]);
-    std::vector<di::demo::LogicalTrajectory> trajectories{
-        di::demo::logical_trajectory(vocabulary, demo)};
-    const di::inference::Scores scores =
-        di::learning::RelevanceModel::load(di::learning::default_model_path(),
-                                           vocabulary.signature())
-            .predict(trajectories);
-    di::inference::DomainBuilder builder(vocabulary.signature(), std::move(trajectories));
-    di::inference::TampTester tester(vocabulary, di::tasks::generate_many(demo.task, 3, 2, 1000));
-    const di::inference::SearchResult result = di::inference::search(builder, &scores, tester);
+    di::inference::DomainInference inference(
+        vocabulary, {di::demo::logical_trajectory(vocabulary, demo)},
+        di::tasks::generate_many(demo.task, 3, 2, 1000),
+        [&](const std::vector<di::demo::LogicalTrajectory>& trajectories) {
+          return di::learning::RelevanceModel::load(di::learning::default_model_path(),
+                                                    vocabulary.signature())
+              .predict(trajectories);
+        });
+    const di::inference::SearchResult result = inference.run().search;
     fmt::print("data: {}\ninfer: {} with {} elements, {} tests\n{}", di::data_dir(),
                result.solved ? "solved" : "not solved", result.size, result.tests,
                di::pddl::write_domain(result.domain));
