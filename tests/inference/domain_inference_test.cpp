@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "tasks/tasks.h"
 
-namespace di::inference {
+namespace di::inference::front_door_test {
 namespace {
 
 const tamp::Vocabulary& vocabulary() {
@@ -100,4 +100,4 @@ TEST(DomainInference, APassedDeadlineStopsTheSearch) {
 }
 
 }  // namespace
-}  // namespace di::inference
+}  // namespace di::inference::front_door_test
