@@ -2,7 +2,8 @@
 add_library(di_experiments STATIC inference_benchmark.cpp estimator_benchmark.cpp protocol.cpp
                                   generalisation.cpp
                                   track_benchmark.cpp bc_benchmark.cpp evaluation.cpp
-                                  evaluation_report.cpp plot.cpp cell_runner.cpp results_file.cpp
+                                  evaluation_report.cpp evaluation_session.cpp plot.cpp cell_runner.cpp
+                                  results_file.cpp
                                   limits_benchmark.cpp action_model_metrics.cpp amlgym_benchmark.cpp)
 target_link_libraries(di_experiments PUBLIC di_learning di_inference di_tasks PRIVATE TBB::tbb PkgConfig::CAIRO)
 # The MPI channel is the one file that includes mpi.h (MPI is initialised only under mpirun).

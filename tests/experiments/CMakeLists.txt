@@ -7,8 +7,9 @@ di_add_test(track_benchmark_test SOURCES track_benchmark_test.cpp LIBS di_experi
 # The behaviour-cloning benchmark on a small grid with the shipped policies (bench bc).
 di_add_test(bc_benchmark_test SOURCES bc_benchmark_test.cpp LIBS di_experiments)
 # The evaluation's cells, the cell runner (threads, and ranks over an in-process channel), results@1
-# files, CSV, figures and the report.
-di_add_test(evaluation_test SOURCES evaluation_test.cpp LIBS di_experiments rapidcheck rapidcheck_gtest)
+# files, CSV, figures and the report; the evaluation session (its folder, resume, a stop).
+di_add_test(evaluation_test SOURCES evaluation_test.cpp evaluation_session_test.cpp LIBS di_experiments
+            rapidcheck rapidcheck_gtest)
 # AMLGym's metrics on hand-checked cases, and bench amlgym on the sample in tests/data/amlgym.
 di_add_test(amlgym_benchmark_test SOURCES amlgym_benchmark_test.cpp LIBS di_experiments)
 # The same on the five AMLGym domains of ../shared (skipped without them): issue 27's targets.
