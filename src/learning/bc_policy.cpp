@@ -67,7 +67,10 @@ const TrainingSummary& BcPolicy::summary() const {
 Json BcPolicy::metadata() const {
   return policy_metadata_json(
       impl_->logical.signature(),
-      {impl_->task, impl_->layout.kind(), {impl_->hyper, impl_->seed, impl_->summary}});
+      // Policies do not record their dataset's options yet (docs/formats.md).
+      {impl_->task,
+       impl_->layout.kind(),
+       {impl_->hyper, impl_->seed, impl_->summary, std::nullopt}});
 }
 
 std::string BcPolicy::to_bytes() const {

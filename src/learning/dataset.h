@@ -96,6 +96,12 @@ struct DatasetOptions {
   bool operator==(const DatasetOptions&) const = default;
 };
 
+// The options as dataset files and model files record them ("options", "dataset"): every field
+// but threads, on which the dataset does not depend.
+Json to_json(const DatasetOptions& o);
+// Reads them back (InputError naming the field, as JsonField does).
+DatasetOptions dataset_options_from(const JsonField& o);
+
 struct Dataset {
   DatasetOptions options;
   std::vector<DatasetProblem> problems;  // tasks in order, each task's problems by seed

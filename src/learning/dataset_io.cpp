@@ -88,6 +88,27 @@ ObjectState object_state_from(const JsonField& j, const std::string& expected_na
 
 }  // namespace
 
+Json to_json(const DatasetOptions& o) {
+  return {{"tasks", o.tasks},
+          {"per_task", o.per_task},
+          {"min_objects", o.min_objects},
+          {"max_objects", o.max_objects},
+          {"seed", o.seed},
+          {"time_limit", o.time_limit}};
+}
+
+DatasetOptions dataset_options_from(const JsonField& o) {
+  DatasetOptions d;
+  for (const JsonField& task : o["tasks"].elements())
+    d.tasks.push_back(task.text());
+  d.per_task = o["per_task"].integer<int>();
+  d.min_objects = o["min_objects"].integer<int>();
+  d.max_objects = o["max_objects"].integer<int>();
+  d.seed = o["seed"].unsigned_integer();
+  d.time_limit = o["time_limit"].number();
+  return d;
+}
+
 Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature) {
   Json vocabulary = tamp::names_json(signature);
   const DatasetOptions& o = dataset.options;
@@ -127,13 +148,7 @@ Json dataset_to_json(const Dataset& dataset, const tamp::Signature& signature) {
   }
   return {{"format", format_tag("dataset", 1)},
           {"vocabulary", std::move(vocabulary)},
-          {"options",
-           {{"tasks", o.tasks},
-            {"per_task", o.per_task},
-            {"min_objects", o.min_objects},
-            {"max_objects", o.max_objects},
-            {"seed", o.seed},
-            {"time_limit", o.time_limit}}},
+          {"options", to_json(o)},
           {"problems", std::move(problems)}};
 }
 
@@ -143,16 +158,7 @@ Dataset parse_dataset(const Json& json, const tamp::Signature& signature,
   root.check_format("dataset", 1);
   tamp::check_names_json(root["vocabulary"], signature);
   Dataset d;
-  {
-    const JsonField o = root["options"];
-    for (const JsonField& task : o["tasks"].elements())
-      d.options.tasks.push_back(task.text());
-    d.options.per_task = o["per_task"].integer<int>();
-    d.options.min_objects = o["min_objects"].integer<int>();
-    d.options.max_objects = o["max_objects"].integer<int>();
-    d.options.seed = o["seed"].unsigned_integer();
-    d.options.time_limit = o["time_limit"].number();
-  }
+  d.options = dataset_options_from(root["options"]);
   for (const JsonField& j : root["problems"].elements()) {
     DatasetProblem p;
     p.name = j["name"].text();

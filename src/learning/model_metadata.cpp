@@ -171,6 +171,8 @@ Json with_training_fields(Json head, const ModelMetadata& m) {
   head["hyperparameters"] = to_json(m.hyperparameters);
   head["seed"] = m.seed;
   head["training"] = to_json(m.summary);
+  if (m.dataset)
+    head["dataset"] = to_json(*m.dataset);
   return head;
 }
 
@@ -258,6 +260,8 @@ ModelMetadata read_training_fields(const Json& meta, const std::string& source) 
   m.summary.best_epoch =
       field::integer(field::member(training, "best_epoch", tw), tw + ".best_epoch");
   m.summary.best = report_from(field::member(training, "best", tw), tw + ".best");
+  if (const auto dataset = JsonField::described(meta, source + ": meta").optional("dataset"))
+    m.dataset = dataset_options_from(*dataset);
   return m;
 }
 

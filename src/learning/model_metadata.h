@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/json.h"
+#include "learning/dataset.h"
 #include "learning/hyperparameters.h"
 #include "learning/policy_features.h"
 #include "learning/scene_graph.h"
@@ -46,6 +48,9 @@ struct ModelMetadata {
   Hyperparameters hyperparameters;
   std::uint64_t seed = 0;
   TrainingSummary summary;
+  // The options of the dataset it was trained on (so its training problems are known: dataset.h
+  // says which candidates they are); none in files written before they were recorded.
+  std::optional<DatasetOptions> dataset;
   bool operator==(const ModelMetadata&) const = default;
 };
 
@@ -70,7 +75,8 @@ PolicyMetadata read_policy_metadata(const Json& meta, const tamp::Signature& sig
 // (InputError naming `source` and the field).
 ModelMetadata read_model_metadata(const Json& meta, const tamp::Signature& signature,
                                   const std::string& source);
-// The fields every model file's meta has: "hyperparameters", "seed" and "training".
+// The fields every model file's meta has: "hyperparameters", "seed" and "training"; and
+// "dataset" when it was recorded.
 ModelMetadata read_training_fields(const Json& meta, const std::string& source);
 
 }  // namespace di::learning

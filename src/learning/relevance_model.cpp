@@ -38,6 +38,7 @@ struct RelevanceModel::Impl {
   Hyperparameters hyper;
   std::uint64_t seed = 0;
   TrainingSummary summary;
+  std::optional<DatasetOptions> dataset;
   std::unique_ptr<backend::RelevanceNetworks> networks;
 };
 
@@ -66,9 +67,13 @@ std::uint64_t RelevanceModel::seed() const {
 const TrainingSummary& RelevanceModel::summary() const {
   return impl_->summary;
 }
+const std::optional<DatasetOptions>& RelevanceModel::dataset_options() const {
+  return impl_->dataset;
+}
 
 Json RelevanceModel::metadata() const {
-  return model_metadata_json(impl_->layout, {impl_->hyper, impl_->seed, impl_->summary});
+  return model_metadata_json(impl_->layout,
+                             {impl_->hyper, impl_->seed, impl_->summary, impl_->dataset});
 }
 
 std::string RelevanceModel::to_bytes() const {
@@ -91,6 +96,7 @@ RelevanceModel RelevanceModel::from_bytes(std::string_view bytes, const tamp::Si
       read_model_metadata(parse_json(meta_text, source + ": meta"), signature, source);
   auto impl = std::make_unique<Impl>(signature, m.hyperparameters, m.seed);
   impl->summary = m.summary;
+  impl->dataset = m.dataset;
   impl->networks = backend::reading(
       source, [&] { return torch.load(bytes, shape_of(impl->layout, impl->hyper)); });
   return RelevanceModel(std::move(impl));
@@ -235,6 +241,7 @@ RelevanceModel train_relevance_model(const Dataset& dataset, const tamp::Signatu
   impl->summary.epochs = outcome.epochs;
   impl->summary.best_epoch = outcome.best.epoch;
   impl->summary.best = outcome.best;
+  impl->dataset = dataset.options;
   return RelevanceModel(std::move(impl));
 }
 

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -87,6 +88,9 @@ class RelevanceModel {
   const Hyperparameters& hyperparameters() const;
   std::uint64_t seed() const;
   const TrainingSummary& summary() const;
+  // The options of the dataset it was trained on; none for an untrained model and in files
+  // written before they were recorded.
+  const std::optional<DatasetOptions>& dataset_options() const;
   // The model file's "meta" object.
   Json metadata() const;
 

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "inference/domain_set.h"
 #include "tamp/vocabulary.h"
@@ -67,6 +69,39 @@ TEST(RelevanceModel, TrainingReachesLowLossAndFitsItsProblems) {
               inference::domain_set_of(standard(), tasks::oracle_domain(p.task)))
         << p.name;
   }
+}
+
+TEST(RelevanceModel, ATrainedModelRecordsItsDatasetsOptionsAndKeepsThemThroughItsFile) {
+  const RelevanceModel& m = trained();
+  ASSERT_TRUE(m.dataset_options().has_value());
+  EXPECT_EQ(*m.dataset_options(), dataset().options);
+  const RelevanceModel back = RelevanceModel::from_bytes(m.to_bytes(), standard(), "model.pt");
+  EXPECT_EQ(back.dataset_options(), m.dataset_options());
+  EXPECT_FALSE(RelevanceModel::untrained(standard(), small(), 1).dataset_options().has_value());
+}
+
+// The shipped estimators (data/models/relevance.pt): on each of the nine basic tasks, from fresh
+// problems (generator seeds from 1,000,000, far from the training seeds) of 2 to 9 objects, their
+// ω_top is the task's oracle domain (docs/results.md: bench estimator).
+TEST(ShippedRelevanceModel, TopSetIsTheOracleDomainOnEveryBasicTaskUpToNineObjects) {
+  const RelevanceModel m = RelevanceModel::load(data_path("models/relevance.pt"), standard());
+  int basic = 0;
+  for (const tasks::TaskInfo& task : tasks::task_list()) {
+    if (task.kind != "basic")
+      continue;
+    ++basic;
+    const inference::DomainSet oracle =
+        inference::domain_set_of(standard(), tasks::oracle_domain(task.name));
+    for (int n = std::max(2, task.min_objects); n <= task.paper_max_objects; ++n) {
+      const std::uint64_t seed = 1'000'000 + static_cast<std::uint64_t>(n);
+      const tamp::TampProblem problem = tasks::generate(task.name, n, seed);
+      EXPECT_EQ(
+          inference::top_domain_set(standard(), m.predict(tamp::Vocabulary::standard(), problem)),
+          oracle)
+          << task.name << " with " << n << " objects, seed " << seed;
+    }
+  }
+  EXPECT_EQ(basic, 9);
 }
 
 TEST(RelevanceModel, TrainingIsDeterministicPerSeed) {
