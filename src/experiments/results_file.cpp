@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "inference/search.h"
 
 namespace di::experiments {
 
@@ -15,9 +16,14 @@ constexpr const char* kDroppedPreconditions = "dropped_preconditions";
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names = {"ours",          "bc-logical",  "bc-continuous",
-                                                 "bc-hybrid",     "rib",         "contraction",
-                                                 "hill-climbing", "ours-physics"};
+  // The search methods (inference's table, search.h), with the behaviour-cloning baselines after
+  // ours: the figures' colour order; last, ours executed in the physical world (issue 26).
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out = inference::method_names();
+    out.insert(out.begin() + 1, {"bc-logical", "bc-continuous", "bc-hybrid"});
+    out.push_back("ours-physics");
+    return out;
+  }();
   return names;
 }
 
