@@ -5,7 +5,7 @@
 #include <set>
 
 #include "core/error.h"
-#include "inference/search.h"
+#include "inference/search_methods.h"
 
 namespace di::experiments {
 

@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/timer.h"
@@ -357,25 +356,23 @@ GoalSupport goal_support(const DomainBuilder& builder, const Scores& scores, con
 
 namespace {
 
-// The table of the search methods (search.h): one row each.
-struct MethodRow {
-  MethodInfo info;
+// What runs each search method (search_methods.h names them): one row each.
+struct MethodRunner {
+  Method method;
   void (*run)(Run& run, const Scores* scores, Rng& rng, const SearchOptions& options);
 };
 
-const std::vector<MethodRow>& method_rows() {
-  static const std::vector<MethodRow> rows = {
-      {{Method::kOurs, "ours", true},
-       [](Run& run, const Scores* scores, Rng&, const SearchOptions& options) {
-         run_ours(run, *scores, options.refine);
-       }},
-      {{Method::kRib, "rib", false},
+const std::vector<MethodRunner>& method_runners() {
+  static const std::vector<MethodRunner> rows = {
+      {Method::kOurs, [](Run& run, const Scores* scores, Rng&,
+                         const SearchOptions& options) { run_ours(run, *scores, options.refine); }},
+      {Method::kRib,
        [](Run& run, const Scores*, Rng& rng, const SearchOptions& options) {
          run_rib(run, rng, options.rib_inclusion);
        }},
-      {{Method::kContraction, "contraction", false},
+      {Method::kContraction,
        [](Run& run, const Scores*, Rng& rng, const SearchOptions&) { run_contraction(run, rng); }},
-      {{Method::kHillClimbing, "hill-climbing", false},
+      {Method::kHillClimbing,
        [](Run& run, const Scores*, Rng& rng, const SearchOptions& options) {
          run_hill_climbing(run, rng, options.plateau_moves);
        }},
@@ -383,65 +380,29 @@ const std::vector<MethodRow>& method_rows() {
   return rows;
 }
 
-const MethodRow& method_row(Method method) {
-  for (const MethodRow& row : method_rows())
-    if (row.info.method == method)
-      return row;
-  throw std::logic_error("a search method without a row in search.cpp's table");
-}
-
 }  // namespace
 
-const std::vector<MethodInfo>& methods() {
-  static const std::vector<MethodInfo> infos = [] {
-    std::vector<MethodInfo> out;
-    for (const MethodRow& row : method_rows())
-      out.push_back(row.info);
-    return out;
-  }();
-  return infos;
-}
-
-const MethodInfo& method_info(Method method) {
-  return method_row(method).info;
-}
-
-namespace {
-
-// The methods' names as the enum <-> string helper (core/enum_names.h) reads them.
-std::span<const EnumName<Method>> method_name_table() {
-  static const std::vector<EnumName<Method>> table = [] {
-    std::vector<EnumName<Method>> out;
-    for (const MethodRow& row : method_rows())
-      out.push_back({row.info.method, row.info.name});
-    return out;
-  }();
-  return table;
-}
-
-}  // namespace
-
-std::vector<std::string> method_names() {
-  return enum_names(method_name_table());
-}
-
-std::string to_string(Method method) {
-  return std::string(enum_name(method_name_table(), method));
-}
-
-Method parse_method(const std::string& name) {
-  return parse_enum(method_name_table(), name, "search method");
+bool has_runner(Method method) {
+  for (const MethodRunner& row : method_runners())
+    if (row.method == method)
+      return true;
+  return false;
 }
 
 SearchResult search(const DomainBuilder& builder, const Scores* scores, Tester& tester,
                     const SearchOptions& options) {
-  const MethodRow& method = method_row(options.method);
-  if (method.info.uses_scores && scores == nullptr)
-    throw InputError(fmt::format("the '{}' search needs relevance scores", method.info.name));
+  const MethodInfo& info = method_info(options.method);
+  if (info.uses_scores && scores == nullptr)
+    throw InputError(fmt::format("the '{}' search needs relevance scores", info.name));
+  const auto runner =
+      std::find_if(method_runners().begin(), method_runners().end(),
+                   [&](const MethodRunner& row) { return row.method == options.method; });
+  if (runner == method_runners().end())
+    throw std::logic_error("a search method without a row in search.cpp's table of runners");
   Run run(builder, tester, options);
   Rng rng(options.seed);
   try {
-    method.run(run, scores, rng, options);
+    runner->run(run, scores, rng, options);
   } catch (const BudgetExhausted& b) {
     run.result.budget_exhausted = true;
     run.result.budget_reason = b.reason;

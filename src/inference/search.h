@@ -59,29 +59,10 @@
 #include "inference/domain_set.h"
 #include "inference/refinement.h"
 #include "inference/scores.h"
+#include "inference/search_methods.h"
 #include "inference/tester.h"
 
 namespace di::inference {
-
-// The search methods. Each is declared once, by its row in the table of search.cpp (name, whether
-// it starts from the scores, the function that runs it); everything else (to_string,
-// parse_method, method_names, the CLI's --method choices, the Python module, the results file's
-// method column) reads that table. Adding a method: its constant here and its row there.
-enum class Method { kOurs, kRib, kContraction, kHillClimbing };
-
-struct MethodInfo {
-  Method method;
-  const char* name;  // "ours", "rib", "contraction", "hill-climbing"
-  bool uses_scores;  // kOurs; the blind baselines ignore the scores
-};
-// Every method, in the enum's order.
-const std::vector<MethodInfo>& methods();
-const MethodInfo& method_info(Method method);
-std::vector<std::string> method_names();
-
-std::string to_string(Method method);
-// Parses the names above; throws InputError otherwise.
-Method parse_method(const std::string& name);
 
 struct Budget {
   std::int64_t max_tests = -1;           // -1: no limit
@@ -153,6 +134,9 @@ struct SearchResult {
   // came from and why.
   std::vector<PreconditionRecord> preconditions;
 };
+
+// Whether search.cpp has a runner for `method` (every method of search_methods.h must: a test).
+bool has_runner(Method method);
 
 // `scores` is required by the methods that use them (kOurs) and ignored by the blind baselines
 // (nullptr allowed there). Throws InputError if kOurs gets no scores.

@@ -35,6 +35,7 @@ add_library(di_loaders_fuzz STATIC
             ${DI_SOURCE_DIR}/src/inference/lifted_atom.cpp
             ${DI_SOURCE_DIR}/src/inference/precondition_prior.cpp
             ${DI_SOURCE_DIR}/src/inference/domain_set.cpp
+            ${DI_SOURCE_DIR}/src/inference/search_methods.cpp
             ${DI_SOURCE_DIR}/src/experiments/results_file.cpp
             ${DI_SOURCE_DIR}/src/tasks/task_file.cpp)
 target_link_libraries(di_loaders_fuzz PUBLIC di_pddl di_core Eigen3::Eigen)

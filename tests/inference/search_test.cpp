@@ -64,6 +64,17 @@ class SearchTest : public ::testing::Test {
   }
 };
 
+TEST(SearchMethods, EveryNamedMethodHasARunnerAndItsNameParsesBack) {
+  ASSERT_FALSE(methods().empty());
+  for (const MethodInfo& info : methods()) {
+    EXPECT_TRUE(has_runner(info.method)) << info.name;
+    EXPECT_EQ(to_string(info.method), info.name);
+    EXPECT_EQ(parse_method(info.name), info.method);
+  }
+  EXPECT_EQ(method_names().size(), methods().size());
+  EXPECT_THROW(parse_method("simulated-annealing"), InputError);
+}
+
 TEST_F(SearchTest, OracleIsMinimalOnTheValidationSet) {
   EXPECT_TRUE(minimal(oracle));
 }
